@@ -1,0 +1,34 @@
+# The two commands: `make run` (default pipeline) and `make test` (test suite).
+# Both create the virtual environment from nothing when it is missing.
+PYTHON ?= python3
+VENV   := .venv
+BIN    := $(VENV)/bin
+STAMP  := $(VENV)/.installed-stamp
+CORES  ?= 2
+
+.PHONY: run test test-slow bench lint clean-env
+
+$(STAMP): pyproject.toml
+	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
+	$(BIN)/python -m pip install --quiet --upgrade pip
+	$(BIN)/python -m pip install --quiet -e ".[pipeline,test]"
+	touch $(STAMP)
+
+run: $(STAMP)
+	$(BIN)/tpjb solve config/bearings/cerda-varela-santos-2012.yaml --speed-rpm 9000 --load-n 1918 \
+	    --physics isothermal --viscosity-pa-s 0.014 --summary
+
+test: $(STAMP)
+	$(BIN)/python -m pytest -q
+
+test-slow: $(STAMP)
+	$(BIN)/python -m pytest -q -m slow
+
+bench: $(STAMP)
+	for b in benchmarks/bench_*.py; do echo "== $$b"; $(BIN)/python $$b || exit 1; done
+
+lint: $(STAMP)
+	$(BIN)/ruff check src tests workflow benchmarks
+
+clean-env:
+	rm -rf $(VENV)

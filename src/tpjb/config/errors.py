@@ -1,0 +1,104 @@
+"""The one error type for bad user input, and small checkers that raise it.
+
+Every message names the field (dotted path in the input file), the value found and what is allowed,
+so that a user can fix the file without reading a traceback.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Iterable, Mapping
+from typing import Any
+
+
+class ConfigError(ValueError):
+    """Invalid user input: ``field`` is the dotted key path, ``value`` what was given."""
+
+    def __init__(self, field: str, value: Any, allowed: str, source: str | None = None) -> None:
+        self.field = field
+        self.value = value
+        self.allowed = allowed
+        self.source = source
+        where = f"{source}: " if source else ""
+        super().__init__(f"{where}{field} = {value!r}: {allowed}")
+
+
+def check_keys(data: Any, prefix: str, required: Iterable[str], optional: Iterable[str] = ()) -> None:
+    """Reject a mapping with unknown or missing keys."""
+    if not isinstance(data, Mapping):
+        raise ConfigError(prefix or "<file>", data, "must be a mapping of keys to values")
+    required = list(required)
+    known = set(required) | set(optional)
+    for key in data:
+        if key not in known:
+            raise ConfigError(_join(prefix, str(key)), data[key],
+                              f"unknown key; allowed keys are {sorted(known)}")
+    for key in required:
+        if key not in data:
+            raise ConfigError(_join(prefix, key), None, "missing required key")
+
+
+def number(data: Mapping[str, Any], key: str, prefix: str, *, lo: float | None = None,
+           hi: float | None = None, lo_open: bool = False, hi_open: bool = False,
+           default: float | None = None) -> float:
+    """Fetch a finite real number and check it lies in [lo, hi] (open ends when asked)."""
+    field = _join(prefix, key)
+    if key not in data:
+        if default is None:
+            raise ConfigError(field, None, "missing required key")
+        return float(default)
+    return check_number(data[key], field, lo=lo, hi=hi, lo_open=lo_open, hi_open=hi_open)
+
+
+def check_number(value: Any, field: str, *, lo: float | None = None, hi: float | None = None,
+                 lo_open: bool = False, hi_open: bool = False) -> float:
+    """Validate one finite number against an interval; return it as float."""
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        raise ConfigError(field, value, "must be a number")
+    x = float(value)
+    if not math.isfinite(x):
+        raise ConfigError(field, value, "must be finite")
+    lo_bad = lo is not None and (x <= lo if lo_open else x < lo)
+    hi_bad = hi is not None and (x >= hi if hi_open else x > hi)
+    if lo_bad or hi_bad:
+        left = "(" if lo_open else "["
+        right = ")" if hi_open else "]"
+        lo_s = "-inf" if lo is None else f"{lo:g}"
+        hi_s = "inf" if hi is None else f"{hi:g}"
+        raise ConfigError(field, value, f"must lie in {left}{lo_s}, {hi_s}{right}")
+    return x
+
+
+def integer(data: Mapping[str, Any], key: str, prefix: str, *, lo: int | None = None,
+            hi: int | None = None, default: int | None = None) -> int:
+    """Fetch an integer in [lo, hi]."""
+    field = _join(prefix, key)
+    if key not in data:
+        if default is None:
+            raise ConfigError(field, None, "missing required key")
+        return int(default)
+    value = data[key]
+    if isinstance(value, bool) or not isinstance(value, int):
+        raise ConfigError(field, value, "must be an integer")
+    if (lo is not None and value < lo) or (hi is not None and value > hi):
+        raise ConfigError(field, value, f"must be an integer in [{lo}, {hi}]")
+    return int(value)
+
+
+def choice(data: Mapping[str, Any], key: str, prefix: str, options: Iterable[str],
+           default: str | None = None) -> str:
+    """Fetch a string among ``options``."""
+    options = list(options)
+    field = _join(prefix, key)
+    if key not in data:
+        if default is None:
+            raise ConfigError(field, None, f"missing required key; one of {options}")
+        return default
+    value = data[key]
+    if value not in options:
+        raise ConfigError(field, value, f"must be one of {options}")
+    return str(value)
+
+
+def _join(prefix: str, key: str) -> str:
+    return f"{prefix}.{key}" if prefix else key
