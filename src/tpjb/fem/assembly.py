@@ -1,0 +1,78 @@
+"""Vectorised geometry and sparse assembly for all elements at once (STYLE.md habit 4).
+
+``element_gradients`` maps reference derivatives to global ones for every element and Gauss point in
+one ``einsum``; ``Assembler`` precomputes, once per connectivity, where each entry of the stacked
+element matrices lands in the CSR data array, so re-assembly with new coefficients is one
+``np.bincount``.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import scipy.sparse as sp
+
+
+def element_gradients(coords: np.ndarray, conn: np.ndarray,
+                      dN_ref: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Global shape-function gradients and Jacobian determinants.
+
+    Parameters
+    ----------
+    coords : (n_nodes, d) nodal coordinates [m].
+    conn : (n_el, n_en) element connectivity.
+    dN_ref : (nq, n_en, d) reference derivatives at the quadrature points.
+
+    Returns
+    -------
+    dN : (n_el, nq, n_en, d) derivatives with respect to the global coordinates [1/m].
+    detJ : (n_el, nq) Jacobian determinants [m^d]; raises if any is not positive.
+    """
+    xe = coords[conn]                                   # (ne, nen, d)
+    J = np.einsum("ead,qaD->eqdD", xe, dN_ref)          # J[d, D] = ∂x_d/∂ξ_D
+    detJ = np.linalg.det(J)
+    if np.any(detJ <= 0.0):
+        bad = int(np.argmin(detJ.min(axis=1)))
+        raise ValueError(f"element {bad} has a non-positive Jacobian (inverted or degenerate mesh)")
+    Jinv = np.linalg.inv(J)                              # Jinv[D, d] = ∂ξ_D/∂x_d
+    dN = np.einsum("qaD,eqDd->eqad", dN_ref, Jinv)
+    return dN, detJ
+
+
+class Assembler:
+    """Scatter stacked element matrices (n_el, n_en, n_en) into a fixed CSR pattern.
+
+    Parameters
+    ----------
+    conn : (n_el, n_en) connectivity of the (scalar) unknowns.
+    n_dofs : total number of unknowns.
+    """
+
+    def __init__(self, conn: np.ndarray, n_dofs: int) -> None:
+        conn = np.asarray(conn, dtype=np.int64)
+        self.conn = conn
+        self.n_dofs = int(n_dofs)
+        n_en = conn.shape[1]
+        rows = np.repeat(conn, n_en, axis=1).ravel()
+        cols = np.tile(conn, (1, n_en)).ravel()
+        key = rows * self.n_dofs + cols
+        unique, self._slot = np.unique(key, return_inverse=True)
+        self._indptr = np.searchsorted(unique // self.n_dofs, np.arange(self.n_dofs + 1))
+        self._indices = (unique % self.n_dofs).astype(np.int32)
+        self._nnz = unique.size
+
+    def matrix(self, Ke: np.ndarray) -> sp.csr_matrix:
+        """CSR matrix from element matrices ``Ke`` (n_el, n_en, n_en)."""
+        data = np.bincount(self._slot, weights=np.asarray(Ke).ravel(), minlength=self._nnz)
+        return sp.csr_matrix((data, self._indices, self._indptr), shape=(self.n_dofs, self.n_dofs))
+
+    def vector(self, fe: np.ndarray) -> np.ndarray:
+        """Assembled vector(s) from element vectors ``fe`` (n_el, n_en[, k]) → (n_dofs[, k])."""
+        fe = np.asarray(fe)
+        if fe.ndim == 2:
+            return np.bincount(self.conn.ravel(), weights=fe.ravel(), minlength=self.n_dofs)
+        k = fe.shape[2]
+        out = np.empty((self.n_dofs, k))
+        for j in range(k):  # few right-hand sides; the element loop is vectorised
+            out[:, j] = np.bincount(self.conn.ravel(), weights=fe[:, :, j].ravel(),
+                                    minlength=self.n_dofs)
+        return out
