@@ -1,0 +1,403 @@
+"""Gaussian-process surrogate of the coefficient database over (speed, injection pressure).
+
+One scikit-learn ``GaussianProcessRegressor`` per scalar output (every element of ``K_reduced``,
+``C_reduced``, ``pad_tilt``, ...), with the kernel
+
+    k(x, x') = σ² · Matern_ν=2.5(x, x'; ℓ_speed, ℓ_pressure) + σ_n² δ(x, x')
+
+(anisotropic Matern, white noise for the solver's convergence tolerance), on inputs scaled to
+[0, 1] by the training range, and outputs standardised (``normalize_y``). A quantity whose
+training values are all positive is fitted as its logarithm; its prediction is then the
+log-normal median ``exp(μ)`` and its standard deviation the first-order ``exp(μ)·σ``.
+
+Storage is NetCDF, without pickle: the training inputs and outputs, the transform of each output,
+the input scaling and each GP's optimised hyperparameters (``kernel_.theta``). :func:`load`
+rebuilds each regressor by refitting with ``optimizer=None`` on the stored data and
+hyperparameters, which repeats exactly the arithmetic of the original fit, so predictions after a
+save → load round trip are bit-identical.
+
+Use::
+
+    sur = tpjb.surrogate.load("results/surrogate/bearing2.nc")
+    ds = sur.predict(speed_rpm=[4500, 9000], p_inj_bar=20.0)
+    ds["K_reduced"].sel(row="x", col="x"), ds["K_reduced_std"]
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import json
+import logging
+import warnings
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import xarray as xr
+from sklearn.exceptions import ConvergenceWarning
+from sklearn.gaussian_process import GaussianProcessRegressor
+from sklearn.gaussian_process.kernels import ConstantKernel, Kernel, Matern, WhiteKernel
+
+from tpjb import __version__
+
+log = logging.getLogger(__name__)
+
+INPUTS = ("speed_rpm", "p_inj_bar")
+
+#: Variables fitted by default (when present in the database and not all NaN).
+DEFAULT_OUTPUTS = ("K_reduced", "C_reduced", "eccentricity_ratio", "attitude_angle", "journal_position",
+                   "h_min", "p_max", "T_max", "T_mean", "power_loss", "flow_side", "flow_injected",
+                   "pad_tilt")
+
+
+@dataclass(frozen=True)
+class KernelSpec:
+    """Kernel hyperparameter bounds (on the scaled inputs) and Matern smoothness."""
+
+    nu: float = 2.5
+    length_scale: float = 0.5
+    length_scale_bounds: tuple[float, float] = (1e-2, 1e2)
+    constant_bounds: tuple[float, float] = (1e-3, 1e3)
+    noise_level: float = 1e-4
+    noise_level_bounds: tuple[float, float] = (1e-10, 1e-1)
+
+    def build(self) -> Kernel:
+        """The kernel template (hyperparameters at their start values)."""
+        return (ConstantKernel(1.0, self.constant_bounds)
+                * Matern(length_scale=[self.length_scale] * len(INPUTS),
+                         length_scale_bounds=self.length_scale_bounds, nu=self.nu)
+                + WhiteKernel(self.noise_level, self.noise_level_bounds))
+
+
+@dataclass
+class Surrogate:
+    """A fitted surrogate; build with :func:`fit` or :func:`load`.
+
+    Attributes
+    ----------
+    x_train : (n, 2) training inputs [rpm, bar].
+    y_train : (m, n) training outputs in physical units, NaN where a point is masked.
+    outputs : m output labels ``"name[index]"``.
+    variables : per output the database variable name.
+    indices : per output the index labels within the variable (tuple of str).
+    transforms : per output ``"log"`` or ``"identity"``.
+    layout : per variable ``{"dims": [...], "coords": {dim: [labels]}, "attrs": {...}}``.
+    x_lo, x_hi : input scaling range [rpm, bar].
+    thetas : (m, n_theta) optimised log-hyperparameters.
+    """
+
+    x_train: np.ndarray
+    y_train: np.ndarray
+    outputs: list[str]
+    variables: list[str]
+    indices: list[tuple[str, ...]]
+    transforms: list[str]
+    layout: dict[str, dict[str, Any]]
+    x_lo: np.ndarray
+    x_hi: np.ndarray
+    thetas: np.ndarray
+    kernel_spec: KernelSpec = field(default_factory=KernelSpec)
+    attrs: dict[str, Any] = field(default_factory=dict)
+    models: list[GaussianProcessRegressor] = field(default_factory=list, repr=False)
+
+    # ------------------------------------------------------------------ scaling
+    def scale(self, x: np.ndarray) -> np.ndarray:
+        """Map inputs [rpm, bar] to the unit square of the training range."""
+        span = np.where(self.x_hi > self.x_lo, self.x_hi - self.x_lo, 1.0)
+        return (np.asarray(x, dtype=float) - self.x_lo) / span
+
+    def _targets(self, j: int) -> tuple[np.ndarray, np.ndarray]:
+        mask = np.isfinite(self.y_train[j])
+        y = self.y_train[j, mask]
+        return mask, (np.log(y) if self.transforms[j] == "log" else y)
+
+    def _rebuild(self) -> None:
+        """Refit every GP with its stored hyperparameters and ``optimizer=None`` (exact)."""
+        template = self.kernel_spec.build()
+        xs = self.scale(self.x_train)
+        self.models = []
+        for j in range(len(self.outputs)):
+            mask, y = self._targets(j)
+            gp = GaussianProcessRegressor(kernel=template.clone_with_theta(self.thetas[j]), optimizer=None,
+                                          normalize_y=True)
+            gp.fit(xs[mask], y)
+            self.models.append(gp)
+
+    # ------------------------------------------------------------------ prediction
+    def predict(self, *, speed_rpm: Any, p_inj_bar: Any, grid: bool = False) -> xr.Dataset:
+        """Predict every output with its standard deviation.
+
+        Parameters
+        ----------
+        speed_rpm : journal speed(s) [rpm], scalar or array.
+        p_inj_bar : injection pressure(s) [bar], scalar or array; broadcast against ``speed_rpm``.
+        grid : if true, predict on the tensor grid of the two 1-D inputs, with dims
+            ``(speed_rpm, p_inj_bar)``.
+
+        Returns
+        -------
+        Dataset with the database's variable names (``K_reduced`` with dims ``row, col`` ...) and
+        ``<name>_std`` beside each; dims ``(point, ...)`` for array input (coordinates
+        ``speed_rpm``, ``p_inj_bar`` along ``point``), no point dim for scalar input.
+        """
+        if grid:
+            s1 = np.atleast_1d(np.asarray(speed_rpm, dtype=float))
+            p1 = np.atleast_1d(np.asarray(p_inj_bar, dtype=float))
+            S, P = np.meshgrid(s1, p1, indexing="ij")
+            flat = self.predict(speed_rpm=S.ravel(), p_inj_bar=P.ravel())
+            shaped = {}
+            for name, da in flat.data_vars.items():
+                rest = list(da.dims[1:])
+                shaped[name] = xr.DataArray(
+                    da.values.reshape(s1.size, p1.size, *da.shape[1:]),
+                    dims=["speed_rpm", "p_inj_bar", *rest],
+                    coords={d: da[d] for d in rest if d in da.coords}, attrs=da.attrs)
+            out = xr.Dataset(shaped, attrs=flat.attrs)
+            return out.assign_coords(speed_rpm=("speed_rpm", s1, flat["speed_rpm"].attrs),
+                                     p_inj_bar=("p_inj_bar", p1, flat["p_inj_bar"].attrs))
+        s, p = np.broadcast_arrays(np.asarray(speed_rpm, dtype=float), np.asarray(p_inj_bar, dtype=float))
+        scalar = s.ndim == 0
+        x = np.column_stack([s.ravel(), p.ravel()])
+        xs = self.scale(x)
+        mean = np.empty((len(self.outputs), x.shape[0]))
+        std = np.empty_like(mean)
+        for j, gp in enumerate(self.models):
+            mu, sd = gp.predict(xs, return_std=True)
+            if self.transforms[j] == "log":
+                mu = np.exp(mu)
+                sd = mu * sd
+            mean[j], std[j] = mu, sd
+        data_vars: dict[str, xr.DataArray] = {}
+        for name, lay in self.layout.items():
+            dims = list(lay["dims"])
+            shape = [len(lay["coords"][d]) for d in dims]
+            m = np.full((x.shape[0], *shape), np.nan)
+            sd = np.full_like(m, np.nan)
+            for j in (k for k, v in enumerate(self.variables) if v == name):
+                pos = tuple(lay["coords"][d].index(lab) for d, lab in zip(dims, self.indices[j], strict=True))
+                m[(slice(None), *pos)] = mean[j]
+                sd[(slice(None), *pos)] = std[j]
+            coords = {d: _coord_values(lay["coords"][d]) for d in dims}
+            attrs = dict(lay.get("attrs", {}))
+            data_vars[name] = xr.DataArray(m, dims=["point", *dims], coords=coords, attrs=attrs)
+            data_vars[name + "_std"] = xr.DataArray(
+                sd, dims=["point", *dims], coords=coords,
+                attrs={"units": attrs.get("units", "1"),
+                       "long_name": "standard deviation of " + attrs.get("long_name", name)})
+        ds = xr.Dataset(data_vars).assign_coords(
+            speed_rpm=("point", x[:, 0], {"units": "1/min", "long_name": "journal speed"}),
+            p_inj_bar=("point", x[:, 1], {"units": "bar", "long_name": "injection pressure"}))
+        ds.attrs = {"title": "tpjb surrogate prediction", "source": f"tpjb {__version__} tpjb.surrogate"}
+        if scalar:
+            ds = ds.isel(point=0)
+        return ds
+
+    # ------------------------------------------------------------------ storage
+    def to_dataset(self) -> xr.Dataset:
+        """Everything needed to rebuild the surrogate, as a NetCDF-ready Dataset."""
+        n_theta = self.thetas.shape[1]
+        ds = xr.Dataset(
+            {
+                "x_train": (("train", "input"), self.x_train,
+                            {"units": "1", "long_name":
+                             "training inputs (speed_rpm [1/min], p_inj_bar [bar])"}),
+                "y_train": (("output", "train"), self.y_train,
+                            {"units": "1", "long_name": "training outputs in physical units (NaN: masked)"}),
+                "theta": (("output", "hyperparameter"), self.thetas,
+                          {"units": "1", "long_name": "optimised log-hyperparameters (kernel_.theta)"}),
+                "x_lo": (("input",), self.x_lo, {"units": "1", "long_name": "input scaling lower bound"}),
+                "x_hi": (("input",), self.x_hi, {"units": "1", "long_name": "input scaling upper bound"}),
+                "transform": (("output",), np.array(self.transforms, dtype=str),
+                              {"long_name": "output transform (log or identity)"}),
+                "variable": (("output",), np.array(self.variables, dtype=str),
+                             {"long_name": "database variable of the output"}),
+                "index": (("output",), np.array([",".join(i) for i in self.indices], dtype=str),
+                          {"long_name": "index labels within the variable"}),
+            },
+            coords={"input": list(INPUTS), "output": np.array(self.outputs, dtype=str),
+                    "hyperparameter": np.arange(n_theta)},
+        )
+        ds.attrs = {**self.attrs, "Conventions": "CF-1.10", "title": "tpjb Gaussian-process surrogate",
+                    "source": f"tpjb {__version__} tpjb.surrogate",
+                    "kernel": str(self.kernel_spec.build()),
+                    "kernel_spec": json.dumps(self.kernel_spec.__dict__),
+                    "layout": json.dumps(self.layout, sort_keys=True), "tpjb_version": __version__}
+        return ds
+
+    def save(self, path: str | Path) -> None:
+        """Write the surrogate to NetCDF (no pickle)."""
+        path = Path(path)
+        path.parent.mkdir(parents=True, exist_ok=True)
+        self.to_dataset().to_netcdf(path, engine="netcdf4")
+
+
+def _coord_values(labels: list[str]) -> list[Any]:
+    try:
+        return [int(v) for v in labels]
+    except ValueError:
+        return list(labels)
+
+
+# ----------------------------------------------------------------------------------------------
+# fitting
+
+
+def _flat_points(ds: xr.Dataset) -> xr.Dataset:
+    if "point" in ds.dims:
+        return ds
+    return ds.stack(point=list(INPUTS)).reset_index("point")
+
+
+def training_table(ds: xr.Dataset, outputs: Sequence[str] | None = None) -> tuple[
+        np.ndarray, np.ndarray, list[str], list[str], list[tuple[str, ...]], dict[str, dict[str, Any]]]:
+    """Flatten a database (grid or point form) into inputs, outputs and their labels.
+
+    Non-converged points are NaN in every output; variables that are all NaN are skipped.
+    """
+    flat = _flat_points(ds)
+    x = np.column_stack([flat[c].values.astype(float) for c in INPUTS])
+    ok = flat["converged"].values.astype(bool) if "converged" in flat else np.ones(x.shape[0], bool)
+    names = [n for n in (outputs or DEFAULT_OUTPUTS) if n in flat.data_vars]
+    rows, labels, variables, indices, layout = [], [], [], [], {}
+    for name in names:
+        da = flat[name].transpose("point", ...)
+        vals = da.values.astype(float)
+        if not np.isfinite(vals[ok]).any():
+            log.info("surrogate: %s has no finite value, skipped", name)
+            continue
+        dims = [str(d) for d in da.dims[1:]]
+        coords = {d: [str(v) for v in (da[d].values if d in da.coords else range(da.sizes[d]))]
+                  for d in dims}
+        layout[name] = {"dims": dims, "coords": coords,
+                        "attrs": {k: str(v) for k, v in da.attrs.items() if k in ("units", "long_name")}}
+        for pos in np.ndindex(*vals.shape[1:]):
+            col = vals[(slice(None), *pos)].copy()
+            col[~ok] = np.nan
+            idx = tuple(coords[d][i] for d, i in zip(dims, pos, strict=True))
+            rows.append(col)
+            labels.append(f"{name}[{','.join(idx)}]" if idx else name)
+            variables.append(name)
+            indices.append(idx)
+    return x, np.array(rows), labels, variables, indices, layout
+
+
+def fit(ds: xr.Dataset, outputs: Sequence[str] | None = None, *, kernel: KernelSpec | None = None,
+        n_restarts: int = 3, random_state: int = 0, log_positive: bool = True) -> Surrogate:
+    """Fit one GP per scalar output of a database.
+
+    Parameters
+    ----------
+    ds : database from :mod:`tpjb.database` (grid or point form); needs ``speed_rpm``,
+        ``p_inj_bar`` and ``converged``.
+    outputs : variable names to fit (default :data:`DEFAULT_OUTPUTS` that are present).
+    kernel : hyperparameter bounds and start values.
+    n_restarts : optimizer restarts from random hyperparameters (reproducible: ``random_state``).
+    log_positive : fit the logarithm of outputs whose training values are all > 0.
+    """
+    spec = kernel or KernelSpec()
+    x, y, labels, variables, indices, layout = training_table(ds, outputs)
+    x_lo, x_hi = x.min(axis=0), x.max(axis=0)
+    sur = Surrogate(x_train=x, y_train=y, outputs=labels, variables=variables, indices=indices,
+                    transforms=[], layout=layout, x_lo=x_lo, x_hi=x_hi, thetas=np.empty((0, 0)),
+                    kernel_spec=spec,
+                    attrs={k: v for k, v in ds.attrs.items() if isinstance(v, (str, int, float))})
+    xs = sur.scale(x)
+    thetas = []
+    for j, label in enumerate(labels):
+        valid = y[j][np.isfinite(y[j])]
+        if valid.size < 2:
+            raise ValueError(f"surrogate output {label}: only {valid.size} converged training points")
+        sur.transforms.append("log" if log_positive and np.all(valid > 0) else "identity")
+        mask, t = sur._targets(j)
+        gp = GaussianProcessRegressor(kernel=spec.build(), normalize_y=True, n_restarts_optimizer=n_restarts,
+                                      random_state=random_state)
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", ConvergenceWarning)
+            gp.fit(xs[mask], t)
+        thetas.append(gp.kernel_.theta.copy())
+        sur.models.append(gp)
+        log.info("surrogate %s (%s): %s", label, sur.transforms[-1], gp.kernel_)
+    sur.thetas = np.array(thetas)
+    return sur
+
+
+def from_dataset(ds: xr.Dataset) -> Surrogate:
+    """Rebuild a surrogate from :meth:`Surrogate.to_dataset` output."""
+    spec_d = json.loads(ds.attrs["kernel_spec"])
+    spec = KernelSpec(**{k: tuple(v) if isinstance(v, list) else v for k, v in spec_d.items()})
+    skip = ("kernel", "kernel_spec", "layout", "Conventions", "title", "source")
+    sur = Surrogate(
+        x_train=ds["x_train"].values.astype(float), y_train=ds["y_train"].values.astype(float),
+        outputs=[str(o) for o in ds["output"].values], variables=[str(v) for v in ds["variable"].values],
+        indices=[tuple(str(i).split(",")) if str(i) else () for i in ds["index"].values],
+        transforms=[str(t) for t in ds["transform"].values], layout=json.loads(ds.attrs["layout"]),
+        x_lo=ds["x_lo"].values.astype(float), x_hi=ds["x_hi"].values.astype(float),
+        thetas=ds["theta"].values.astype(float), kernel_spec=spec,
+        attrs={k: v for k, v in ds.attrs.items() if k not in skip})
+    sur._rebuild()
+    return sur
+
+
+def load(path: str | Path) -> Surrogate:
+    """Load a surrogate written by :meth:`Surrogate.save`."""
+    with xr.open_dataset(path, engine="netcdf4") as ds:
+        return from_dataset(ds.load())
+
+
+# ----------------------------------------------------------------------------------------------
+# validation
+
+
+def validate(sur: Surrogate, holdout: xr.Dataset) -> list[dict[str, Any]]:
+    """Error of the surrogate at held-out points, per output.
+
+    Returns rows with: ``output``, ``units``, ``transform``, ``n_train``, ``n_test``, ``rmse``,
+    ``max_abs_error``, ``nrmse`` (rmse / range of the training values), ``max_rel_error``
+    (|error| / |true|, over points with true ≠ 0), ``mean_std`` (mean predicted standard deviation)
+    and ``coverage_2sigma`` (fraction of held-out points within two predicted standard deviations).
+    """
+    flat = _flat_points(holdout)
+    ok = flat["converged"].values.astype(bool)
+    pred = sur.predict(speed_rpm=flat["speed_rpm"].values[ok], p_inj_bar=flat["p_inj_bar"].values[ok])
+    rows = []
+    for j, label in enumerate(sur.outputs):
+        name, idx = sur.variables[j], sur.indices[j]
+        lay = sur.layout[name]
+        sel = dict(zip(lay["dims"], [_coord_values([i])[0] for i in idx], strict=True))
+        if name not in flat:
+            continue
+        true = flat[name].isel(point=np.flatnonzero(ok)).sel(sel).values.astype(float)
+        mu = pred[name].sel(sel).values
+        sd = pred[name + "_std"].sel(sel).values
+        good = np.isfinite(true)
+        err = (mu - true)[good]
+        train = sur.y_train[j][np.isfinite(sur.y_train[j])]
+        span = float(np.ptp(train)) if train.size else np.nan
+        nz = np.abs(true[good]) > 0
+        rows.append({
+            "output": label, "units": lay["attrs"].get("units", "1"), "transform": sur.transforms[j],
+            "n_train": int(train.size), "n_test": int(good.sum()),
+            "rmse": float(np.sqrt(np.mean(err**2))) if err.size else np.nan,
+            "max_abs_error": float(np.max(np.abs(err))) if err.size else np.nan,
+            "nrmse": float(np.sqrt(np.mean(err**2)) / span) if err.size and span > 0 else np.nan,
+            "max_rel_error": float(np.max(np.abs(err[nz]) / np.abs(true[good][nz]))) if nz.any() else np.nan,
+            "mean_std": float(np.mean(sd[good])) if good.any() else np.nan,
+            "coverage_2sigma": float(np.mean(np.abs(err) <= 2 * sd[good] + 1e-9 * np.abs(true[good])))
+            if err.size else np.nan,
+        })
+    return rows
+
+
+def rows_to_csv(rows: Sequence[Mapping[str, Any]]) -> str:
+    """CSV text of validation rows (fixed column order, ``%.6g`` numbers)."""
+    cols = ["output", "units", "transform", "n_train", "n_test", "rmse", "max_abs_error", "nrmse",
+            "max_rel_error", "mean_std", "coverage_2sigma"]
+    buf = io.StringIO()
+    w = csv.writer(buf, lineterminator="\n")
+    w.writerow(cols)
+    for r in rows:
+        w.writerow([f"{r[c]:.6g}" if isinstance(r[c], float) else r[c] for c in cols])
+    return buf.getvalue()

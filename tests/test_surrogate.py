@@ -1,0 +1,105 @@
+"""Gaussian-process surrogate (tpjb.surrogate): accuracy on an analytic function, exact storage."""
+
+from __future__ import annotations
+
+import numpy as np
+import xarray as xr
+
+from tpjb import database as db
+from tpjb import surrogate as sg
+
+
+def analytic(speed_rpm: np.ndarray, p_inj_bar: np.ndarray) -> dict[str, np.ndarray]:
+    """Smooth stand-ins for bearing outputs: a positive one (log-fitted) and a signed one."""
+    w = speed_rpm / 9000.0
+    p = p_inj_bar / 40.0
+    return {"kxx": 2e8 * w**0.8 * (1 - 0.2 * p), "kxy": 1e7 * np.sin(2 * w) * (p - 0.3),
+            "h_min": 3e-5 * w**0.5}
+
+
+def analytic_dataset(speed_rpm: np.ndarray, p_inj_bar: np.ndarray) -> xr.Dataset:
+    f = analytic(speed_rpm, p_inj_bar)
+    n = speed_rpm.size
+    K = np.zeros((n, 2, 2))
+    K[:, 0, 0], K[:, 0, 1], K[:, 1, 0], K[:, 1, 1] = f["kxx"], f["kxy"], -f["kxy"], 1.5 * f["kxx"]
+    return xr.Dataset(
+        {"K_reduced": (("point", "row", "col"), K, {"units": "N m-1", "long_name": "stiffness"}),
+         "h_min": (("point",), f["h_min"], {"units": "m", "long_name": "minimum film thickness"}),
+         "converged": (("point",), np.ones(n, dtype=np.int8))},
+        coords={"speed_rpm": ("point", speed_rpm), "p_inj_bar": ("point", p_inj_bar), "row": ["x", "y"],
+                "col": ["x", "y"]})
+
+
+def training_design(n: int = 30, seed: int = 3) -> tuple[np.ndarray, np.ndarray]:
+    rng = np.random.default_rng(seed)
+    s = np.concatenate([np.repeat(np.linspace(3000, 12000, 6), 3), rng.uniform(3000, 12000, n - 18)])
+    p = np.concatenate([np.tile([0.0, 20.0, 40.0], 6), rng.uniform(0, 40, n - 18)])
+    return s, p
+
+
+def test_recovers_analytic_function_within_uncertainty():
+    s, p = training_design()
+    sur = sg.fit(analytic_dataset(s, p))
+    rng = np.random.default_rng(11)
+    st, pt = rng.uniform(3500, 11500, 40), rng.uniform(2, 38, 40)
+    pred = sur.predict(speed_rpm=st, p_inj_bar=pt)
+    true = analytic(st, pt)
+    kxx = pred["K_reduced"].sel(row="x", col="x").values
+    kxx_sd = pred["K_reduced_std"].sel(row="x", col="x").values
+    kxy = pred["K_reduced"].sel(row="x", col="y").values
+    kxy_sd = pred["K_reduced_std"].sel(row="x", col="y").values
+    assert np.max(np.abs(kxx / true["kxx"] - 1)) < 1e-2
+    assert np.max(np.abs(kxy - true["kxy"])) < 2e-2 * np.ptp(true["kxy"])
+    # within the predicted uncertainty: nearly every point inside 3 standard deviations
+    assert np.mean(np.abs(kxx - true["kxx"]) <= 3 * kxx_sd) >= 0.9
+    assert np.mean(np.abs(kxy - true["kxy"]) <= 3 * kxy_sd) >= 0.9
+    assert sur.transforms[sur.outputs.index("K_reduced[x,x]")] == "log"
+    assert sur.transforms[sur.outputs.index("K_reduced[x,y]")] == "identity"
+    rows = sg.validate(sur, analytic_dataset(st, pt))
+    by = {r["output"]: r for r in rows}
+    assert by["h_min"]["nrmse"] < 1e-2
+    assert "coverage_2sigma" in sg.rows_to_csv(rows).splitlines()[0]
+
+
+def test_predict_shapes_and_names():
+    s, p = training_design(20)
+    sur = sg.fit(analytic_dataset(s, p), n_restarts=0)
+    one = sur.predict(speed_rpm=9000.0, p_inj_bar=20.0)
+    assert one["K_reduced"].dims == ("row", "col") and "K_reduced_std" in one
+    assert list(one["K_reduced"].coords["row"].values) == ["x", "y"]
+    vec = sur.predict(speed_rpm=np.array([4000.0, 8000.0, 11000.0]), p_inj_bar=10.0)
+    assert vec["K_reduced"].dims == ("point", "row", "col") and vec.sizes["point"] == 3
+    grid = sur.predict(speed_rpm=[4000, 9000], p_inj_bar=[0, 20, 40], grid=True)
+    assert grid["h_min"].dims == ("speed_rpm", "p_inj_bar")
+    assert grid["K_reduced"].attrs["units"] == "N m-1"
+
+
+def test_save_load_predict_is_exact(tmp_path):
+    s, p = training_design(24)
+    ds = analytic_dataset(s, p)
+    ds["converged"][5] = 0  # a masked training point
+    sur = sg.fit(ds)
+    sur.save(tmp_path / "sur.nc")
+    back = sg.load(tmp_path / "sur.nc")
+    st = np.linspace(3000, 12000, 17)
+    pt = np.linspace(0, 40, 17)
+    xr.testing.assert_identical(sur.predict(speed_rpm=st, p_inj_bar=pt),
+                                back.predict(speed_rpm=st, p_inj_bar=pt))
+    np.testing.assert_array_equal(sur.thetas, back.thetas)
+
+
+def test_fits_a_database_grid():
+    try:
+        from test_database import synthetic_result
+    except ImportError:  # tests/ as a package
+        from tests.test_database import synthetic_result
+
+    attrs = db.global_attrs(bearing_file="b.yaml", load_n=1918.0)
+    pts = [db.point_dataset(synthetic_result(r, p), speed_rpm=r, p_inj_bar=p, attrs=attrs)
+           for r in (3000, 6000, 9000, 12000) for p in (0, 20, 40)]
+    grid = db.to_grid(db.combine_points(pts))
+    sur = sg.fit(grid, n_restarts=0)
+    pred = sur.predict(speed_rpm=9000, p_inj_bar=20)
+    np.testing.assert_allclose(pred["K_reduced"].values, grid["K_reduced"].sel(speed_rpm=9000, p_inj_bar=20),
+                               rtol=1e-3)
+    assert {"pad_tilt", "T_max", "flow_injected"} <= set(pred.data_vars)
