@@ -1,0 +1,367 @@
+"""Bearing file (DESIGN.md §6) → validated frozen dataclasses in SI.
+
+Units are converted here, once: ``*_mm`` → m, ``*_um`` → m, ``*_deg`` → rad, ``*_gpa`` → Pa,
+temperatures stay in °C where the key says ``_c`` (only temperature *differences* enter the
+physics, except the viscosity law which is written in °C).
+
+Geometry (DESIGN.md §2): pad k spans θ_p,k − γ α0 … θ_p,k + (1 − γ) α0 for tilting pads
+(θ_p the pivot angle, γ the offset) and θ_c,k ± α0/2 for fixed pads (θ_c the pad centre line).
+Pad clearance C_p = R_s − R, assembled clearance C_b, preload m = 1 − C_b/C_p ∈ [0, 1).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field, replace
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import yaml
+
+from tpjb.config.errors import ConfigError, check_keys, check_number, choice, integer, number
+
+MM = 1e-3
+UM = 1e-6
+
+
+@dataclass(frozen=True)
+class Pads:
+    """Pad set. Angles in rad, lengths in m."""
+
+    type: str                      # "tilting" | "fixed"
+    count: int
+    arc: float                     # α0 [rad]
+    pivot_angles: tuple[float, ...]  # θ_p (tilting) or pad centre line (fixed) [rad], from +x, ccw
+    offset: float                  # γ, fraction of the arc from the leading edge to the pivot
+    pad_radius: float              # R_s [m]
+    thickness: float               # Δs [m]
+    width: float                   # L [m]
+    pivot_stiffness: float = 0.0   # rotational stiffness of the pivot [N m/rad]; 0 = frictionless line
+
+
+@dataclass(frozen=True)
+class PadMaterial:
+    youngs_modulus: float          # [Pa]
+    poisson_ratio: float
+    density: float                 # [kg/m³]
+    conductivity: float            # [W/(m K)]
+    expansion: float               # [1/K]
+
+
+@dataclass(frozen=True)
+class Oil:
+    viscosity_points: tuple[tuple[float, float], ...]   # ((T [°C], μ [Pa s]), ...)
+    density: float                 # [kg/m³]
+    specific_heat: float           # [J/(kg K)]
+    conductivity: float            # [W/(m K)]
+    supply_temperature_c: float    # [°C]
+    supply_flow: float             # [m³/s] per bearing
+
+    @property
+    def beta(self) -> float:
+        """Temperature coefficient β of μ = μ* exp(−β (T − T*)) [1/K], least squares in ln μ."""
+        T = np.array([p[0] for p in self.viscosity_points])
+        lnmu = np.log([p[1] for p in self.viscosity_points])
+        return float(-np.polyfit(T, lnmu, 1)[0])
+
+    def viscosity(self, temperature_c: float | np.ndarray) -> float | np.ndarray:
+        """μ(T) [Pa s] by the exponential law through the bearing file's points (paper eq. 5)."""
+        T = np.array([p[0] for p in self.viscosity_points])
+        lnmu = np.log([p[1] for p in self.viscosity_points])
+        slope, icpt = np.polyfit(T, lnmu, 1)
+        return np.exp(icpt + slope * np.asarray(temperature_c, dtype=float))
+
+
+@dataclass(frozen=True)
+class Injection:
+    holes_per_pad: int
+    diameter: float                # d0 [m]
+    length: float                  # l0 [m]
+    positions: tuple[tuple[float, float], ...]   # (fraction of arc from leading edge, axial offset [m])
+    temperature_c: float | None = None           # T_inj [°C]; None = oil supply temperature
+
+
+@dataclass(frozen=True)
+class MeshSpec:
+    circumferential: int
+    axial: int
+    radial: int
+    half_symmetry: bool
+
+
+@dataclass(frozen=True)
+class Thermal:
+    """Thermal options (not in the paper's table; documented assumptions)."""
+
+    reference_temperature_c: float | None = None   # T_ref of thermal growth; None = supply temperature
+    shaft_expansion: float = 1.2e-5                # α_shaft [1/K]
+    mixing: str = "supply"                         # "supply" | "carry_over"
+    hot_oil_carry_over: float = 0.8                # λ for mixing = carry_over
+
+
+@dataclass(frozen=True)
+class Bearing:
+    """A tilting- or fixed-pad journal bearing, all SI."""
+
+    name: str
+    journal_radius: float          # R [m]
+    assembled_clearance: float     # C_b [m]
+    rotation: str                  # "ccw" | "cw", seen from +z
+    pads: Pads
+    pad_material: PadMaterial
+    oil: Oil
+    injection: Injection | None
+    mesh: MeshSpec
+    thermal: Thermal = field(default_factory=Thermal)
+    source: str | None = None
+
+    @property
+    def pad_clearance(self) -> float:
+        """C_p = R_s − R [m]."""
+        return self.pads.pad_radius - self.journal_radius
+
+    @property
+    def preload(self) -> float:
+        """m = 1 − C_b/C_p."""
+        return 1.0 - self.assembled_clearance / self.pad_clearance
+
+    @property
+    def pivot_radius(self) -> float:
+        """R_piv = R + C_b + Δs, bearing centre to pivot line [m] (PHYSICS.md §1.3)."""
+        return self.journal_radius + self.assembled_clearance + self.pads.thickness
+
+    @property
+    def pad_offset(self) -> float:
+        """Offset used for the pad span: γ for tilting pads, 0.5 for fixed pads (centre line)."""
+        return self.pads.offset if self.pads.type == "tilting" else 0.5
+
+    def leading_edges(self) -> np.ndarray:
+        """θ_le of every pad [rad]."""
+        return np.asarray(self.pads.pivot_angles) - self.pad_offset * self.pads.arc
+
+    def hole_centres(self) -> np.ndarray:
+        """Hole centres (n, 2) in pad-local film coordinates (ȳ = R(θ − θ_le), z̄) [m]."""
+        if self.injection is None or self.injection.holes_per_pad == 0:
+            return np.zeros((0, 2))
+        L = self.journal_radius * self.pads.arc
+        return np.array([[f * L, z] for f, z in self.injection.positions])
+
+    def with_mesh(self, **overrides: Any) -> Bearing:
+        """Copy with mesh entries replaced (keys of the ``mesh:`` block)."""
+        data = {"circumferential": self.mesh.circumferential, "axial": self.mesh.axial,
+                "radial": self.mesh.radial, "half_symmetry": self.mesh.half_symmetry}
+        unknown = set(overrides) - set(data)
+        if unknown:
+            raise ConfigError(f"mesh.{sorted(unknown)[0]}", overrides[sorted(unknown)[0]],
+                              f"unknown key; allowed keys are {sorted(data)}")
+        data.update(overrides)
+        mesh = _parse_mesh(data, "mesh", self.injection)
+        out = replace(self, mesh=mesh)
+        _check_mesh_symmetry(out)
+        return out
+
+
+# ------------------------------------------------------------------------------------------------
+# loading
+
+_TOP_REQUIRED = ["name", "journal_radius_mm", "assembled_clearance_um", "pads", "pad_material", "oil"]
+_TOP_OPTIONAL = ["rotation", "injection", "mesh", "thermal", "description", "notes", "assumptions"]
+
+
+def load_bearing(path: str | Path, mesh: dict[str, Any] | None = None) -> Bearing:
+    """Read and validate a bearing file; ``mesh`` overrides entries of its ``mesh:`` block."""
+    path = Path(path)
+    if not path.is_file():
+        raise FileNotFoundError(2, "bearing file not found", str(path))
+    try:
+        data = yaml.safe_load(path.read_text())
+    except yaml.YAMLError as err:
+        raise ConfigError("<file>", str(path), f"is not valid YAML ({err})") from None
+    try:
+        bearing = bearing_from_dict(data, source=str(path))
+    except ConfigError as err:
+        raise ConfigError(err.field, err.value, err.allowed, source=str(path)) from None
+    if mesh:
+        bearing = bearing.with_mesh(**mesh)
+    return bearing
+
+
+def bearing_from_dict(data: Any, source: str | None = None) -> Bearing:
+    """Validate a bearing mapping (the parsed YAML) and convert it to SI."""
+    check_keys(data, "", _TOP_REQUIRED, _TOP_OPTIONAL)
+    name = data["name"]
+    if not isinstance(name, str) or not name:
+        raise ConfigError("name", name, "must be a non-empty string")
+    R = number(data, "journal_radius_mm", "", lo=0.0, lo_open=True) * MM
+    Cb = number(data, "assembled_clearance_um", "", lo=0.0, lo_open=True) * UM
+    rotation = choice(data, "rotation", "", ["ccw", "cw"], default="ccw")
+    pads = _parse_pads(data["pads"], R, Cb)
+    material = _parse_material(data["pad_material"])
+    oil = _parse_oil(data["oil"])
+    injection = _parse_injection(data.get("injection"), pads, R)
+    mesh = _parse_mesh(data.get("mesh", {}), "mesh", injection)
+    thermal = _parse_thermal(data.get("thermal", {}))
+    bearing = Bearing(name=name, journal_radius=R, assembled_clearance=Cb, rotation=rotation,
+                      pads=pads, pad_material=material, oil=oil, injection=injection, mesh=mesh,
+                      thermal=thermal, source=source)
+    _check_mesh_symmetry(bearing)
+    return bearing
+
+
+def _parse_pads(d: Any, R: float, Cb: float) -> Pads:
+    p = "pads"
+    check_keys(d, p, ["count", "arc_deg", "pivot_angles_deg", "pad_radius_mm", "thickness_mm",
+                      "width_mm"], ["type", "offset", "pivot_stiffness_nm_rad"])
+    kind = choice(d, "type", p, ["tilting", "fixed"], default="tilting")
+    count = integer(d, "count", p, lo=1, hi=64)
+    arc = number(d, "arc_deg", p, lo=0.0, hi=360.0, lo_open=True)
+    angles = d["pivot_angles_deg"]
+    if not isinstance(angles, list) or len(angles) != count:
+        raise ConfigError(f"{p}.pivot_angles_deg", angles, f"must be a list of {count} angles (pads.count)")
+    angles = [check_number(a, f"{p}.pivot_angles_deg[{i}]") for i, a in enumerate(angles)]
+    if kind == "tilting":
+        offset = number(d, "offset", p, lo=0.0, hi=1.0, lo_open=True, hi_open=True)
+    else:
+        offset = number(d, "offset", p, lo=0.0, hi=1.0, lo_open=True, hi_open=True, default=0.5)
+    Rs = number(d, "pad_radius_mm", p, lo=0.0, lo_open=True) * MM
+    Cp = Rs - R
+    if Cp <= 0.0:
+        raise ConfigError(f"{p}.pad_radius_mm", d["pad_radius_mm"],
+                          f"must exceed journal_radius_mm = {R / MM:g} (pad clearance C_p = R_s − R > 0)")
+    m = 1.0 - Cb / Cp
+    if not 0.0 <= m < 1.0:
+        raise ConfigError(f"{p}.pad_radius_mm", d["pad_radius_mm"],
+                          f"gives preload m = 1 − C_b/C_p = {m:.4g}; allowed 0 ≤ m < 1 "
+                          f"(R_s ≥ R + C_b = {(R + Cb) / MM:.6g} mm)")
+    thickness = number(d, "thickness_mm", p, lo=0.0, lo_open=True) * MM
+    width = number(d, "width_mm", p, lo=0.0, lo_open=True) * MM
+    kpiv = number(d, "pivot_stiffness_nm_rad", p, lo=0.0, default=0.0)
+    gamma = offset if kind == "tilting" else 0.5
+    starts = np.sort(np.mod(np.array(angles) - gamma * arc, 360.0))
+    gaps = np.diff(np.concatenate([starts, [starts[0] + 360.0]]))
+    if count * arc > 360.0 + 1e-9 or np.any(gaps < arc - 1e-9):
+        raise ConfigError(f"{p}.arc_deg", arc, f"pads overlap: {count} pads of {arc:g}° at "
+                          f"{angles} deg; each pad needs arc_deg ≤ the spacing of its neighbours")
+    rad = math.pi / 180.0
+    return Pads(type=kind, count=count, arc=arc * rad, pivot_angles=tuple(a * rad for a in angles),
+                offset=offset, pad_radius=Rs, thickness=thickness, width=width, pivot_stiffness=kpiv)
+
+
+def _parse_material(d: Any) -> PadMaterial:
+    p = "pad_material"
+    check_keys(d, p, ["youngs_modulus_gpa", "poisson_ratio", "density_kg_m3"],
+               ["conductivity_w_mk", "expansion_1_k"])
+    return PadMaterial(
+        youngs_modulus=number(d, "youngs_modulus_gpa", p, lo=0.0, lo_open=True) * 1e9,
+        poisson_ratio=number(d, "poisson_ratio", p, lo=-1.0, hi=0.5, lo_open=True, hi_open=True),
+        density=number(d, "density_kg_m3", p, lo=0.0, lo_open=True),
+        conductivity=number(d, "conductivity_w_mk", p, lo=0.0, lo_open=True, default=45.0),
+        expansion=number(d, "expansion_1_k", p, lo=0.0, default=1.2e-5),
+    )
+
+
+def _parse_oil(d: Any) -> Oil:
+    p = "oil"
+    check_keys(d, p, ["viscosity_points", "density_kg_m3", "specific_heat_j_kgk", "conductivity_w_mk",
+                      "supply_temperature_c"], ["supply_flow_m3_s"])
+    pts = d["viscosity_points"]
+    if not isinstance(pts, list) or len(pts) < 2:
+        raise ConfigError(f"{p}.viscosity_points", pts,
+                          "must be a list of at least two [temperature_degC, viscosity_pa_s] pairs")
+    parsed = []
+    for i, pt in enumerate(pts):
+        f = f"{p}.viscosity_points[{i}]"
+        if not isinstance(pt, list) or len(pt) != 2:
+            raise ConfigError(f, pt, "must be a pair [temperature_degC, viscosity_pa_s]")
+        T = check_number(pt[0], f + "[0]", lo=-273.15, lo_open=True)
+        mu = check_number(pt[1], f + "[1]", lo=0.0, lo_open=True)
+        parsed.append((T, mu))
+    parsed.sort()
+    Ts = [t for t, _ in parsed]
+    if len(set(Ts)) != len(Ts):
+        raise ConfigError(f"{p}.viscosity_points", pts, "temperatures must be distinct")
+    for (t0, m0), (t1, m1) in zip(parsed[:-1], parsed[1:], strict=True):
+        if m1 >= m0:
+            raise ConfigError(f"{p}.viscosity_points", pts,
+                              f"viscosity must fall as temperature rises (μ({t1:g}) = {m1:g} ≥ "
+                              f"μ({t0:g}) = {m0:g})")
+    return Oil(
+        viscosity_points=tuple(parsed),
+        density=number(d, "density_kg_m3", p, lo=0.0, lo_open=True),
+        specific_heat=number(d, "specific_heat_j_kgk", p, lo=0.0, lo_open=True),
+        conductivity=number(d, "conductivity_w_mk", p, lo=0.0, lo_open=True),
+        supply_temperature_c=number(d, "supply_temperature_c", p, lo=-273.15, lo_open=True),
+        supply_flow=number(d, "supply_flow_m3_s", p, lo=0.0, default=0.0),
+    )
+
+
+def _parse_injection(d: Any, pads: Pads, R: float) -> Injection | None:
+    p = "injection"
+    if d is None:
+        return None
+    check_keys(d, p, ["holes_per_pad"], ["diameter_mm", "length_mm", "positions", "temperature_c"])
+    n = integer(d, "holes_per_pad", p, lo=0, hi=16)
+    if n == 0:
+        return None
+    d0 = number(d, "diameter_mm", p, lo=0.0, lo_open=True) * MM
+    l0 = number(d, "length_mm", p, lo=0.0, lo_open=True) * MM
+    pos = d.get("positions")
+    if not isinstance(pos, list) or len(pos) != n:
+        raise ConfigError(f"{p}.positions", pos, f"must be a list of {n} [fraction, axial_mm] pairs "
+                          "(injection.holes_per_pad)")
+    arc_len = R * pads.arc
+    out = []
+    for i, pr in enumerate(pos):
+        f = f"{p}.positions[{i}]"
+        if not isinstance(pr, list) or len(pr) != 2:
+            raise ConfigError(f, pr, "must be a pair [fraction of arc from leading edge, axial offset mm]")
+        frac = check_number(pr[0], f + "[0]", lo=0.0, hi=1.0, lo_open=True, hi_open=True)
+        zmm = check_number(pr[1], f + "[1]")
+        y, z, r0 = frac * arc_len, zmm * MM, 0.5 * d0
+        if y - r0 <= 0.0 or y + r0 >= arc_len or abs(z) + r0 >= 0.5 * pads.width:
+            raise ConfigError(f, pr, f"hole of diameter {d0 / MM:g} mm leaves the pad (arc length "
+                              f"{arc_len / MM:.4g} mm, width {pads.width / MM:g} mm); keep the disc inside")
+        out.append((frac, z))
+    for i in range(n):
+        for j in range(i):
+            dy = (out[i][0] - out[j][0]) * arc_len
+            dz = out[i][1] - out[j][1]
+            if math.hypot(dy, dz) < d0:
+                raise ConfigError(f"{p}.positions[{i}]", pos[i], f"overlaps hole {j}")
+    T_inj = d.get("temperature_c")
+    if T_inj is not None:
+        T_inj = check_number(T_inj, f"{p}.temperature_c", lo=-273.15, lo_open=True)
+    return Injection(holes_per_pad=n, diameter=d0, length=l0, positions=tuple(out), temperature_c=T_inj)
+
+
+def _parse_mesh(d: Any, p: str, injection: Injection | None) -> MeshSpec:
+    check_keys(d, p, [], ["circumferential", "axial", "radial", "half_symmetry"])
+    half = d.get("half_symmetry", True)
+    if not isinstance(half, bool):
+        raise ConfigError(f"{p}.half_symmetry", half, "must be true or false")
+    return MeshSpec(circumferential=integer(d, "circumferential", p, lo=4, hi=2000, default=50),
+                    axial=integer(d, "axial", p, lo=2, hi=1000, default=16),
+                    radial=integer(d, "radial", p, lo=1, hi=100, default=4),
+                    half_symmetry=half)
+
+
+def _parse_thermal(d: Any) -> Thermal:
+    p = "thermal"
+    check_keys(d, p, [], ["reference_temperature_c", "shaft_expansion_1_k", "mixing", "hot_oil_carry_over"])
+    tref = d.get("reference_temperature_c")
+    if tref is not None:
+        tref = check_number(tref, f"{p}.reference_temperature_c", lo=-273.15, lo_open=True)
+    return Thermal(reference_temperature_c=tref,
+                   shaft_expansion=number(d, "shaft_expansion_1_k", p, lo=0.0, default=1.2e-5),
+                   mixing=choice(d, "mixing", p, ["supply", "carry_over"], default="supply"),
+                   hot_oil_carry_over=number(d, "hot_oil_carry_over", p, lo=0.0, hi=1.0, default=0.8))
+
+
+def _check_mesh_symmetry(b: Bearing) -> None:
+    if b.mesh.half_symmetry and b.injection is not None:
+        for i, (_, z) in enumerate(b.injection.positions):
+            if z != 0.0:
+                raise ConfigError("mesh.half_symmetry", True,
+                                  f"needs axially centred holes; injection.positions[{i}] is "
+                                  f"{z / MM:g} mm off the mid-plane — set half_symmetry: false")
