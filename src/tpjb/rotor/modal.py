@@ -243,6 +243,11 @@ def cross_coupling(q_n_m: float) -> BearingCoefficients:
     return two_by_two(np.array([[0.0, q_n_m], [-q_n_m, 0.0]]), np.zeros((2, 2)))
 
 
+def _first_forward(md: Modes) -> int:
+    fw = np.flatnonzero(np.array(md.whirl) == "forward")
+    return int(fw[0]) if fw.size else int(np.argmin(md.log_decrements))
+
+
 @dataclass(frozen=True)
 class LevelOneMap:
     """API 617 Level-I style map: log decrement of the first forward mode against applied Q.
@@ -271,7 +276,7 @@ def level_one(system: RotorSystem, speed_rpm: float, node: int, q_n_m: Sequence[
     """δ of the first forward mode against a cross-coupled stiffness at ``node`` (ROSS ``run_level1``)."""
     q = np.asarray(q_n_m, float)
     coefs = system.coefficients(speed_rpm, p_inj_bar)
-    pick = select or (lambda md: int(np.flatnonzero(np.array(md.whirl) == "forward")[0]))
+    pick = select or _first_forward
     d, f = np.zeros(q.size), np.zeros(q.size)
     for k, qq in enumerate(q):
         md = damped_modes(system.matrices(speed_rpm, p_inj_bar, reduced=reduced, coefficients=coefs,

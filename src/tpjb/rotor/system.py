@@ -158,8 +158,8 @@ class RotorSystem:
         for nd, name, c in zip(nodes, names, coefs, strict=True):
             P = np.zeros((len(c.dofs), n))
             i = self.rotor.index(nd)
-            P[0] = self._T[4 * i]
-            P[1] = self._T[4 * i + 1]
+            P[0, :nr] = self._T[4 * i]
+            P[1, :nr] = self._T[4 * i + 1]
             m = c.n_pad_dofs
             P[2:, col:col + m] = np.eye(m)
             labels += [f"{name}:{d}" for d in c.dofs[2:]]
