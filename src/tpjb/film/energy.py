@@ -1,0 +1,622 @@
+"""Thickness-averaged film energy equation with oil-injection terms, SUPG on the Q8 film mesh.
+
+Implements PHYSICS.md §3.2–3.3 (the reconstruction of the paper's garbled eq. 3; derivation and the
+differences from the printed equation in ``docs/theory/energy.md``). Steady form, temperatures in °C:
+
+    ρc_p q·∇T − ∇·(k_c h ∇T) + σ (T − T_inj) + α_w (T − T_w)
+        = μU²/h + h³/(12μ)|∇p|² + (4/3)(μ/h) w² + λ_pw p w + s,          σ = χ (ρc_p w⁺ + 2k_c/h)
+
+with q = (Uh/2 − h³/(12μ) ∂p/∂ȳ, −h³/(12μ) ∂p/∂z̄) the flow per unit width [m²/s],
+w = (P_inj − p) ΣF_i/(4 μ_inj l0) the injection velocity into the film [m/s] (paper eq. 4, sign as in
+PHYSICS.md §2.1), w⁺ = max(w, 0) (oil draining into a hole, w < 0, leaves at the film temperature and
+needs no term), χ the hole indicator, λ_pw the paper's pressure-work switch (default 0: no double
+counting, PHYSICS.md §3.1 item 5), α_w an optional film-to-pad heat-transfer coefficient (default 0:
+the adiabatic film of the paper) and s an optional extra source (manufactured solutions).
+The transient term ρc_p h ∂T/∂t is part of the derivation but not of the code.
+
+Boundary conditions: T = T_inlet on the *inflow* nodes of the leading edge (q·n < 0), T = T_ambient
+(default T_inlet) on inflow nodes of the other edges (reverse flow at the trailing edge, inflow across a
+side edge); natural (no diffusive flux) everywhere else, including a leading-edge stretch with reverse
+flow (outflow) and the symmetry plane.
+
+Cavitated zones: the pressure field is used as given (Gumbel-clipped or Reynolds-cavitated, p = 0 in
+the cavity), so there q = (Uh/2, 0) and Φ = μU²/h, the full-film values. For a striated film of oil
+fraction θ both the heat capacity flow and the shear heating scale with θ, so the temperature is
+the same as the full-film one; only the flows and the power in the cavity are then overestimated
+(the paper's cases do not cavitate, paper §5.2).
+
+Discretisation: Galerkin plus streamline-upwind Petrov–Galerkin weighting τ (a·∇N_a) of the full
+residual (a = q/h), Brooks–Hughes τ = (h̃/2|a|)(coth Pe − 1/Pe), Pe = |a|h̃/(2κ), κ = k_c/(ρc_p),
+h̃ = (element length along a)/2 for the quadratic element, limited by the reaction (τ ← τ/(1 + τσ/ρc_p h)).
+The second derivatives in the residual assume affine elements (the film mesh is rectangular).
+3 × 3 Gauss points, a composite rule (``hole_subcells``² cells of 3 × 3) in elements meeting a hole.
+Assembly vectorised over elements with :class:`tpjb.fem.assembly.Assembler`; one ``splu`` per
+:class:`FilmEnergy`; the leading-edge temperature only enters the Dirichlet values, so mixing
+iterations re-use the factorisation (:meth:`FilmEnergy.solve`).
+
+All integral outputs carry the mesh's ``area_factor`` (2 for a half model).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass, field
+
+import numpy as np
+import scipy.sparse.linalg as spla
+
+from tpjb.fem import q8
+from tpjb.fem.assembly import Assembler, element_gradients
+from tpjb.fem.quadrature import composite_square, gauss_line, gauss_square
+from tpjb.film.injection import hole_function
+from tpjb.mesh.film import FilmMesh
+
+Stabilisation = str  # "supg" | "none"
+
+
+@dataclass(frozen=True)
+class OilThermal:
+    """Thermal properties of the oil.
+
+    Attributes
+    ----------
+    density : ρ [kg/m³]. specific_heat : c_p [J/(kg K)]. conductivity : k_c [W/(m K)].
+    """
+
+    density: float
+    specific_heat: float
+    conductivity: float
+
+    @property
+    def rho_cp(self) -> float:
+        """Volumetric heat capacity ρ c_p [J/(m³ K)]."""
+        return self.density * self.specific_heat
+
+
+@dataclass(frozen=True)
+class Injection:
+    """Injection holes of one pad (paper eqs. 1, 2, 4).
+
+    Attributes
+    ----------
+    centres : (n_holes, 2) hole centres (ȳ, z̄) [m] in the film-mesh frame.
+    diameter : d0 [m]. length : l0 [m]. pressure : P_inj [Pa] (gauge, as p).
+    viscosity : μ_inj [Pa s] of the oil in the orifice. temperature_c : T_inj [°C].
+    """
+
+    centres: np.ndarray
+    diameter: float
+    length: float
+    pressure: float
+    viscosity: float
+    temperature_c: float
+
+    def velocity(self, y: np.ndarray, z: np.ndarray, p: np.ndarray) -> np.ndarray:
+        """w = (P_inj − p) ΣF_i/(4 μ_inj l0) [m/s] into the film at points (y, z) [m], pressure p [Pa]."""
+        F = hole_function(y, z, np.atleast_2d(self.centres), self.diameter)
+        return (self.pressure - p) * F / (4.0 * self.viscosity * self.length)
+
+    def indicator(self, y: np.ndarray, z: np.ndarray) -> np.ndarray:
+        """χ: 1 inside a hole, 0 outside."""
+        F = hole_function(y, z, np.atleast_2d(self.centres), self.diameter)
+        return (F > 0.0).astype(float)
+
+
+@dataclass(frozen=True)
+class BoundaryFlow:
+    """Flow across one boundary part of the film (×area_factor).
+
+    Attributes
+    ----------
+    outflow : ∫ max(q·n, 0) dl [m³/s] leaving the film.
+    inflow : ∫ max(−q·n, 0) dl [m³/s] entering the film (positive).
+    T_out_c : flux-weighted temperature of the outflow [°C] (NaN without outflow).
+    T_in_c : flux-weighted temperature of the inflow [°C] (NaN without inflow).
+    """
+
+    outflow: float
+    inflow: float
+    T_out_c: float
+    T_in_c: float
+
+    @property
+    def net_outflow(self) -> float:
+        """outflow − inflow [m³/s]."""
+        return self.outflow - self.inflow
+
+    def heat_out(self, rho_cp: float, T_ref_c: float) -> float:
+        """Net enthalpy flow leaving [W], relative to ``T_ref_c``."""
+        out = self.outflow * (self.T_out_c - T_ref_c) if self.outflow > 0 else 0.0
+        inn = self.inflow * (self.T_in_c - T_ref_c) if self.inflow > 0 else 0.0
+        return rho_cp * (out - inn)
+
+
+@dataclass(frozen=True)
+class EnergySolution:
+    """Temperature field of one pad's film and its post-processing (all integrals ×area_factor).
+
+    Attributes
+    ----------
+    T_c : (n_nodes,) nodal temperature [°C].
+    T_inlet_c : leading-edge (mixing) temperature applied [°C].
+    dirichlet : node indices where T was prescribed (inflow nodes).
+    leading, trailing, side : :class:`BoundaryFlow` at ȳ = 0, ȳ = Rα0 and the axial edge(s).
+    injected_flow : ∫ w⁺ dA [m³/s] entering through the holes; drained_flow : ∫ −w⁻ dA [m³/s] leaving.
+    T_drain_c : flux-weighted film temperature of the drained oil [°C] (NaN if none).
+    T_inj_c : injection temperature [°C] (NaN without holes).
+    dissipation : ∫ Φ dA [W], Φ = μU²/h + h³/(12μ)|∇p|² + (4/3)(μ/h)w²;
+    dissipation_parts : dict of the three parts [W] (``shear``, ``poiseuille``, ``jet``).
+    pressure_work : ∫ λ_pw p w dA [W] (0 by default).
+    shaft_power : ∫ τ_j U dA [W], τ_j = μU/h + (h/2) ∂p/∂ȳ.
+    flow_work : ∫ p w dA [W] (the injection's flow work; ∫Φ = P_shaft + ∫ p w for the Reynolds
+        condition, PHYSICS.md §8.1(j)).
+    heat_to_holes : ∫ χ (2k_c/h)(T − T_inj) dA [W], conduction into the orifice oil.
+    heat_to_pad : ∫ α_w (T − T_w) dA [W] (0 for the adiabatic film).
+    extra_source : ∫ s dA [W].
+    T_max_c, T_mean_c : nodal maximum and area mean [°C].
+    area_factor : the mesh's area factor already applied.
+    """
+
+    T_c: np.ndarray
+    T_inlet_c: float
+    dirichlet: np.ndarray
+    leading: BoundaryFlow
+    trailing: BoundaryFlow
+    side: BoundaryFlow
+    injected_flow: float
+    drained_flow: float
+    T_drain_c: float
+    T_inj_c: float
+    dissipation: float
+    dissipation_parts: dict[str, float]
+    pressure_work: float
+    shaft_power: float
+    flow_work: float
+    heat_to_holes: float
+    heat_to_pad: float
+    extra_source: float
+    T_max_c: float
+    T_mean_c: float
+    area_factor: float
+    rho_cp: float = field(repr=False)
+
+    def convected_heat(self, T_ref_c: float | None = None) -> float:
+        """Net enthalpy carried out by all flows [W] relative to ``T_ref_c`` (default T_inlet).
+
+        Edges (outflow minus inflow), oil drained into holes, minus oil injected at T_inj.
+        """
+        Tr = self.T_inlet_c if T_ref_c is None else float(T_ref_c)
+        H = sum(b.heat_out(self.rho_cp, Tr) for b in (self.leading, self.trailing, self.side))
+        if self.drained_flow > 0:
+            H += self.rho_cp * self.drained_flow * (self.T_drain_c - Tr)
+        if self.injected_flow > 0:
+            H -= self.rho_cp * self.injected_flow * (self.T_inj_c - Tr)
+        return H
+
+    def mass_residual(self) -> float:
+        """Net outflow − net injection [m³/s]; zero for an exactly conservative pressure field."""
+        edges = sum(b.net_outflow for b in (self.leading, self.trailing, self.side))
+        return edges - (self.injected_flow - self.drained_flow)
+
+    def energy_residual(self, T_ref_c: float | None = None) -> float:
+        """Relative global balance (sources − sinks)/∫Φ: Φ + pressure work + s = convected + holes + pad."""
+        src = self.dissipation + self.pressure_work + self.extra_source
+        sink = self.convected_heat(T_ref_c) + self.heat_to_holes + self.heat_to_pad
+        return (src - sink) / self.dissipation
+
+
+def _q8_second_derivatives(points: np.ndarray) -> np.ndarray:
+    """Reference second derivatives (nq, 8, 3) of the Q8 functions: [∂ξξ, ∂ηη, ∂ξη]."""
+    xi = np.asarray(points, dtype=float)[:, 0:1]
+    eta = np.asarray(points, dtype=float)[:, 1:2]
+    xn, en = q8.NODES[:, 0], q8.NODES[:, 1]
+    c_xx = 0.5 * (1 + eta * en) * xn**2
+    c_yy = 0.5 * (1 + xi * xn) * en**2
+    c_xy = 0.25 * xn * en * (2 * xi * xn + 2 * eta * en + 1)
+    m0_xx, m0_yy, m0_xy = -(1 + eta * en), 0.0 * xi + 0.0 * en, -xi * en
+    e0_xx, e0_yy, e0_xy = 0.0 * xi + 0.0 * xn, -(1 + xi * xn), -eta * xn
+    sel0, sel1 = xn == 0, en == 0
+    dxx = np.where(sel0, m0_xx, np.where(sel1, e0_xx, c_xx))
+    dyy = np.where(sel0, m0_yy, np.where(sel1, e0_yy, c_yy))
+    dxy = np.where(sel0, m0_xy, np.where(sel1, e0_xy, c_xy))
+    return np.stack([dxx, dyy, dxy], axis=-1)
+
+
+def _hole_elements(mesh: FilmMesh, centres: np.ndarray, d0: float) -> np.ndarray:
+    """Boolean mask of elements whose bounding box meets a hole disc."""
+    xe = mesh.nodes[mesh.conn]
+    lo, hi = xe.min(axis=1), xe.max(axis=1)
+    r0 = 0.5 * d0
+    meets = np.zeros(mesh.n_elements, dtype=bool)
+    for yc, zc in np.atleast_2d(centres):
+        dy = np.maximum(0.0, np.maximum(lo[:, 0] - yc, yc - hi[:, 0]))
+        dz = np.maximum(0.0, np.maximum(lo[:, 1] - zc, zc - hi[:, 1]))
+        meets |= dy * dy + dz * dz < r0 * r0
+    return meets
+
+
+def _xi_coth(pe: np.ndarray) -> np.ndarray:
+    """coth(Pe) − 1/Pe, stable for small and large Pe."""
+    out = np.empty_like(pe)
+    small = pe < 1e-3
+    out[small] = pe[small] / 3.0
+    big = ~small
+    pb = pe[big]
+    out[big] = np.where(pb > 30.0, 1.0, 1.0 / np.tanh(np.minimum(pb, 30.0))) - 1.0 / pb
+    return out
+
+
+def _as_nodal(value: np.ndarray | float, n: int, name: str) -> np.ndarray:
+    arr = np.asarray(value, dtype=float)
+    if arr.ndim == 0:
+        return np.full(n, float(arr))
+    if arr.shape != (n,):
+        raise ValueError(f"{name} must be a scalar or nodal values of shape ({n},), got {arr.shape}")
+    return arr
+
+
+class FilmEnergy:
+    """Assembled, factorised energy equation of one pad for a frozen film (h, p, μ).
+
+    Parameters
+    ----------
+    mesh : Q8 film mesh of the pad.
+    h : (n_nodes,) film thickness [m] (> 0).
+    p : (n_nodes,) film pressure [Pa] (cavitated zones p = 0, see module docstring).
+    mu : viscosity [Pa s], scalar or (n_nodes,); ln μ is interpolated between nodes (exact for the
+        exponential law applied to the interpolated temperature).
+    U : journal surface speed ΩR [m/s].
+    oil : thermal properties.
+    injection : holes of this pad, or None.
+    stabilisation : ``"supg"`` (default) or ``"none"`` (plain Galerkin, for comparison only).
+    pressure_work : λ_pw, factor of the paper's pressure-work source p w (default 0).
+    wall_htc : α_w [W/(m² K)] film-to-pad heat-transfer coefficient, scalar or nodal (default 0).
+    T_wall_c : pad-surface temperature [°C] for ``wall_htc``, scalar or nodal.
+    source : optional extra source s(y, z) [W/m²] evaluated at quadrature points.
+    T_ambient_c : temperature of oil entering across the trailing or side edges [°C]
+        (default: the leading-edge temperature of each solve).
+    hole_subcells : composite-rule cells per direction in elements meeting a hole.
+    discontinuity_capturing : C_dc ≥ 0 of the optional crosswind discontinuity-capturing diffusion
+        (Codina 1993 type, κ_dc = ½ max(0, C_dc − 1/Pe) h̃ |R|/(ρc_p h |∇T|) across the streamlines);
+        0 (default) keeps the linear SUPG scheme. With C_dc > 0 each :meth:`solve` is a Picard
+        iteration (``dc_iterations``, until max |ΔT| < ``dc_tolerance`` [K]), re-factorising.
+    """
+
+    def __init__(self, mesh: FilmMesh, h: np.ndarray, p: np.ndarray, mu: np.ndarray | float,
+                 U: float, oil: OilThermal, injection: Injection | None = None, *,
+                 stabilisation: Stabilisation = "supg", pressure_work: float = 0.0,
+                 wall_htc: np.ndarray | float = 0.0, T_wall_c: np.ndarray | float = 0.0,
+                 source: Callable[[np.ndarray, np.ndarray], np.ndarray] | None = None,
+                 T_ambient_c: float | None = None, hole_subcells: int = 4,
+                 discontinuity_capturing: float = 0.0, dc_iterations: int = 60,
+                 dc_tolerance: float = 1e-3) -> None:
+        if stabilisation not in ("supg", "none"):
+            raise ValueError(f"stabilisation must be 'supg' or 'none', got {stabilisation!r}")
+        n = mesh.n_nodes
+        self.mesh = mesh
+        self.h = _as_nodal(h, n, "h")
+        self.p = _as_nodal(p, n, "p")
+        mu_n = _as_nodal(mu, n, "mu")
+        if np.any(self.h <= 0.0):
+            raise ValueError(f"film thickness must be positive; min h = {self.h.min():.3e} m")
+        if np.any(mu_n <= 0.0):
+            raise ValueError("viscosity must be positive")
+        self.log_mu = np.log(mu_n)
+        self.U = float(U)
+        self.oil = oil
+        self.injection = injection
+        self.stabilisation = stabilisation
+        self.pressure_work = float(pressure_work)
+        self.alpha_w = _as_nodal(wall_htc, n, "wall_htc")
+        self.T_wall = _as_nodal(T_wall_c, n, "T_wall_c")
+        self.source = source
+        self.T_ambient_c = T_ambient_c
+        self.c_dc = float(discontinuity_capturing)
+        self.dc_iterations = int(dc_iterations)
+        self.dc_tolerance = float(dc_tolerance)
+        self.dc_info: dict[str, float] = {}
+        self.asm = Assembler(mesh.conn, n)
+
+        # quadrature groups: plain 3×3 elements and composite-rule hole elements
+        self.groups: list[dict[str, np.ndarray]] = []
+        if injection is not None and np.atleast_2d(injection.centres).size:
+            in_hole = _hole_elements(mesh, injection.centres, injection.diameter)
+        else:
+            in_hole = np.zeros(mesh.n_elements, dtype=bool)
+        rules = [(np.nonzero(~in_hole)[0], gauss_square(3)),
+                 (np.nonzero(in_hole)[0], composite_square(3, hole_subcells))]
+        Ke = np.zeros((mesh.n_elements, 8, 8))
+        fe = np.zeros((mesh.n_elements, 8))
+        for elems, (pts, wts) in rules:
+            if elems.size == 0:
+                continue
+            g = self._gauss_fields(elems, pts, wts)
+            Ke[elems], fe[elems] = self._element_system(g)
+            if self.c_dc > 0.0:
+                self._dc_setup(g)
+            self.groups.append(g)
+        self.K = self.asm.matrix(Ke).tocsr()
+        self.f = self.asm.vector(fe)
+        self._boundary_setup()
+        free = np.ones(n, dtype=bool)
+        free[self.dirichlet] = False
+        self.free = np.nonzero(free)[0]
+        self._Kfd = self.K[self.free][:, self.dirichlet]
+        self._lu = spla.splu(self.K[self.free][:, self.free].tocsc())
+
+    # ------------------------------------------------------------------ fields at quadrature points
+    def _gauss_fields(self, elems: np.ndarray, pts: np.ndarray, wts: np.ndarray) -> dict[str, np.ndarray]:
+        mesh, oil = self.mesh, self.oil
+        conn = mesh.conn[elems]
+        N = q8.shape(pts)                                       # (nq, 8)
+        dN, detJ = element_gradients(mesh.nodes, conn, q8.shape_derivatives(pts))
+        xe = mesh.nodes[conn]
+        J = np.einsum("ead,qaD->eqdD", xe, q8.shape_derivatives(pts))
+        Jinv = np.linalg.inv(J)                                 # [D, d] = ∂ξ_D/∂x_d
+        H_ref = _q8_second_derivatives(pts)                     # (nq, 8, 3)
+        Href = np.stack([np.stack([H_ref[..., 0], H_ref[..., 2]], -1),
+                         np.stack([H_ref[..., 2], H_ref[..., 1]], -1)], -2)  # (nq, 8, 2, 2)
+        lap = np.einsum("qaDE,eqDd,eqEd->eqa", Href, Jinv, Jinv)   # affine-element Laplacian
+        xq = np.einsum("qa,ead->eqd", N, xe)
+        he, pe = self.h[conn], self.p[conn]
+        hq = he @ N.T                                           # (ne, nq)
+        gh = np.einsum("eqad,ea->eqd", dN, he)
+        pq = pe @ N.T
+        gp = np.einsum("eqad,ea->eqd", dN, pe)
+        muq = np.exp(self.log_mu[conn] @ N.T)
+        c = hq**3 / (12.0 * muq)
+        q = np.stack([0.5 * self.U * hq - c * gp[..., 0], -c * gp[..., 1]], axis=-1)
+        inj = self.injection
+        if inj is not None:
+            w = inj.velocity(xq[..., 0], xq[..., 1], pq)
+            chi = inj.indicator(xq[..., 0], xq[..., 1])
+            T_inj = inj.temperature_c
+        else:
+            w = np.zeros_like(hq)
+            chi = np.zeros_like(hq)
+            T_inj = 0.0
+        wplus = np.maximum(w, 0.0)
+        k = oil.conductivity
+        sigma_inj = chi * (oil.rho_cp * wplus + 2.0 * k / hq)
+        alpha = self.alpha_w[conn] @ N.T
+        Tw = self.T_wall[conn] @ N.T
+        phi_shear = muq * self.U**2 / hq
+        phi_pois = c * np.einsum("eqd,eqd->eq", gp, gp)
+        phi_jet = (4.0 / 3.0) * muq / hq * w**2
+        s = self.source(xq[..., 0], xq[..., 1]) if self.source is not None else np.zeros_like(hq)
+        return dict(elems=elems, N=N, dN=dN, wdet=detJ * wts, lap=lap, Jinv=Jinv, xq=xq, h=hq, gh=gh,
+                    p=pq, gp=gp, mu=muq, q=q, w=w, chi=chi, T_inj=np.asarray(T_inj),
+                    sigma_inj=sigma_inj, alpha=alpha, Tw=Tw, phi_shear=phi_shear, phi_pois=phi_pois,
+                    phi_jet=phi_jet, s=s)
+
+    def _element_system(self, g: dict[str, np.ndarray]) -> tuple[np.ndarray, np.ndarray]:
+        oil = self.oil
+        rc, k = oil.rho_cp, oil.conductivity
+        N, dN, wdet, hq, q = g["N"], g["dN"], g["wdet"], g["h"], g["q"]
+        sigma = g["sigma_inj"] + g["alpha"]
+        src = (g["phi_shear"] + g["phi_pois"] + g["phi_jet"] + self.pressure_work * g["p"] * g["w"]
+               + g["sigma_inj"] * g["T_inj"] + g["alpha"] * g["Tw"] + g["s"])
+        adv = rc * np.einsum("eqd,eqbd->eqb", q, dN)            # ρc_p q·∇N_b
+        # Galerkin
+        Ke = np.einsum("eq,qa,eqb->eab", wdet, N, adv)
+        Ke += np.einsum("eq,eqad,eqbd->eab", k * hq * wdet, dN, dN)
+        Ke += np.einsum("eq,qa,qb->eab", sigma * wdet, N, N)
+        fe = np.einsum("eq,qa->ea", src * wdet, N)
+        if self.stabilisation == "supg":
+            tau = self._tau(g, sigma)
+            a = q / hq[..., None]
+            wa = np.einsum("eqd,eqad->eqa", a, dN)                # a·∇N_a
+            # strong operator on N_b: ρc q·∇N_b − k h ∇²N_b − k ∇h·∇N_b + σ N_b
+            Lb = adv - k * hq[..., None] * g["lap"] - k * np.einsum("eqd,eqbd->eqb", g["gh"], dN)
+            Lb = Lb + sigma[..., None] * N[None, :, :]
+            Ke += np.einsum("eq,eqa,eqb->eab", tau * wdet, wa, Lb)
+            fe += np.einsum("eq,eqa->ea", tau * src * wdet, wa)
+        return Ke, fe
+
+    def _tau(self, g: dict[str, np.ndarray], sigma: np.ndarray) -> np.ndarray:
+        rc, k = self.oil.rho_cp, self.oil.conductivity
+        a = g["q"] / g["h"][..., None]
+        amag = np.linalg.norm(a, axis=-1)
+        s = a / np.maximum(amag, 1e-300)[..., None]
+        # element length along the streamline, 2/max(|s·∇ξ|, |s·∇η|), halved for the quadratic element
+        sgrad = np.abs(np.einsum("eqd,eqDd->eqD", s, g["Jinv"]))
+        length = 2.0 / np.maximum(sgrad.max(axis=-1), 1e-300)
+        ht = 0.5 * length
+        kappa = k / rc
+        pe = amag * ht / (2.0 * kappa)
+        tau = np.where(amag > 0, ht / (2.0 * np.maximum(amag, 1e-300)) * _xi_coth(pe), ht**2 / (12 * kappa))
+        return tau / (1.0 + tau * sigma / (rc * g["h"]))
+
+    # ------------------------------------------------------------------ boundaries
+    def _boundary_setup(self) -> None:
+        """Boundary edges, nodal q·n, and the inflow (Dirichlet) node sets."""
+        mesh = self.mesh
+        xe = mesh.nodes[mesh.conn]
+        y0, y1 = mesh.y_lines[0], mesh.y_lines[-1]
+        z0, z1 = mesh.z_lines[0], mesh.z_lines[-1]
+        tol = 1e-9 * max(y1 - y0, z1 - z0)
+        # (element mask, fixed reference coordinate index, value, outward sign)
+        parts = {
+            "leading": [(np.abs(xe[:, 0, 0] - y0) < tol, 0, -1.0)],
+            "trailing": [(np.abs(xe[:, 1, 0] - y1) < tol, 0, 1.0)],
+            "side": [(np.abs(xe[:, 2, 1] - z1) < tol, 1, 1.0)],
+        }
+        if not mesh.half:
+            parts["side"].append((np.abs(xe[:, 0, 1] - z0) < tol, 1, -1.0))
+        self._edges = {name: [(np.nonzero(m)[0], ax, val) for m, ax, val in lst]
+                       for name, lst in parts.items()}
+        # nodal q·n from element gradients at the element's own nodes (averaged over elements)
+        dNn = q8.shape_derivatives(q8.NODES)
+        dN, _ = element_gradients(mesh.nodes, mesh.conn, dNn)    # (ne, 8 pts, 8, 2)
+        gp = np.einsum("eqad,ea->eqd", dN, self.p[mesh.conn])
+        cnt = np.bincount(mesh.conn.ravel(), minlength=mesh.n_nodes)
+        gpn = np.stack([np.bincount(mesh.conn.ravel(), weights=gp[..., d].ravel(),
+                                    minlength=mesh.n_nodes) / cnt for d in range(2)], -1)
+        mu = np.exp(self.log_mu)
+        c = self.h**3 / (12.0 * mu)
+        qn = np.column_stack([0.5 * self.U * self.h - c * gpn[:, 0], -c * gpn[:, 1]])
+        self.q_nodal = qn
+        scale = 1e-9 * max(0.5 * abs(self.U) * self.h.max(), np.abs(qn).max(), 1e-300)
+        lead = mesh.leading[qn[mesh.leading, 0] > scale]
+        trail = mesh.trailing[qn[mesh.trailing, 0] < -scale]
+        z = mesh.nodes[mesh.side, 1]
+        nz = np.where(z > 0.5 * (z0 + z1), 1.0, -1.0)
+        side = mesh.side[qn[mesh.side, 1] * nz < -scale]
+        self.dirichlet_leading = np.unique(lead)
+        other = np.setdiff1d(np.unique(np.concatenate([trail, side])), self.dirichlet_leading)
+        self.dirichlet_other = other
+        self.dirichlet = np.concatenate([self.dirichlet_leading, other]).astype(np.int64)
+
+    def _edge_flow(self, name: str, T: np.ndarray) -> BoundaryFlow:
+        xg, wg = gauss_line(5)
+        out = inn = hout = hin = 0.0
+        mesh = self.mesh
+        for elems, ax, val in self._edges[name]:
+            if elems.size == 0:
+                continue
+            pts = np.zeros((len(xg), 2))
+            pts[:, ax] = val
+            pts[:, 1 - ax] = xg
+            N = q8.shape(pts)
+            dNr = q8.shape_derivatives(pts)
+            conn = mesh.conn[elems]
+            xe = mesh.nodes[conn]
+            dN, _ = element_gradients(mesh.nodes, conn, dNr)
+            J = np.einsum("ead,qaD->eqdD", xe, dNr)
+            tvec = J[..., 1 - ax]                                 # tangent along the edge
+            dl = np.linalg.norm(tvec, axis=-1) * wg
+            nvec = np.zeros_like(tvec)
+            nvec[..., ax] = val                                  # rectangular film mesh
+            hq = self.h[conn] @ N.T
+            gp = np.einsum("eqad,ea->eqd", dN, self.p[conn])
+            muq = np.exp(self.log_mu[conn] @ N.T)
+            c = hq**3 / (12.0 * muq)
+            qv = np.stack([0.5 * self.U * hq - c * gp[..., 0], -c * gp[..., 1]], -1)
+            qn = np.einsum("eqd,eqd->eq", qv, nvec)
+            Tq = T[conn] @ N.T
+            qp, qm = np.maximum(qn, 0.0), np.maximum(-qn, 0.0)
+            out += np.sum(qp * dl)
+            inn += np.sum(qm * dl)
+            hout += np.sum(qp * Tq * dl)
+            hin += np.sum(qm * Tq * dl)
+        af = mesh.area_factor
+        return BoundaryFlow(outflow=af * out, inflow=af * inn,
+                            T_out_c=hout / out if out > 0 else float("nan"),
+                            T_in_c=hin / inn if inn > 0 else float("nan"))
+
+    # ------------------------------------------------------------------ solve
+    def solve(self, T_inlet_c: float) -> EnergySolution:
+        """Temperature field for leading-edge (inflow) temperature ``T_inlet_c`` [°C]."""
+        n = self.mesh.n_nodes
+        T = np.empty(n)
+        T_amb = float(T_inlet_c) if self.T_ambient_c is None else float(self.T_ambient_c)
+        T[self.dirichlet_leading] = T_inlet_c
+        T[self.dirichlet_other] = T_amb
+        Td = T[self.dirichlet].copy()
+        T[self.free] = self._lu.solve(self.f[self.free] - self._Kfd @ Td)
+        if self.c_dc > 0.0:
+            T = self._dc_iterate(T, Td)
+        return self._post(T, float(T_inlet_c))
+
+    # ------------------------------------------------------------------ discontinuity capturing
+    def _dc_setup(self, g: dict[str, np.ndarray]) -> None:
+        """Per-group arrays for the crosswind diffusion: strong operator, source, crosswind projector."""
+        rc, k = self.oil.rho_cp, self.oil.conductivity
+        N, dN, hq, q = g["N"], g["dN"], g["h"], g["q"]
+        sigma = g["sigma_inj"] + g["alpha"]
+        adv = rc * np.einsum("eqd,eqbd->eqb", q, dN)
+        Lb = adv - k * hq[..., None] * g["lap"] - k * np.einsum("eqd,eqbd->eqb", g["gh"], dN)
+        g["dc_L"] = Lb + sigma[..., None] * N[None, :, :]
+        g["dc_src"] = (g["phi_shear"] + g["phi_pois"] + g["phi_jet"]
+                       + self.pressure_work * g["p"] * g["w"] + g["sigma_inj"] * g["T_inj"]
+                       + g["alpha"] * g["Tw"] + g["s"])
+        a = q / hq[..., None]
+        amag = np.linalg.norm(a, axis=-1)
+        shat = a / np.maximum(amag, 1e-300)[..., None]
+        g["dc_P"] = np.eye(2)[None, None] - np.einsum("eqi,eqj->eqij", shat, shat)
+        sgrad = np.abs(np.einsum("eqd,eqDd->eqD", shat, g["Jinv"]))
+        # crosswind length: the element size across the streamline, halved (quadratic element)
+        cw = np.stack([-shat[..., 1], shat[..., 0]], -1)
+        cgrad = np.abs(np.einsum("eqd,eqDd->eqD", cw, g["Jinv"]))
+        g["dc_len"] = 1.0 / np.maximum(cgrad.max(axis=-1), 1e-300)
+        ht = 1.0 / np.maximum(sgrad.max(axis=-1), 1e-300)
+        pe = amag * ht / (2.0 * k / rc)
+        g["dc_alpha"] = np.maximum(0.0, self.c_dc - 1.0 / np.maximum(pe, 1e-300))
+
+    def _dc_iterate(self, T: np.ndarray, Td: np.ndarray) -> np.ndarray:
+        conn = self.mesh.conn
+        rc = self.oil.rho_cp
+        n_it, dmax = 0, np.inf
+        for n_it in range(1, self.dc_iterations + 1):  # noqa: B007 (count reported below)
+            Ke = np.zeros((self.mesh.n_elements, 8, 8))
+            for g in self.groups:
+                Te = T[conn[g["elems"]]]
+                R = np.einsum("eqb,eb->eq", g["dc_L"], Te) - g["dc_src"]
+                gT = np.einsum("eqad,ea->eqd", g["dN"], Te)
+                gn = np.sqrt(np.einsum("eqi,eqij,eqj->eq", gT, g["dc_P"], gT))
+                gfull = np.linalg.norm(gT, axis=-1)
+                kdc = 0.5 * g["dc_alpha"] * g["dc_len"] * np.abs(R) / (rc * g["h"]) \
+                    / np.maximum(gfull, 1e-12)
+                kdc = np.where(gn > 0, kdc, 0.0)
+                Ke[g["elems"]] = np.einsum("eq,eqad,eqij,eqbj->eab", rc * g["h"] * kdc * g["wdet"],
+                                           g["dN"], g["dc_P"], g["dN"])
+            Kdc = self.asm.matrix(Ke)
+            A = (self.K + Kdc).tocsr()
+            Aff = A[self.free][:, self.free].tocsc()
+            Afd = A[self.free][:, self.dirichlet]
+            Tn = T.copy()
+            Tn[self.free] = spla.spsolve(Aff, self.f[self.free] - Afd @ Td)
+            Tn = 0.5 * (T + Tn)
+            dmax = float(np.abs(Tn - T).max())
+            T = Tn
+            if dmax < self.dc_tolerance:
+                break
+        self.dc_info = {"iterations": float(n_it), "last_change_k": dmax}
+        return T
+
+    def _post(self, T: np.ndarray, T_inlet_c: float) -> EnergySolution:
+        af = self.mesh.area_factor
+        k = self.oil.conductivity
+        acc = dict.fromkeys(("inj", "drain", "drainT", "shear", "pois", "jet", "pw", "shaft",
+                             "flow_work", "holes", "pad", "src", "area", "Tarea"), 0.0)
+        for g in self.groups:
+            Tq = T[self.mesh.conn[g["elems"]]] @ g["N"].T
+            wd = g["wdet"]
+            w = g["w"]
+            acc["inj"] += np.sum(np.maximum(w, 0.0) * wd)
+            acc["drain"] += np.sum(np.maximum(-w, 0.0) * wd)
+            acc["drainT"] += np.sum(np.maximum(-w, 0.0) * Tq * wd)
+            acc["shear"] += np.sum(g["phi_shear"] * wd)
+            acc["pois"] += np.sum(g["phi_pois"] * wd)
+            acc["jet"] += np.sum(g["phi_jet"] * wd)
+            acc["pw"] += np.sum(self.pressure_work * g["p"] * w * wd)
+            acc["flow_work"] += np.sum(g["p"] * w * wd)
+            tau_j = g["mu"] * self.U / g["h"] + 0.5 * g["h"] * g["gp"][..., 0]
+            acc["shaft"] += np.sum(tau_j * self.U * wd)
+            acc["holes"] += np.sum(g["chi"] * 2.0 * k / g["h"] * (Tq - g["T_inj"]) * wd)
+            acc["pad"] += np.sum(g["alpha"] * (Tq - g["Tw"]) * wd)
+            acc["src"] += np.sum(g["s"] * wd)
+            acc["area"] += np.sum(wd)
+            acc["Tarea"] += np.sum(Tq * wd)
+        parts = {"shear": af * acc["shear"], "poiseuille": af * acc["pois"], "jet": af * acc["jet"]}
+        inj = self.injection
+        return EnergySolution(
+            T_c=T, T_inlet_c=T_inlet_c, dirichlet=self.dirichlet,
+            leading=self._edge_flow("leading", T), trailing=self._edge_flow("trailing", T),
+            side=self._edge_flow("side", T),
+            injected_flow=af * acc["inj"], drained_flow=af * acc["drain"],
+            T_drain_c=acc["drainT"] / acc["drain"] if acc["drain"] > 0 else float("nan"),
+            T_inj_c=inj.temperature_c if inj is not None else float("nan"),
+            dissipation=sum(parts.values()), dissipation_parts=parts,
+            pressure_work=af * acc["pw"], shaft_power=af * acc["shaft"],
+            flow_work=af * acc["flow_work"], heat_to_holes=af * acc["holes"],
+            heat_to_pad=af * acc["pad"], extra_source=af * acc["src"],
+            T_max_c=float(T.max()), T_mean_c=float(acc["Tarea"] / acc["area"]),
+            area_factor=af, rho_cp=self.oil.rho_cp)
+
+
+def solve_energy(mesh: FilmMesh, h: np.ndarray, p: np.ndarray, mu: np.ndarray | float, U: float,
+                 oil: OilThermal, T_inlet_c: float, injection: Injection | None = None,
+                 **options) -> EnergySolution:
+    """One-shot convenience: assemble, factorise and solve (keywords as :class:`FilmEnergy`)."""
+    return FilmEnergy(mesh, h, p, mu, U, oil, injection, **options).solve(T_inlet_c)
