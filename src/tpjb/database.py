@@ -388,7 +388,8 @@ def combine_points(points: Sequence[xr.Dataset], *, attrs: Mapping[str, Any] | N
         ds[name].attrs = dict(da.attrs)
     base = dict(attrs) if attrs is not None else {k: v for k, v in points[0].attrs.items()
                                                   if k not in ("converged", "error", "command")}
-    base["title"] = base.get("title", "tpjb bearing coefficient database")
+    if attrs is None:
+        base["title"] = "tpjb bearing coefficient database"
     ds.attrs = base
     ds.attrs["n_points"] = int(ds.sizes["point"])
     ds.attrs["n_failed"] = int((ds["converged"] == 0).sum())
@@ -433,6 +434,71 @@ def failed_points(ds: xr.Dataset) -> list[dict[str, Any]]:
         out.append({"speed_rpm": float(p["speed_rpm"]), "p_inj_bar": float(p["p_inj_bar"]),
                     "error": err if err and err != "nan" else "not converged"})
     return out
+
+
+# ----------------------------------------------------------------------------------------------
+# mesh and modal basis
+
+
+def film_mesh_dataset(bearing: Any) -> xr.Dataset:
+    """The Q8 film mesh of one pad (as ``tpjb.mesh.build_film_mesh`` makes it for the bearing).
+
+    Variables: ``node_y``, ``node_z`` [m] (pad-local circumferential and axial), ``connectivity``
+    (element, 8), edge node lists as index variables. Attributes: bearing name, element counts,
+    hole centres and diameter.
+    """
+    from tpjb.mesh import build_film_mesh
+
+    pads, inj = bearing.pads, bearing.injection
+    R = bearing.journal_radius
+    holes = [(f * R * pads.arc, z) for f, z in inj.positions] if inj is not None else []
+    mesh = build_film_mesh(radius=R, arc=pads.arc, width=pads.width, offset=pads.offset,
+                           n_circumferential=bearing.mesh.circumferential, n_axial=bearing.mesh.axial,
+                           half=bearing.mesh.half_symmetry, holes=holes,
+                           hole_diameter=inj.diameter if inj is not None else 0.0)
+    ds = xr.Dataset(
+        {"node_y": (("node",), mesh.nodes[:, 0], {"units": "m", "long_name": "circumferential coordinate "
+                                                  "from the leading edge (R theta)"}),
+         "node_z": (("node",), mesh.nodes[:, 1], {"units": "m", "long_name": "axial coordinate from the "
+                                                  "pad mid-plane"}),
+         "connectivity": (("element", "element_node"), mesh.conn.astype(np.int32),
+                          {"long_name": "Q8 element connectivity (0-based node indices)"}),
+         **{f"{edge}_nodes": ((f"{edge}_node",), np.asarray(getattr(mesh, edge), dtype=np.int32),
+                              {"long_name": f"nodes on the {edge} edge"})
+            for edge in ("leading", "trailing", "side", "symmetry")}},
+    )
+    ds.attrs = {"Conventions": CONVENTIONS, "title": "tpjb film mesh of one pad",
+                "source": f"tpjb {__version__} tpjb.mesh.build_film_mesh", "bearing": bearing.name,
+                "n_elements": int(mesh.n_elements), "n_nodes": int(mesh.n_nodes),
+                "half_symmetry": int(mesh.half), "pad_count": int(pads.count),
+                "hole_centres_m": json.dumps([list(h) for h in holes]),
+                "hole_diameter_m": float(inj.diameter) if inj is not None else 0.0,
+                "tpjb_version": __version__}
+    return ds
+
+
+def modal_dataset(bearing: Any, modes_per_pad: int) -> xr.Dataset:
+    """The pad modal basis of the bearing, as far as :mod:`tpjb.pad` provides it.
+
+    Uses ``tpjb.pad.modal_basis_dataset(bearing, modes_per_pad)`` when the pad module offers it;
+    otherwise returns the film mesh with ``status = "film mesh only"`` so that the stage's output
+    exists and grows with the pad model.
+    """
+    try:
+        from tpjb import pad
+
+        builder = getattr(pad, "modal_basis_dataset", None)
+    except ImportError:
+        builder = None
+    if builder is not None:
+        ds = builder(bearing, modes_per_pad)
+        ds.attrs.setdefault("status", "modal basis from tpjb.pad")
+        return ds
+    ds = film_mesh_dataset(bearing)
+    ds.attrs["title"] = "tpjb pad modal basis (film mesh only)"
+    ds.attrs["status"] = "film mesh only: tpjb.pad.modal_basis_dataset not available"
+    ds.attrs["modes_per_pad"] = int(modes_per_pad)
+    return ds
 
 
 # ----------------------------------------------------------------------------------------------

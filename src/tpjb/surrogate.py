@@ -299,6 +299,12 @@ def fit(ds: xr.Dataset, outputs: Sequence[str] | None = None, *, kernel: KernelS
     """
     spec = kernel or KernelSpec()
     x, y, labels, variables, indices, layout = training_table(ds, outputs)
+    keep = [j for j in range(len(labels)) if np.isfinite(y[j]).sum() >= 2]
+    for j in set(range(len(labels))) - set(keep):
+        log.warning("surrogate output %s: fewer than 2 converged training points, not fitted", labels[j])
+    y = y[keep] if keep else np.empty((0, x.shape[0]))
+    labels, variables, indices = ([seq[j] for j in keep] for seq in (labels, variables, indices))
+    layout = {k: v for k, v in layout.items() if k in variables}
     x_lo, x_hi = x.min(axis=0), x.max(axis=0)
     sur = Surrogate(x_train=x, y_train=y, outputs=labels, variables=variables, indices=indices,
                     transforms=[], layout=layout, x_lo=x_lo, x_hi=x_hi, thetas=np.empty((0, 0)),
@@ -308,8 +314,6 @@ def fit(ds: xr.Dataset, outputs: Sequence[str] | None = None, *, kernel: KernelS
     thetas = []
     for j, label in enumerate(labels):
         valid = y[j][np.isfinite(y[j])]
-        if valid.size < 2:
-            raise ValueError(f"surrogate output {label}: only {valid.size} converged training points")
         sur.transforms.append("log" if log_positive and np.all(valid > 0) else "identity")
         mask, t = sur._targets(j)
         gp = GaussianProcessRegressor(kernel=spec.build(), normalize_y=True, n_restarts_optimizer=n_restarts,
@@ -320,7 +324,7 @@ def fit(ds: xr.Dataset, outputs: Sequence[str] | None = None, *, kernel: KernelS
         thetas.append(gp.kernel_.theta.copy())
         sur.models.append(gp)
         log.info("surrogate %s (%s): %s", label, sur.transforms[-1], gp.kernel_)
-    sur.thetas = np.array(thetas)
+    sur.thetas = np.array(thetas) if thetas else np.empty((0, spec.build().n_dims))
     return sur
 
 

@@ -1,0 +1,23 @@
+# Tiny configuration for the workflow test (tests/workflow/test_pipeline.py): coarse mesh, 2 x 2 grid,
+# isothermal physics, a few surrogate points. Everything else takes the schema's defaults.
+bearings:
+  bearing2:
+    file: config/bearings/cerda-varela-santos-2012.yaml
+    load_n: 1918.0
+solver:
+  physics: isothermal
+  viscosity_pa_s: 0.014
+  modes_per_pad: 0
+  mesh: {circumferential: 12, axial: 4, radial: 1}
+grid:
+  speeds_rpm: [4500, 9000]
+  p_inj_bar: [0, 40]
+design:
+  n_points: 3
+  n_holdout: 2
+surrogate:
+  n_restarts: 0
+figures:
+  field_speeds_rpm: [4500]
+debug:
+  fail_points: [[9000, 40]]

@@ -1,0 +1,32 @@
+# tpjb pipeline: mesh -> modal basis -> grid of bearing solves -> coefficient database -> surrogate
+# -> rotor studies -> validation and paper figures -> report. See docs/pipeline.md.
+from snakemake.utils import min_version, validate
+
+min_version("8.20")
+
+
+# config/config.yaml is the paper case; `--configfile X` replaces it (no merge with the paper case).
+if not workflow.overwrite_configfiles:
+
+    configfile: "config/config.yaml"
+
+
+validate(config, "config/schema.yaml")
+
+
+include: "workflow/rules/common.smk"
+include: "workflow/rules/rotor_static.smk"
+include: "workflow/rules/mesh.smk"
+include: "workflow/rules/ethd.smk"
+include: "workflow/rules/database.smk"
+include: "workflow/rules/surrogate.smk"
+include: "workflow/rules/rotor.smk"
+include: "workflow/rules/validation.smk"
+include: "workflow/rules/figures.smk"
+include: "workflow/rules/report.smk"
+
+
+rule all:
+    input:
+        all_targets(),
+    default_target: True

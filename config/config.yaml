@@ -1,0 +1,46 @@
+# The paper's case (Cerda Varela & Santos 2012): bearing 2 of the compressor, 0/20/40 bar injection,
+# speeds 3000-12000 rpm. Keys and defaults: config/schema.yaml; what each block does: config/README.md.
+bearings:
+  bearing2:
+    file: config/bearings/cerda-varela-santos-2012.yaml
+    # Static load [N]; null takes it from the rotor's static solution (rotor_static). The paper's
+    # 391 kg rotor on two bearings gives about 1918 N each.
+    load_n: 1918.0
+    load_angle_deg: 270          # load acts in -y (between... on pad 4 at 276 deg)
+    rotor_nodes: []              # rotor nodes this database serves, e.g. [8, 50]
+
+solver:
+  physics: ethd                  # isothermal | thd | ethd
+  modes_per_pad: 1               # bending modes per pad besides the tilt
+  cavitation: gumbel             # the paper's choice; reynolds = Swift-Stieber complementarity
+  viscosity_pa_s: null           # constant viscosity (isothermal only)
+  mesh: null                     # override of the bearing file's mesh block, e.g. {circumferential: 24, axial: 8}
+
+grid:
+  speeds_rpm: {start: 3000, stop: 12000, step: 750}
+  p_inj_bar: [0, 20, 40]
+
+design:                          # surrogate training points besides the grid, and held-out points
+  n_points: 12
+  n_holdout: 6
+  seed: 2012
+  speed_range_rpm: [3000, 12000]
+  p_inj_range_bar: [0, 40]
+
+surrogate:
+  outputs: null                  # null = tpjb.surrogate.DEFAULT_OUTPUTS
+  n_restarts: 3
+
+rotor:
+  file: null                     # e.g. config/rotors/cerda-varela-santos-2012.yaml; null skips the rotor stages
+  coefficients: database         # database | surrogate
+  reduced: false                 # true: 2x2 reduced sets instead of full sets with pad DOFs
+  n_modes: 8
+  campbell_speeds_rpm: {start: 3000, stop: 12000, num: 19}
+  unbalance_speeds_rpm: {start: 3000, stop: 12000, num: 91}
+  unbalance_cases: null          # null = every case of the rotor file
+  probe_node: 28
+
+figures:
+  field_speeds_rpm: [4500, 9000]
+  format: png

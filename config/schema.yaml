@@ -1,0 +1,189 @@
+$schema: "https://json-schema.org/draft/2020-12/schema"
+description: >
+  Configuration of the tpjb pipeline (validated by the Snakefile with snakemake.utils.validate,
+  which also fills the defaults given here). Units are in the key names (rpm, bar, n = newton,
+  pa_s); the library converts them to SI once.
+type: object
+additionalProperties: false
+properties:
+  bearings:
+    description: one coefficient database per entry; the key is the {bearing} wildcard
+    type: object
+    minProperties: 1
+    propertyNames: {pattern: "^[A-Za-z0-9_-]+$"}
+    additionalProperties:
+      type: object
+      additionalProperties: false
+      required: [file]
+      properties:
+        file: {type: string, description: "bearing YAML (DESIGN.md section 6), relative to the repository"}
+        load_n:
+          description: static load [N]; null takes it from the rotor's static solution (rotor_static)
+          type: [number, "null"]
+          default: null
+          exclusiveMinimum: 0
+        load_angle_deg: {type: number, default: 270.0, description: "direction the load acts in, from +x"}
+        rotor_nodes:
+          description: rotor nodes whose bearing this database serves (rotor studies)
+          type: array
+          items: {type: integer, minimum: 1}
+          default: []
+  solver:
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      physics: {enum: [isothermal, thd, ethd], default: ethd}
+      modes_per_pad: {type: integer, minimum: 0, default: 1}
+      cavitation: {enum: [gumbel, reynolds], default: gumbel}
+      viscosity_pa_s:
+        description: constant viscosity for isothermal physics [Pa s]; null = from the oil's law
+        type: [number, "null"]
+        default: null
+      mesh:
+        description: override of the bearing file's mesh block (null keeps the file's)
+        type: [object, "null"]
+        default: null
+        additionalProperties: false
+        properties:
+          circumferential: {type: integer, minimum: 2}
+          axial: {type: integer, minimum: 1}
+          radial: {type: integer, minimum: 1}
+          half_symmetry: {type: boolean}
+  grid:
+    description: the tensor grid of the database (speed x injection pressure)
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      speeds_rpm:
+        description: explicit list, or {start, stop, step} inclusive of stop
+        default: {start: 3000, stop: 12000, step: 750}
+        oneOf:
+          - {type: array, minItems: 2, items: {type: number, exclusiveMinimum: 0}}
+          - type: object
+            additionalProperties: false
+            required: [start, stop, step]
+            properties:
+              start: {type: number, exclusiveMinimum: 0}
+              stop: {type: number, exclusiveMinimum: 0}
+              step: {type: number, exclusiveMinimum: 0}
+      p_inj_bar:
+        type: array
+        minItems: 2
+        items: {type: number, minimum: 0}
+        default: [0, 20, 40]
+  design:
+    description: space-filling (scrambled Halton) points for the surrogate, and held-out points
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      n_points: {type: integer, minimum: 0, default: 12}
+      n_holdout: {type: integer, minimum: 0, default: 6}
+      seed: {type: integer, default: 2012}
+      speed_range_rpm:
+        type: array
+        items: {type: number, exclusiveMinimum: 0}
+        minItems: 2
+        maxItems: 2
+        default: [3000, 12000]
+      p_inj_range_bar:
+        type: array
+        items: {type: number, minimum: 0}
+        minItems: 2
+        maxItems: 2
+        default: [0, 40]
+  surrogate:
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      outputs:
+        description: database variables to fit (null = tpjb.surrogate.DEFAULT_OUTPUTS)
+        type: [array, "null"]
+        items: {type: string}
+        default: null
+      n_restarts: {type: integer, minimum: 0, default: 3}
+      seed: {type: integer, default: 0}
+  rotor:
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      file:
+        description: rotor YAML (DESIGN.md section 6); null skips the rotor stages
+        type: [string, "null"]
+        default: null
+      coefficients:
+        description: where the rotor studies take the bearing coefficients from
+        enum: [database, surrogate]
+        default: database
+      reduced:
+        description: use the synchronously reduced 2x2 sets instead of the full sets with pad DOFs
+        type: boolean
+        default: false
+      n_modes: {type: integer, minimum: 1, default: 8}
+      campbell_speeds_rpm:
+        type: object
+        additionalProperties: false
+        default: {start: 3000, stop: 12000, num: 19}
+        properties:
+          start: {type: number, exclusiveMinimum: 0}
+          stop: {type: number, exclusiveMinimum: 0}
+          num: {type: integer, minimum: 2}
+      unbalance_speeds_rpm:
+        type: object
+        additionalProperties: false
+        default: {start: 3000, stop: 12000, num: 91}
+        properties:
+          start: {type: number, exclusiveMinimum: 0}
+          stop: {type: number, exclusiveMinimum: 0}
+          num: {type: integer, minimum: 2}
+      unbalance_cases:
+        description: unbalance case names of the rotor file (null = all)
+        type: [array, "null"]
+        items: {type: string}
+        default: null
+      probe_node: {type: integer, minimum: 1, default: 28}
+  figures:
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      field_speeds_rpm:
+        description: speeds of the pressure/temperature field figures (paper Figs 6, 7); added to the grid points
+        type: array
+        items: {type: number, exclusiveMinimum: 0}
+        default: [4500, 9000]
+      format: {enum: [png, pdf, svg], default: png}
+      dpi: {type: integer, minimum: 50, default: 120}
+  validation:
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      literature_dir: {type: string, default: data/literature}
+  resources:
+    description: per-job resources for cluster profiles (sized from the benchmarks, docs/cluster.md)
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      ethd_point_mem_mb: {type: integer, minimum: 100, default: 1000}
+      ethd_point_runtime_min: {type: integer, minimum: 1, default: 10}
+  debug:
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      fail_points:
+        description: "[rpm, bar] points recorded as failed without solving (tests of failure handling)"
+        type: array
+        items:
+          type: array
+          items: {type: number}
+          minItems: 2
+          maxItems: 2
+        default: []
+required: [bearings]

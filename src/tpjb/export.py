@@ -1,0 +1,279 @@
+"""Export of bearing coefficients and rotor results: ROSS, CSV, rotor models, NetCDF.
+
+* :func:`to_ross_bearing` — a ROSS ``BearingElement`` (speed-dependent 2×2 reduced K, C) from a
+  database at one injection pressure (ROSS is optional, imported here only);
+* :func:`coefficient_table` — the reduced coefficients of a database as plain CSV;
+* :func:`rotor_bearing_model` — a :mod:`tpjb.rotor` bearing model (full set with pad DOFs, 2×2
+  table, or surrogate) from a database or a surrogate at one injection pressure;
+* :func:`campbell_dataset`, :func:`stability_dataset`, :func:`unbalance_dataset` — rotor results
+  as CF-style xarray Datasets for NetCDF.
+
+Frames: the database's x horizontal, y up (DESIGN.md §2); ROSS's bearing element uses the same
+x/y naming and the same sign convention ``f = −K q − C q'``.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+from collections.abc import Mapping, Sequence
+from typing import Any
+
+import numpy as np
+import xarray as xr
+
+from tpjb import __version__
+
+RPM = 2.0 * np.pi / 60.0
+
+
+def _at_pressure(ds: xr.Dataset, p_inj_bar: float) -> xr.Dataset:
+    if "p_inj_bar" not in ds.dims:
+        raise ValueError("expected a grid database with a p_inj_bar dimension")
+    avail = ds["p_inj_bar"].values
+    j = int(np.argmin(np.abs(avail - p_inj_bar)))
+    if abs(avail[j] - p_inj_bar) > 1e-9:
+        raise ValueError(f"p_inj_bar = {p_inj_bar} is not in the database (has {list(avail)})")
+    sub = ds.isel(p_inj_bar=j)
+    ok = sub["converged"].values.astype(bool)
+    if ok.sum() < 1:
+        raise ValueError(f"no converged point at p_inj_bar = {p_inj_bar}")
+    return sub.isel(speed_rpm=np.flatnonzero(ok))
+
+
+def to_ross_bearing(dataset: xr.Dataset, node: int, p_inj_bar: float, **kwargs: Any) -> Any:
+    """A ROSS ``BearingElement`` with the synchronously reduced coefficients against speed.
+
+    Parameters
+    ----------
+    dataset : grid database (:mod:`tpjb.database`), dims ``(speed_rpm, p_inj_bar, row, col)``.
+    node : ROSS shaft node number (ROSS numbers nodes from 0).
+    p_inj_bar : injection pressure [bar], one of the database's.
+    kwargs : passed to ``ross.BearingElement`` (e.g. ``tag``, ``scale_factor``).
+
+    Returns
+    -------
+    ``ross.BearingElement`` with ``frequency`` in rad/s and K [N/m], C [N s/m] at each converged
+    speed of the pressure (non-converged points are left out).
+    """
+    import ross
+
+    sub = _at_pressure(dataset, p_inj_bar)
+    K = sub["K_reduced"].transpose("speed_rpm", "row", "col").values
+    C = sub["C_reduced"].transpose("speed_rpm", "row", "col").values
+    freq = sub["speed_rpm"].values * RPM
+    kwargs.setdefault("tag", f"tpjb {dataset.attrs.get('bearing_file', '')} {p_inj_bar:g} bar")
+    return ross.BearingElement(
+        n=int(node), frequency=freq,
+        kxx=K[:, 0, 0], kxy=K[:, 0, 1], kyx=K[:, 1, 0], kyy=K[:, 1, 1],
+        cxx=C[:, 0, 0], cxy=C[:, 0, 1], cyx=C[:, 1, 0], cyy=C[:, 1, 1], **kwargs)
+
+
+def coefficient_table(dataset: xr.Dataset) -> str:
+    """Plain CSV of the reduced coefficients: one row per (speed, pressure).
+
+    Columns ``speed_rpm, p_inj_bar, converged, kxx, kxy, kyx, kyy`` [N/m], ``cxx, cxy, cyx, cyy``
+    [N s/m], ``eccentricity_ratio, h_min_m, T_max_c, power_loss_w``; empty cells where a point did
+    not converge.
+    """
+    flat = dataset.stack(point=["speed_rpm", "p_inj_bar"]) if "point" not in dataset.dims else dataset
+    cols = ["speed_rpm", "p_inj_bar", "converged", "kxx", "kxy", "kyx", "kyy", "cxx", "cxy", "cyx", "cyy",
+            "eccentricity_ratio", "h_min_m", "T_max_c", "power_loss_w"]
+    buf = io.StringIO()
+    w = csv.writer(buf, lineterminator="\n")
+    w.writerow(cols)
+
+    def fmt(x: float) -> str:
+        return "" if not np.isfinite(x) else f"{x:.8g}"
+
+    K = flat["K_reduced"].transpose("point", "row", "col").values
+    C = flat["C_reduced"].transpose("point", "row", "col").values
+    for i in range(flat.sizes["point"]):
+        row = [fmt(float(flat["speed_rpm"].values[i])), fmt(float(flat["p_inj_bar"].values[i])),
+               str(int(flat["converged"].values[i]))]
+        row += [fmt(v) for v in K[i].ravel()] + [fmt(v) for v in C[i].ravel()]
+        for name in ("eccentricity_ratio", "h_min", "T_max", "power_loss"):
+            row.append(fmt(float(flat[name].values[i])) if name in flat else "")
+        w.writerow(row)
+    return buf.getvalue()
+
+
+def rotor_bearing_model(source: Any, p_inj_bar: float, *, reduced: bool = False) -> Any:
+    """A :mod:`tpjb.rotor` bearing model from a database (grid Dataset) or a surrogate.
+
+    Parameters
+    ----------
+    source : grid database Dataset, or a :class:`tpjb.surrogate.Surrogate`.
+    p_inj_bar : injection pressure [bar] of the database column to use (a surrogate takes the
+        pressure at each call instead, from the rotor analysis).
+    reduced : with a database, use the 2×2 reduced sets (``TabulatedBearing``) instead of the full
+        sets with pad DOFs (``FullSetBearing``). A surrogate always gives reduced 2×2 sets.
+    """
+    from tpjb.rotor.bearings import FullSetBearing, SurrogateBearing, TabulatedBearing
+
+    if not isinstance(source, xr.Dataset):
+        return SurrogateBearing(source)
+    sub = _at_pressure(source, p_inj_bar)
+    speeds = sub["speed_rpm"].values.astype(float)
+    if reduced or "K_full" not in sub:
+        return TabulatedBearing(speeds_rpm=speeds,
+                                K=sub["K_reduced"].transpose("speed_rpm", "row", "col").values,
+                                C=sub["C_reduced"].transpose("speed_rpm", "row", "col").values)
+    from tpjb.coefficients import BearingCoefficients
+
+    dofs = tuple(str(d) for d in sub["dof_row"].values)
+    def full(k: str, i: int) -> np.ndarray:
+        return sub[f"{k}_full"].isel(speed_rpm=i).transpose("dof_row", "dof_col").values
+
+    sets = tuple(BearingCoefficients(dofs=dofs, K=full("K", i), C=full("C", i), M=full("M", i))
+                 for i in range(speeds.size))
+    return FullSetBearing(sets=sets, speeds_rpm=tuple(speeds))
+
+
+# ----------------------------------------------------------------------------------------------
+# rotor results as Datasets
+
+
+def _attrs(title: str, extra: Mapping[str, Any] | None) -> dict[str, Any]:
+    a = {"Conventions": "CF-1.10", "title": title, "source": f"tpjb {__version__} tpjb.rotor",
+         "history": f"created by tpjb {__version__} tpjb.export", "tpjb_version": __version__}
+    a.update({k: v for k, v in (extra or {}).items() if isinstance(v, (str, int, float))})
+    return a
+
+
+def campbell_dataset(camp: Any, p_inj_bar: float, attrs: Mapping[str, Any] | None = None) -> xr.Dataset:
+    """A :class:`tpjb.rotor.Campbell` as a Dataset over (speed_rpm, mode)."""
+    s = np.asarray(camp.speeds_rpm, float)
+    m = np.arange(1, camp.frequencies_hz.shape[1] + 1)
+    crit = camp.critical_speeds_rpm()
+    ds = xr.Dataset(
+        {"frequency": (("speed_rpm", "mode"), camp.frequencies_hz,
+                       {"units": "Hz", "long_name": "damped natural frequency (tracked mode)"}),
+         "log_decrement": (("speed_rpm", "mode"), camp.log_decrements,
+                           {"units": "1", "long_name": "logarithmic decrement"}),
+         "damping_ratio": (("speed_rpm", "mode"), camp.damping_ratios,
+                           {"units": "1", "long_name": "modal damping ratio"}),
+         "forward_fraction": (("speed_rpm", "mode"), camp.forward_fraction,
+                              {"units": "1", "long_name": "forward-whirl share of the mode"})},
+        coords={"speed_rpm": ("speed_rpm", s, {"units": "1/min", "long_name": "rotor speed"}),
+                "mode": ("mode", m, {"long_name": "tracked mode number"})})
+    ds.attrs = _attrs("tpjb Campbell diagram", {**(attrs or {}), "p_inj_bar": float(p_inj_bar),
+                      "critical_speeds_rpm": ", ".join(f"{c:.1f}" for _, c in crit) or "none in range"})
+    return ds
+
+
+def stability_dataset(smap: Any, attrs: Mapping[str, Any] | None = None) -> xr.Dataset:
+    """A :class:`tpjb.rotor.StabilityMap` as a Dataset over (p_inj_bar, speed_rpm)."""
+    ds = xr.Dataset(
+        {"least_log_decrement": (("p_inj_bar", "speed_rpm"), smap.least_log_decrement,
+                                 {"units": "1", "long_name": "smallest log decrement of the rotor modes"}),
+         "least_mode_frequency": (("p_inj_bar", "speed_rpm"), smap.least_mode_hz,
+                                  {"units": "Hz", "long_name": "damped frequency of the least damped mode"}),
+         "onset_speed": (("p_inj_bar",), smap.onset_speed_rpm,
+                         {"units": "1/min", "long_name": "instability onset speed (NaN: stable in range)"})},
+        coords={"p_inj_bar": ("p_inj_bar", np.asarray(smap.p_inj_bar, float),
+                              {"units": "bar", "long_name": "injection pressure"}),
+                "speed_rpm": ("speed_rpm", np.asarray(smap.speeds_rpm, float),
+                              {"units": "1/min", "long_name": "rotor speed"})})
+    ds.attrs = _attrs("tpjb stability map", attrs)
+    return ds
+
+
+def unbalance_dataset(responses: Mapping[str, Any], reports: Mapping[str, Any], p_inj_bar: float,
+                      attrs: Mapping[str, Any] | None = None) -> xr.Dataset:
+    """Unbalance responses per case (dims ``case, speed_rpm``) with the API 617 figures as attributes."""
+    cases = list(responses)
+    s = np.asarray(responses[cases[0]].speeds_rpm, float)
+    amp = np.stack([responses[c].amplitude_pkpk for c in cases])
+    ph = np.stack([responses[c].phase_deg for c in cases])
+    ds = xr.Dataset(
+        {"amplitude_pkpk": (("case", "speed_rpm"), amp,
+                            {"units": "m", "long_name": "peak-to-peak major-axis amplitude at the probe"}),
+         "phase": (("case", "speed_rpm"), ph,
+                   {"units": "degree", "long_name": "phase of the forward component"}),
+         "api_limit": ((), reports[cases[0]].limit_um_pkpk * 1e-6,
+                       {"units": "m", "long_name": "API 617 amplitude limit A1 (peak-to-peak)"})},
+        coords={"case": ("case", np.array(cases, dtype=str)),
+                "speed_rpm": ("speed_rpm", s, {"units": "1/min", "long_name": "rotor speed"})})
+    extra: dict[str, Any] = {"p_inj_bar": float(p_inj_bar),
+                             "probe_node": int(responses[cases[0]].probe_node)}
+    for c in cases:
+        r = reports[c]
+        extra[f"{c}_critical_speeds_rpm"] = ", ".join(f"{v:.1f}" for v in r.critical_speeds_rpm) or "none"
+        extra[f"{c}_amplification_factors"] = ", ".join(f"{v:.2f}" for v in r.amplification_factors) or "none"
+        extra[f"{c}_separation_margins_percent"] = ", ".join(
+            f"{v:.1f}" for v in r.separation_margins_percent) or "none"
+        extra[f"{c}_max_amplitude_um_pkpk"] = float(r.max_amplitude_um_pkpk)
+        extra[f"{c}_api_passes"] = int(r.passes)
+    ds.attrs = _attrs("tpjb unbalance response", {**(attrs or {}), **extra})
+    return ds
+
+
+def write_dataset(ds: xr.Dataset, path: str, *, fill_nan: bool = True) -> None:
+    """Write a Dataset to NetCDF4 with NaN as the fill value of float variables."""
+    from pathlib import Path
+
+    Path(path).parent.mkdir(parents=True, exist_ok=True)
+    enc = {str(k): {"_FillValue": np.nan} for k, v in ds.variables.items()
+           if fill_nan and np.issubdtype(v.dtype, np.floating)}
+    ds.to_netcdf(path, engine="netcdf4", encoding=enc)
+
+
+def sequence_str(values: Sequence[float]) -> str:
+    """Comma-separated numbers for a NetCDF attribute."""
+    return ", ".join(f"{v:g}" for v in values)
+
+
+def rotor_system(rotor_file: str, sources: Mapping[str, Any], bearing_nodes: Mapping[str, Sequence[int]],
+                 p_inj_bar: float, *, reduced: bool = False) -> tuple[Any, Any]:
+    """The rotor of ``rotor_file`` on bearing models built from databases or surrogates.
+
+    Parameters
+    ----------
+    rotor_file : rotor YAML (DESIGN.md §6).
+    sources : bearing name → grid database Dataset or :class:`tpjb.surrogate.Surrogate`.
+    bearing_nodes : bearing name → rotor nodes it serves; supports at other nodes keep the rotor
+        file's own model (a ``file:`` bearing there is solved on demand).
+    p_inj_bar : injection pressure [bar] (database column; surrogates get it per call).
+    reduced : 2×2 reduced sets instead of full sets with pad DOFs (databases only).
+
+    Returns
+    -------
+    (``tpjb.config.rotor.RotorFile``, ``tpjb.rotor.RotorSystem``)
+    """
+    import logging
+
+    from tpjb.config.rotor import load_rotor
+    from tpjb.rotor import RotorSystem, Support
+
+    log = logging.getLogger(__name__)
+    rf = load_rotor(rotor_file)
+    models = {b: rotor_bearing_model(src, p_inj_bar, reduced=reduced) for b, src in sources.items()}
+    node_to = {int(n): b for b, nodes in bearing_nodes.items() for n in nodes}
+    supports = []
+    for spec, sup in zip(rf.bearings, rf.supports(), strict=True):
+        if spec.node in node_to:
+            supports.append(Support(node=sup.node, model=models[node_to[spec.node]], name=sup.name,
+                                    carries_load=sup.carries_load))
+            log.info("node %d: %s from bearing database %s", spec.node, type(supports[-1].model).__name__,
+                     node_to[spec.node])
+        else:
+            supports.append(sup)
+            log.info("node %d: rotor file's own model %s", spec.node, type(sup.model).__name__)
+    return rf, RotorSystem(rf.rotor, supports, zeta=rf.damping_ratio)
+
+
+def load_sources(files: Mapping[str, str]) -> dict[str, Any]:
+    """Bearing name → Dataset (database file) or Surrogate (surrogate file, by its title)."""
+    out: dict[str, Any] = {}
+    for name, path in files.items():
+        with xr.open_dataset(path, engine="netcdf4") as ds:
+            is_surrogate = "surrogate" in str(ds.attrs.get("title", ""))
+            data = ds.load()
+        if is_surrogate:
+            from tpjb.surrogate import from_dataset
+
+            out[name] = from_dataset(data)
+        else:
+            out[name] = data
+    return out

@@ -1,0 +1,1 @@
+"""Matplotlib figures (``matplotlib.figure.Figure``, no pyplot state): fields, paper, validation, rotor."""

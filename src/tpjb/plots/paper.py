@@ -1,0 +1,228 @@
+"""Counterparts of the paper's Figs 6–11 (Cerda Varela & Santos 2012) and the rotor-stage figures.
+
+* Figs 6, 7 — :func:`fields_figure`: pressure and temperature on the pads at one speed, one row per
+  injection pressure;
+* Fig 8 — :func:`performance_figure`: h_min, T_max and T_mean against speed per pressure;
+* Fig 9 — :func:`unbalance_figure`: unbalance response amplitude at the probe node per case;
+* Fig 10 — :func:`stability_figure`: least logarithmic decrement against speed, onset speeds;
+* Fig 11 — :func:`damping_figure`: damping ratios of two rotor modes against speed;
+* :func:`campbell_figure`, :func:`coefficients_figure` (reduced K, C against speed, with the
+  surrogate's mean ± 2σ when given).
+
+Inputs are the Datasets of :mod:`tpjb.database` and :mod:`tpjb.export`; every function returns a
+``matplotlib.figure.Figure`` without touching pyplot state.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from typing import Any
+
+import numpy as np
+import xarray as xr
+from matplotlib.figure import Figure
+
+from tpjb.plots.fields import plot_field
+
+COLORS = ("tab:blue", "tab:orange", "tab:green", "tab:red", "tab:purple", "tab:brown")
+
+
+def _shade_range(ax: Any, speed_range_rpm: Sequence[float] | None) -> None:
+    if speed_range_rpm is not None:
+        ax.axvspan(speed_range_rpm[0], speed_range_rpm[1], color="0.9", zorder=0, label="operating range")
+
+
+def fields_figure(points: Mapping[float, xr.Dataset], speed_rpm: float,
+                  names: Sequence[str] = ("pressure", "temperature")) -> Figure:
+    """Fields on the pads at one speed (paper Figs 6, 7): rows = injection pressure, columns = field.
+
+    Parameters
+    ----------
+    points : injection pressure [bar] → point dataset at ``speed_rpm``.
+    speed_rpm : the speed [rpm] (title only).
+    names : fields to show, one column each.
+    """
+    ps = sorted(points)
+    fig = Figure(figsize=(5.2 * len(names), 2.2 * len(ps) + 0.6), layout="constrained")
+    axes = np.atleast_2d(fig.subplots(len(ps), len(names), squeeze=False))
+    for j, name in enumerate(names):
+        # common colour scale per column, across pressures
+        vals = []
+        for p in ps:
+            da = points[p].get(f"field_{name}")
+            if da is not None:
+                vals.append(da.values[np.isfinite(da.values)])
+        lim = (float(np.min(np.concatenate(vals))), float(np.max(np.concatenate(vals)))) \
+            if vals and sum(v.size for v in vals) else (None, None)
+        for i, p in enumerate(ps):
+            ax = axes[i, j]
+            from tpjb.plots.fields import SCALE
+
+            sc = SCALE.get(name, (1.0, ""))[0]
+            cs = plot_field(ax, points[p], name, vmin=None if lim[0] is None else lim[0] * sc,
+                            vmax=None if lim[1] is None else lim[1] * sc,
+                            cmap="viridis" if name == "pressure" else "inferno")
+            ok = int(points[p].attrs.get("converged", 1))
+            ax.set_title(f"{ax.get_title()} — {p:g} bar" + ("" if ok else " (NOT CONVERGED)"), fontsize=9)
+            if cs is not None:
+                fig.colorbar(cs, ax=ax, shrink=0.9)
+    fig.suptitle(f"Film pressure and temperature at {speed_rpm:g} rpm")
+    return fig
+
+
+def performance_figure(db: xr.Dataset) -> Figure:
+    """h_min, T_max and T_mean against speed, one curve per injection pressure (paper Fig. 8)."""
+    fig = Figure(figsize=(12, 3.6), layout="constrained")
+    axes = fig.subplots(1, 3)
+    spec = [("h_min", 1e6, "minimum film thickness [µm]"), ("T_max", 1.0, "maximum film temperature [°C]"),
+            ("T_mean", 1.0, "mean film temperature [°C]")]
+    for ax, (name, sc, label) in zip(axes, spec, strict=True):
+        if name not in db or not np.isfinite(db[name].values).any():
+            ax.text(0.5, 0.5, f"{name}: not computed\n(physics = {db.attrs.get('physics', '?')})",
+                    ha="center", va="center", transform=ax.transAxes)
+        else:
+            for k, p in enumerate(db["p_inj_bar"].values):
+                y = db[name].sel(p_inj_bar=p).values * sc
+                ax.plot(db["speed_rpm"].values, y, "o-", ms=3, color=COLORS[k % len(COLORS)],
+                        label=f"{p:g} bar")
+            ax.legend(fontsize=8)
+        ax.set_xlabel("speed [rpm]")
+        ax.set_ylabel(label)
+        ax.grid(alpha=0.3)
+    fig.suptitle(f"Bearing performance against speed ({db.attrs.get('physics', '')}, "
+                 f"W = {db.attrs.get('load_n', float('nan')):.0f} N)")
+    return fig
+
+
+def coefficients_figure(db: xr.Dataset, surrogate: Any = None) -> Figure:
+    """Reduced stiffness and damping coefficients against speed per pressure (+ surrogate ± 2σ)."""
+    fig = Figure(figsize=(12, 6.4), layout="constrained")
+    axes = fig.subplots(2, 4)
+    pairs = [("x", "x"), ("x", "y"), ("y", "x"), ("y", "y")]
+    s = db["speed_rpm"].values
+    fine = np.linspace(s.min(), s.max(), 120)
+    pred = None
+    if surrogate is not None:
+        pred = surrogate.predict(speed_rpm=fine, p_inj_bar=db["p_inj_bar"].values, grid=True)
+    for r, (name, sc, unit) in enumerate([("K_reduced", 1e-6, "MN/m"), ("C_reduced", 1e-3, "kN s/m")]):
+        for c, (a, b) in enumerate(pairs):
+            ax = axes[r, c]
+            for k, p in enumerate(db["p_inj_bar"].values):
+                col = COLORS[k % len(COLORS)]
+                ax.plot(s, db[name].sel(p_inj_bar=p, row=a, col=b).values * sc, "o", ms=3, color=col,
+                        label=f"{p:g} bar")
+                if pred is not None and name in pred:
+                    m = pred[name].sel(p_inj_bar=p, row=a, col=b).values * sc
+                    sd = pred[name + "_std"].sel(p_inj_bar=p, row=a, col=b).values * sc
+                    ax.plot(fine, m, "-", color=col, lw=1)
+                    ax.fill_between(fine, m - 2 * sd, m + 2 * sd, color=col, alpha=0.2, lw=0)
+            ax.set_title(f"{name[0].lower()}{a}{b} [{unit}]", fontsize=9)
+            ax.set_xlabel("speed [rpm]")
+            ax.grid(alpha=0.3)
+    axes[0, 0].legend(fontsize=7)
+    fig.suptitle("Synchronously reduced coefficients: database (dots)"
+                 + (", surrogate mean ± 2σ (lines, bands)" if surrogate is not None else ""))
+    return fig
+
+
+def campbell_figure(ds: xr.Dataset, speed_range_rpm: Sequence[float] | None = None) -> Figure:
+    """Damped natural frequencies against speed with the 1× line; colour = log decrement."""
+    fig = Figure(figsize=(7, 4.5), layout="constrained")
+    ax = fig.subplots()
+    _shade_range(ax, speed_range_rpm)
+    s = ds["speed_rpm"].values
+    for m in ds["mode"].values:
+        f = ds["frequency"].sel(mode=m).values
+        fwd = ds["forward_fraction"].sel(mode=m).values.mean() > 0.5
+        ax.plot(s, f, "-" if fwd else "--", color="0.4", lw=0.8)
+        sc = ax.scatter(s, f, c=ds["log_decrement"].sel(mode=m).values, cmap="RdYlGn", vmin=-0.1, vmax=1.0,
+                        s=12, zorder=3)
+    ax.plot(s, s / 60.0, "k:", label="1×")
+    fig.colorbar(sc, ax=ax, label="log decrement")
+    ax.set_xlabel("speed [rpm]")
+    ax.set_ylabel("damped natural frequency [Hz]")
+    ax.set_title(f"Campbell diagram, {ds.attrs.get('p_inj_bar', 0):g} bar injection (solid: forward)")
+    ax.set_ylim(0, None)
+    ax.legend(fontsize=8)
+    return fig
+
+
+def stability_figure(datasets: Sequence[xr.Dataset], speed_range_rpm: Sequence[float] | None = None
+                     ) -> Figure:
+    """Least log decrement against speed per injection pressure, onset speeds marked (paper Fig. 10)."""
+    fig = Figure(figsize=(7, 4.5), layout="constrained")
+    ax = fig.subplots()
+    _shade_range(ax, speed_range_rpm)
+    k = 0
+    for ds in datasets:
+        for p in ds["p_inj_bar"].values:
+            col = COLORS[k % len(COLORS)]
+            k += 1
+            ax.plot(ds["speed_rpm"].values, ds["least_log_decrement"].sel(p_inj_bar=p).values, "o-", ms=3,
+                    color=col, label=f"{p:g} bar")
+            onset = float(ds["onset_speed"].sel(p_inj_bar=p))
+            if np.isfinite(onset):
+                ax.axvline(onset, color=col, ls=":", lw=1)
+    ax.axhline(0.0, color="k", lw=0.8)
+    ax.set_xlabel("speed [rpm]")
+    ax.set_ylabel("least logarithmic decrement [-]")
+    ax.set_title("Stability map (dotted: instability onset)")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    return fig
+
+
+def unbalance_figure(datasets: Sequence[xr.Dataset], speed_range_rpm: Sequence[float] | None = None
+                     ) -> Figure:
+    """Unbalance response amplitude at the probe, one panel per case, one curve per pressure (Fig. 9)."""
+    cases = [str(c) for c in datasets[0]["case"].values]
+    fig = Figure(figsize=(6 * len(cases), 4.2), layout="constrained")
+    axes = np.atleast_1d(fig.subplots(1, len(cases), squeeze=False)[0])
+    for ax, case in zip(axes, cases, strict=True):
+        _shade_range(ax, speed_range_rpm)
+        for k, ds in enumerate(datasets):
+            amp = ds["amplitude_pkpk"].sel(case=case).values * 1e6
+            ax.semilogy(ds["speed_rpm"].values, amp, "-", color=COLORS[k % len(COLORS)],
+                        label=f"{ds.attrs.get('p_inj_bar', 0):g} bar")
+        ax.axhline(float(datasets[0]["api_limit"]) * 1e6, color="k", ls="--", lw=0.8, label="API 617 limit")
+        ax.set_xlabel("speed [rpm]")
+        ax.set_ylabel(f"amplitude at node {datasets[0].attrs.get('probe_node', '?')} [µm pk-pk]")
+        ax.set_title(f"unbalance case {case}")
+        ax.grid(alpha=0.3, which="both")
+        ax.legend(fontsize=8)
+    return fig
+
+
+def pick_modes(ds: xr.Dataset) -> tuple[int, int]:
+    """Two tracked modes for Fig. 11: the least damped one (approaching instability) and the
+    lowest-frequency forward mode other than it (the one unbalance excites first)."""
+    dmin = ds["log_decrement"].min("speed_rpm").values
+    m1 = int(ds["mode"].values[int(np.nanargmin(dmin))])
+    fwd = [int(m) for m in ds["mode"].values
+           if ds["forward_fraction"].sel(mode=m).mean() > 0.5 and int(m) != m1]
+    if not fwd:
+        fwd = [int(m) for m in ds["mode"].values if int(m) != m1]
+    m2 = min(fwd, key=lambda m: float(ds["frequency"].sel(mode=m).mean())) if fwd else m1
+    return m1, m2
+
+
+def damping_figure(datasets: Sequence[xr.Dataset]) -> Figure:
+    """Damping ratios of two rotor modes against speed per injection pressure (paper Fig. 11).
+
+    The modes are chosen on the first dataset (normally 0 bar) by :func:`pick_modes` and followed in
+    the others by their tracked index.
+    """
+    m1, m2 = pick_modes(datasets[0])
+    fig = Figure(figsize=(11, 4), layout="constrained")
+    axes = fig.subplots(1, 2)
+    for ax, m, label in ((axes[0], m1, "mode 1 (least damped)"), (axes[1], m2, "mode 2 (first forward)")):
+        for k, ds in enumerate(datasets):
+            if m in ds["mode"].values:
+                ax.plot(ds["speed_rpm"].values, ds["damping_ratio"].sel(mode=m).values, "o-", ms=3,
+                        color=COLORS[k % len(COLORS)], label=f"{ds.attrs.get('p_inj_bar', 0):g} bar")
+        ax.set_xlabel("speed [rpm]")
+        ax.set_ylabel("damping ratio [-]")
+        ax.set_title(f"{label}: tracked mode {m}")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=8)
+    return fig

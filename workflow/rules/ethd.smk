@@ -1,0 +1,28 @@
+rule ethd_point:
+    """One bearing solve (static equilibrium, THD/ETHD loop, coefficients) at one speed and pressure.
+
+    A point that fails still writes its file (converged = 0, the error as an attribute), so the
+    grid completes; finished points are never recomputed on resumption.
+    """
+    input:
+        bearing=lambda wc: repo_file(config["bearings"][wc.bearing]["file"]),
+        loads=f"{RESULTS}/rotor/static_loads.json",
+    output:
+        f"{RESULTS}/ethd/{{bearing}}/rpm~{{rpm}}/pinj~{{kpa}}.nc",
+    params:
+        settings=lambda wc: bearing_params(wc.bearing),
+        speed_rpm=lambda wc: float(wc.rpm),
+        p_inj_bar=lambda wc: int(wc.kpa) / 100.0,
+        force_failure=lambda wc: (int(wc.rpm), int(wc.kpa)) in FAIL_POINTS,
+    log:
+        f"{LOGS}/ethd/{{bearing}}/rpm~{{rpm}}/pinj~{{kpa}}.log",
+    benchmark:
+        f"{BENCH}/ethd/{{bearing}}/rpm~{{rpm}}/pinj~{{kpa}}.tsv"
+    threads: 1
+    resources:
+        mem_mb=config["resources"]["ethd_point_mem_mb"],
+        runtime=config["resources"]["ethd_point_runtime_min"],
+    conda:
+        "../envs/tpjb.yaml"
+    script:
+        "../scripts/ethd_point.py"

@@ -1,0 +1,36 @@
+rule mesh:
+    """Film (Q8) mesh of one pad of the bearing, as NetCDF (node coordinates, connectivity, edges)."""
+    input:
+        bearing=lambda wc: repo_file(config["bearings"][wc.bearing]["file"]),
+    output:
+        f"{RESULTS}/mesh/{{bearing}}.nc",
+    params:
+        mesh=config["solver"]["mesh"],
+    log:
+        f"{LOGS}/mesh/{{bearing}}.log",
+    benchmark:
+        f"{BENCH}/mesh/{{bearing}}.tsv"
+    conda:
+        "../envs/tpjb.yaml"
+    script:
+        "../scripts/mesh.py"
+
+
+rule modal_basis:
+    """Pad modal basis (tilt + bending modes, tpjb.pad) with the film mesh it is attached to."""
+    input:
+        bearing=lambda wc: repo_file(config["bearings"][wc.bearing]["file"]),
+        mesh=f"{RESULTS}/mesh/{{bearing}}.nc",
+    output:
+        f"{RESULTS}/modal/{{bearing}}.nc",
+    params:
+        mesh=config["solver"]["mesh"],
+        modes_per_pad=config["solver"]["modes_per_pad"],
+    log:
+        f"{LOGS}/modal/{{bearing}}.log",
+    benchmark:
+        f"{BENCH}/modal/{{bearing}}.tsv"
+    conda:
+        "../envs/tpjb.yaml"
+    script:
+        "../scripts/modal_basis.py"

@@ -1,0 +1,25 @@
+"""ethd_point: one bearing solve; always writes its file (a failure is recorded, not raised)."""
+import json
+import logging
+import os
+
+snakemake = globals()["snakemake"]  # injected by the script: directive
+
+for var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
+    os.environ.setdefault(var, str(snakemake.threads))
+logging.basicConfig(filename=snakemake.log[0], level=logging.INFO, force=True,
+                    format="%(asctime)s %(levelname)s %(name)s: %(message)s")
+
+from tpjb import database  # noqa: E402
+
+s = dict(snakemake.params.settings)
+with open(snakemake.input.loads) as f:
+    load = json.load(f)[snakemake.wildcards.bearing]
+s.pop("load_angle_deg")
+configured = s.pop("bearing_file")  # recorded as configured when it resolves from here
+bearing_file = configured if os.path.exists(configured) else snakemake.input.bearing
+ds = database.solve_point_dataset(bearing_file, speed_rpm=snakemake.params.speed_rpm,
+                                  p_inj_bar=snakemake.params.p_inj_bar, load_n=load["load_n"],
+                                  load_angle_deg=load["load_angle_deg"],
+                                  force_failure=snakemake.params.force_failure, **s)
+database.write(ds, snakemake.output[0])

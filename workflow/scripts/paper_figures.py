@@ -1,0 +1,42 @@
+"""paper_figures: the counterparts of the paper's Figs 6-11 in results/figures/."""
+import logging
+from pathlib import Path
+
+snakemake = globals()["snakemake"]  # injected by the script: directive
+
+logging.basicConfig(filename=snakemake.log[0], level=logging.INFO, force=True,
+                    format="%(asctime)s %(levelname)s %(name)s: %(message)s")
+log = logging.getLogger("paper_figures")
+
+from tpjb import database, surrogate  # noqa: E402
+from tpjb.plots import paper  # noqa: E402
+
+p = snakemake.params
+out = Path(snakemake.output[0])
+out.mkdir(parents=True, exist_ok=True)
+
+
+def save(fig, name):
+    fig.savefig(out / f"{name}.{p.fmt}", dpi=p.dpi)
+    log.info("wrote %s", name)
+
+
+points = [database.read(f) for f in snakemake.input.fields]
+for k, speed in enumerate(p.field_speeds_rpm):
+    by_p = {float(ds["p_inj_bar"]): ds for ds in points if abs(float(ds["speed_rpm"]) - speed) < 0.5}
+    save(paper.fields_figure(by_p, speed), f"fig{6 + k:02d}_fields_{int(speed)}rpm")
+db = database.read(snakemake.input.database)
+save(paper.performance_figure(db), "fig08_performance")
+save(paper.coefficients_figure(db, surrogate.load(snakemake.input.surrogate)), "coefficients_vs_speed")
+rotor = [database.read(f) for f in snakemake.input.rotor]
+camp = [ds for ds, f in zip(rotor, snakemake.input.rotor, strict=True) if "campbell" in Path(f).name]
+stab = [ds for ds, f in zip(rotor, snakemake.input.rotor, strict=True) if "stability" in Path(f).name]
+unb = [ds for ds, f in zip(rotor, snakemake.input.rotor, strict=True) if "unbalance" in Path(f).name]
+if unb:
+    save(paper.unbalance_figure(unb), "fig09_unbalance")
+if stab:
+    save(paper.stability_figure(stab), "fig10_stability")
+if camp:
+    save(paper.damping_figure(camp), "fig11_damping_ratios")
+if not rotor:
+    log.warning("no rotor results (rotor.file not configured): Figs 9-11 not drawn")

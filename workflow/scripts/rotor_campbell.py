@@ -1,0 +1,23 @@
+"""rotor_campbell: Campbell diagram at one injection pressure, NetCDF + figure."""
+import logging
+
+import numpy as np
+
+snakemake = globals()["snakemake"]  # injected by the script: directive
+
+logging.basicConfig(filename=snakemake.log[0], level=logging.INFO, force=True,
+                    format="%(asctime)s %(levelname)s %(name)s: %(message)s")
+
+from tpjb import export, rotor  # noqa: E402
+from tpjb.plots import paper  # noqa: E402
+
+p = snakemake.params
+sources = export.load_sources({b: snakemake.input[b] for b in p.bearing_nodes})
+rf, system = export.rotor_system(snakemake.input.rotor, sources, p.bearing_nodes, p.p_inj_bar,
+                                 reduced=p.reduced)
+speeds = np.linspace(p.speeds["start"], p.speeds["stop"], p.speeds["num"])
+camp = rotor.campbell(system, speeds, p.p_inj_bar, n_modes=p.n_modes, reduced=p.reduced)
+ds = export.campbell_dataset(camp, p.p_inj_bar, {"rotor_file": snakemake.input.rotor,
+                                                 "coefficients": p.coefficients})
+export.write_dataset(ds, snakemake.output.nc)
+paper.campbell_figure(ds, rf.speed_range_rpm).savefig(snakemake.output.fig)

@@ -1,0 +1,22 @@
+"""surrogate: fit the GP surrogate on grid + design points, validate it on the held-out points."""
+import logging
+
+import numpy as np
+
+snakemake = globals()["snakemake"]  # injected by the script: directive
+
+logging.basicConfig(filename=snakemake.log[0], level=logging.INFO, force=True,
+                    format="%(asctime)s %(levelname)s %(name)s: %(message)s")
+
+from tpjb import database, surrogate  # noqa: E402
+
+pts = database.read(snakemake.input[0])
+role = pts["role"].values.astype(str)
+train = pts.isel(point=np.flatnonzero(role != "holdout"))
+hold = pts.isel(point=np.flatnonzero(role == "holdout"))
+sur = surrogate.fit(train, snakemake.params.outputs, n_restarts=snakemake.params.n_restarts,
+                    random_state=snakemake.params.seed)
+sur.save(snakemake.output.model)
+rows = surrogate.validate(sur, hold) if hold.sizes["point"] else []
+with open(snakemake.output.validation, "w") as f:
+    f.write(surrogate.rows_to_csv(rows))
