@@ -45,34 +45,48 @@ class Assembler:
     ----------
     conn : (n_el, n_en) connectivity of the (scalar) unknowns.
     n_dofs : total number of unknowns.
+    dof_map : optional (n_dofs,) map to the unknowns kept in the system (their new index, or −1
+        for a dropped unknown, e.g. a homogeneous Dirichlet node). Entries in dropped rows or
+        columns are discarded; the assembled system has ``dof_map.max() + 1`` unknowns.
     """
 
-    def __init__(self, conn: np.ndarray, n_dofs: int) -> None:
+    def __init__(self, conn: np.ndarray, n_dofs: int, dof_map: np.ndarray | None = None) -> None:
         conn = np.asarray(conn, dtype=np.int64)
+        if dof_map is not None:
+            conn = np.asarray(dof_map, dtype=np.int64)[conn]
+            n_dofs = int(np.max(dof_map)) + 1
         self.conn = conn
         self.n_dofs = int(n_dofs)
         n_en = conn.shape[1]
         rows = np.repeat(conn, n_en, axis=1).ravel()
         cols = np.tile(conn, (1, n_en)).ravel()
-        key = rows * self.n_dofs + cols
+        self._mat_keep = (rows >= 0) & (cols >= 0)
+        self._vec_keep = conn.ravel() >= 0
+        self._all_kept = bool(self._mat_keep.all())
+        key = rows[self._mat_keep] * self.n_dofs + cols[self._mat_keep]
         unique, self._slot = np.unique(key, return_inverse=True)
         self._indptr = np.searchsorted(unique // self.n_dofs, np.arange(self.n_dofs + 1))
         self._indices = (unique % self.n_dofs).astype(np.int32)
         self._nnz = unique.size
+        self._vec_index = conn.ravel()[self._vec_keep]
 
     def matrix(self, Ke: np.ndarray) -> sp.csr_matrix:
         """CSR matrix from element matrices ``Ke`` (n_el, n_en, n_en)."""
-        data = np.bincount(self._slot, weights=np.asarray(Ke).ravel(), minlength=self._nnz)
+        w = np.asarray(Ke).ravel()
+        if not self._all_kept:
+            w = w[self._mat_keep]
+        data = np.bincount(self._slot, weights=w, minlength=self._nnz)
         return sp.csr_matrix((data, self._indices, self._indptr), shape=(self.n_dofs, self.n_dofs))
 
     def vector(self, fe: np.ndarray) -> np.ndarray:
         """Assembled vector(s) from element vectors ``fe`` (n_el, n_en[, k]) → (n_dofs[, k])."""
         fe = np.asarray(fe)
         if fe.ndim == 2:
-            return np.bincount(self.conn.ravel(), weights=fe.ravel(), minlength=self.n_dofs)
+            return np.bincount(self._vec_index, weights=fe.ravel()[self._vec_keep],
+                               minlength=self.n_dofs)
         k = fe.shape[2]
+        flat = fe.reshape(-1, k)[self._vec_keep]
         out = np.empty((self.n_dofs, k))
-        for j in range(k):  # few right-hand sides; the element loop is vectorised
-            out[:, j] = np.bincount(self.conn.ravel(), weights=fe[:, :, j].ravel(),
-                                    minlength=self.n_dofs)
+        for j in range(k):  # a few right-hand sides; elements are vectorised
+            out[:, j] = np.bincount(self._vec_index, weights=flat[:, j], minlength=self.n_dofs)
         return out

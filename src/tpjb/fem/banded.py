@@ -1,0 +1,125 @@
+"""Symmetric banded assembly and Cholesky solves for structured meshes.
+
+Structured film meshes numbered along their short direction have a half-bandwidth of about
+1.5 × (node lines across), so the symmetric positive definite Reynolds operator is factorised
+fastest as a band (LAPACK ``pbtrf`` through ``scipy.linalg.cholesky_banded``): O(n kd²) work.
+Storage is LAPACK's upper form, ``ab[kd + i − j, j] = A[i, j]`` for i ≤ j. Several independent
+blocks (the pads of a bearing) are one banded matrix with empty coupling, factorised in one call.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from scipy.linalg import lapack
+import scipy.sparse as sp
+
+
+class BandedAssembler:
+    """Scatter element matrices into upper band storage with a fixed slot map.
+
+    Parameters
+    ----------
+    conn : (n_el, n_en) element connectivity in the *system* numbering; −1 marks a dropped
+        unknown (homogeneous Dirichlet), whose rows and columns are discarded.
+    n_dofs : number of system unknowns.
+    """
+
+    def __init__(self, conn: np.ndarray, n_dofs: int) -> None:
+        conn = np.asarray(conn, dtype=np.int64)
+        n_en = conn.shape[1]
+        rows = np.repeat(conn, n_en, axis=1).ravel()
+        cols = np.tile(conn, (1, n_en)).ravel()
+        keep = (rows >= 0) & (cols >= 0) & (rows <= cols)
+        self.n = int(n_dofs)
+        self.kd = int(np.max(cols[keep] - rows[keep])) if keep.any() else 0
+        self._keep = keep
+        self._slot = (self.kd + rows[keep] - cols[keep]) * self.n + cols[keep]
+        self._size = (self.kd + 1) * self.n
+        vec_keep = conn.ravel() >= 0
+        self._vec_keep = vec_keep
+        self._vec_index = conn.ravel()[vec_keep]
+        j = np.arange(self.n)[None, :]
+        r = np.arange(self.kd + 1)[:, None]
+        self.row_index = j - (self.kd - r)                 # (kd+1, n) row i of each band slot
+
+    def matrix(self, Ke: np.ndarray) -> np.ndarray:
+        """Band (kd+1, n) of the symmetric matrix assembled from ``Ke`` (n_el, n_en, n_en)."""
+        w = np.asarray(Ke).ravel()[self._keep]
+        return np.bincount(self._slot, weights=w, minlength=self._size).reshape(self.kd + 1, self.n)
+
+    def vector(self, fe: np.ndarray) -> np.ndarray:
+        """Assembled vector(s) from element vectors (n_el, n_en[, k]) → (n[, k])."""
+        fe = np.asarray(fe)
+        if fe.ndim == 2:
+            return np.bincount(self._vec_index, weights=fe.ravel()[self._vec_keep], minlength=self.n)
+        k = fe.shape[2]
+        flat = fe.reshape(-1, k)[self._vec_keep]
+        out = np.empty((self.n, k))
+        for c in range(k):  # a few right-hand sides; elements are vectorised
+            out[:, c] = np.bincount(self._vec_index, weights=flat[:, c], minlength=self.n)
+        return out
+
+    def band_of(self, A: sp.spmatrix) -> np.ndarray:
+        """Upper band of a sparse symmetric matrix on the same unknowns (entries must fit the band)."""
+        A = sp.triu(sp.coo_matrix(A))
+        off = A.col - A.row
+        if off.size and off.max() > self.kd:
+            raise ValueError("matrix does not fit the band of the mesh")
+        ab = np.zeros((self.kd + 1, self.n))
+        np.add.at(ab, (self.kd - off, A.col), A.data)
+        return ab
+
+    def constrain(self, ab: np.ndarray, fixed: np.ndarray) -> np.ndarray:
+        """Copy of ``ab`` with the unknowns where ``fixed`` is True decoupled (unit diagonal)."""
+        out = ab.copy()
+        ri = np.clip(self.row_index, 0, self.n - 1)
+        mask = fixed[ri] | fixed[None, :]
+        out[mask] = 0.0
+        out[self.kd, fixed] = 1.0
+        return out
+
+
+def band_matvec(ab: np.ndarray, x: np.ndarray) -> np.ndarray:
+    """y = A x for symmetric A in upper band storage; x (n,) or (n, k)."""
+    kd = ab.shape[0] - 1
+    y = ab[kd][:, None] * x if x.ndim == 2 else ab[kd] * x
+    for s in range(1, kd + 1):
+        band = ab[kd - s, s:]                             # A[j − s, j]
+        if x.ndim == 2:
+            y[:-s] += band[:, None] * x[s:]
+            y[s:] += band[:, None] * x[:-s]
+        else:
+            y[:-s] += band * x[s:]
+            y[s:] += band * x[:-s]
+    return y
+
+
+class BandedCholesky:
+    """Cholesky factor of a symmetric positive definite band matrix, reusable for many solves.
+
+    With ``blocks`` > 1 the matrix is block diagonal with that many equal blocks (the pads) and
+    each block is factorised on its own — several times faster than one long band (cache).
+    """
+
+    def __init__(self, ab: np.ndarray, blocks: int = 1) -> None:
+        n = ab.shape[1]
+        if n % blocks:
+            raise ValueError(f"{n} unknowns do not split into {blocks} equal blocks")
+        self._m = n // blocks
+        self._c = []
+        for k in range(blocks):
+            c, info = lapack.dpbtrf(ab[:, k * self._m:(k + 1) * self._m])
+            if info != 0:
+                raise FloatingPointError(f"operator is not positive definite (block {k}, pivot {info})")
+            self._c.append(c)
+
+    def solve(self, b: np.ndarray) -> np.ndarray:
+        """Solve A x = b for b (n,) or (n, k)."""
+        out = np.empty_like(b, dtype=float)
+        m = self._m
+        for k, c in enumerate(self._c):
+            x, info = lapack.dpbtrs(c, b[k * m:(k + 1) * m])
+            if info != 0:
+                raise FloatingPointError(f"band solve failed (info {info})")
+            out[k * m:(k + 1) * m] = x
+        return out
