@@ -10,8 +10,8 @@ blocks (the pads of a bearing) are one banded matrix with empty coupling, factor
 from __future__ import annotations
 
 import numpy as np
-from scipy.linalg import lapack
 import scipy.sparse as sp
+from scipy.linalg import lapack
 
 
 class BandedAssembler:

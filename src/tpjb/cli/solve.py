@@ -1,0 +1,77 @@
+"""``tpjb solve``: one operating point of a bearing file, results as JSON (DESIGN.md §6)."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+from typing import Any
+
+
+def add_parser(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("solve", help="solve one operating point of a bearing",
+                       description="Static equilibrium, flows, power and dynamic coefficients of a "
+                                   "bearing at one operating point. Writes JSON (SI units).")
+    p.add_argument("bearing", help="bearing file (YAML, DESIGN.md §6)")
+    p.add_argument("--speed-rpm", type=float, required=True, help="journal speed [rpm]")
+    p.add_argument("--load-n", type=float, required=True, help="static load on the journal [N]")
+    p.add_argument("--load-angle-deg", type=float, default=270.0,
+                   help="direction the load acts in, from +x counter-clockwise [deg] (270 = -y)")
+    p.add_argument("--p-inj-bar", type=float, default=0.0, help="injection pressure [bar]")
+    p.add_argument("--physics", choices=["isothermal", "thd", "ethd"], default="isothermal")
+    p.add_argument("--viscosity-pa-s", type=float, default=None,
+                   help="constant viscosity for isothermal [Pa s] (default: at the supply temperature)")
+    p.add_argument("--modes-per-pad", type=int, default=1, help="pad coordinates per pad (1 = rigid)")
+    p.add_argument("--cavitation", choices=["gumbel", "reynolds"], default="gumbel")
+    p.add_argument("--mesh-circumferential", type=int, default=None, help="override mesh.circumferential")
+    p.add_argument("--mesh-axial", type=int, default=None, help="override mesh.axial")
+    p.add_argument("--mesh-radial", type=int, default=None, help="override mesh.radial")
+    p.add_argument("--out", type=Path, default=None, help="write the JSON here instead of stdout")
+    p.add_argument("--summary", action="store_true", help="also print a short table on stderr")
+    p.set_defaults(func=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    from tpjb.bearing.solve import solve_point
+    from tpjb.config import load_bearing
+
+    mesh = {k: v for k, v in (("circumferential", args.mesh_circumferential),
+                              ("axial", args.mesh_axial), ("radial", args.mesh_radial)) if v is not None}
+    bearing = load_bearing(args.bearing, mesh=mesh or None)
+    result = solve_point(bearing, speed_rpm=args.speed_rpm, load_n=args.load_n,
+                         load_angle_deg=args.load_angle_deg, p_inj_bar=args.p_inj_bar,
+                         physics=args.physics, viscosity_pa_s=args.viscosity_pa_s,
+                         modes_per_pad=args.modes_per_pad, cavitation=args.cavitation)
+    data = result.to_json_dict()
+    text = json.dumps(data, indent=2)
+    if args.out is not None:
+        args.out.parent.mkdir(parents=True, exist_ok=True)
+        args.out.write_text(text + "\n")
+    else:
+        print(text)
+    if args.summary:
+        print(summary_table(data), file=sys.stderr)
+    return 0 if data["converged"] else 1
+
+
+def summary_table(d: dict[str, Any]) -> str:
+    """A few lines a person reads: position, film, power, flows and the reduced coefficients."""
+    K, C = d["K_reduced_n_m"], d["C_reduced_n_s_m"]
+    rows = [
+        ("converged", f"{d['converged']} ({d['iterations']} iterations: {d['message']})"),
+        ("speed / load", f"{d['speed_rpm']:.0f} rpm / {d['load_n']:.0f} N at {d['load_angle_deg']:.0f} deg, "
+                         f"P_inj {d['p_inj_bar']:.1f} bar"),
+        ("eccentricity", f"{d['eccentricity_ratio']:.4f}  attitude {d['attitude_angle_deg']:.2f} deg"),
+        ("h_min / p_max", f"{d['h_min_m'] * 1e6:.2f} um / {d['p_max_pa'] / 1e6:.3f} MPa"),
+        ("power loss", f"{d['power_loss_w']:.0f} W"),
+        ("flows", f"side {d['flow_side_m3_s'] * 6e4:.3f} L/min, injected {d['flow_injected_m3_s'] * 6e4:.3f} L/min"),
+        ("pad tilts", " ".join(f"{t * 1e3:.4f}" for t in d["pad_tilt_rad"]) + " mrad"),
+        ("K_red [MN/m]", f"xx {K[0][0] / 1e6:.3f}  xy {K[0][1] / 1e6:.3f}  yx {K[1][0] / 1e6:.3f}  "
+                         f"yy {K[1][1] / 1e6:.3f}"),
+        ("C_red [kN s/m]", f"xx {C[0][0] / 1e3:.3f}  xy {C[0][1] / 1e3:.3f}  yx {C[1][0] / 1e3:.3f}  "
+                           f"yy {C[1][1] / 1e3:.3f}"),
+        ("wall time", f"{d['wall_time_s']:.3f} s"),
+    ]
+    w = max(len(k) for k, _ in rows)
+    return "\n".join(f"{k:<{w}}  {v}" for k, v in rows)
