@@ -24,6 +24,7 @@ one case. Relative ``file`` paths are relative to the rotor file.
 
 from __future__ import annotations
 
+import re
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -144,6 +145,7 @@ def load_rotor(path: str | Path) -> RotorFile:
 
 def rotor_from_dict(data: Any, base: Path | None = None, source: str | None = None) -> RotorFile:
     """Validate a parsed rotor file; ``base`` resolves relative bearing file paths."""
+    data = _yaml11_floats(data)
     check_keys(data, "", ["materials", "shaft", "bearings", "speed_range_rpm"],
                ["name", "description", "shear_coefficient", "disks", "unbalance", "damping_ratio",
                 "probe_node"])
@@ -199,6 +201,20 @@ def rotor_from_dict(data: Any, base: Path | None = None, source: str | None = No
                      damping_ratio=number(data, "damping_ratio", "", lo=0.0, hi=1.0, lo_open=True,
                                           hi_open=True, default=0.001),
                      probe_node=probe, source=source)
+
+
+_FLOAT = re.compile(r"^[-+]?(\d+\.?\d*|\.\d+)[eE][-+]?\d+$")
+
+
+def _yaml11_floats(x: Any) -> Any:
+    """PyYAML (YAML 1.1) reads ``1.0e5`` or ``5e7`` as strings; take such strings as numbers."""
+    if isinstance(x, dict):
+        return {k: _yaml11_floats(v) for k, v in x.items()}
+    if isinstance(x, list):
+        return [_yaml11_floats(v) for v in x]
+    if isinstance(x, str) and _FLOAT.match(x.strip()):
+        return float(x)
+    return x
 
 
 def _list(v: Any, field_: str) -> list:

@@ -118,6 +118,11 @@ class SolvedBearing:
     Results are cached per (speed, load, injection pressure), rounded to 1e-6 in each. A point
     that does not converge raises ``RuntimeError`` (never used silently).
 
+    A hydrodynamic bearing has no film at standstill: below ``min_speed_rpm`` the coefficients of
+    ``min_speed_rpm`` are used (with an :class:`ExtrapolationWarning`), so that a Campbell diagram
+    can start at 0 rpm. A negative load (the bearing pulled up) is solved as its magnitude acting
+    in the opposite direction.
+
     Attributes
     ----------
     bearing : the object returned by ``tpjb.config.load_bearing``
@@ -131,6 +136,7 @@ class SolvedBearing:
     modes_per_pad: int = 1
     cavitation: str = "gumbel"
     load_angle_deg: float = 270.0
+    min_speed_rpm: float = 500.0
     _cache: dict = field(default_factory=dict, repr=False)
 
     def result(self, speed_rpm: float, load_n: float, p_inj_bar: float) -> Any:
@@ -139,8 +145,9 @@ class SolvedBearing:
         if key not in self._cache:
             from tpjb.bearing import solve_point
 
-            res = solve_point(self.bearing, speed_rpm=float(speed_rpm), load_n=float(load_n),
-                              load_angle_deg=self.load_angle_deg, p_inj_bar=float(p_inj_bar),
+            angle = self.load_angle_deg if load_n >= 0 else (self.load_angle_deg + 180.0) % 360.0
+            res = solve_point(self.bearing, speed_rpm=float(speed_rpm), load_n=abs(float(load_n)),
+                              load_angle_deg=angle, p_inj_bar=float(p_inj_bar),
                               physics=self.physics, viscosity_pa_s=self.viscosity_pa_s,
                               modes_per_pad=self.modes_per_pad, cavitation=self.cavitation)
             if not getattr(res, "converged", False):
@@ -150,9 +157,10 @@ class SolvedBearing:
         return self._cache[key]
 
     def coefficients(self, speed_rpm: float, load_n: float, p_inj_bar: float) -> BearingCoefficients:
-        if speed_rpm <= 0.0:
-            raise ValueError("a hydrodynamic bearing has no coefficients at zero speed; "
-                             "start the speed list above 0 rpm")
+        if speed_rpm < self.min_speed_rpm:
+            warnings.warn(f"no hydrodynamic film at {speed_rpm:g} rpm: bearing coefficients of "
+                          f"{self.min_speed_rpm:g} rpm used", ExtrapolationWarning, stacklevel=2)
+            speed_rpm = self.min_speed_rpm
         return self.result(speed_rpm, load_n, p_inj_bar).coefficients
 
 

@@ -95,8 +95,10 @@ def unbalance_response(system: RotorSystem, speeds_rpm: Sequence[float], unbalan
     X = np.zeros(sp.size, complex)
     Y = np.zeros(sp.size, complex)
     for k, s in enumerate(sp):
-        sm = system.matrices(s, p_inj_bar, reduced=reduced)
         w = s * RPM
+        if w == 0.0:              # no unbalance force at standstill: no response
+            continue
+        sm = system.matrices(s, p_inj_bar, reduced=reduced)
         F = np.zeros(sm.M.shape[0], complex)
         f_rot = np.zeros(rot.n_dofs, complex)
         for u in unbalances:
