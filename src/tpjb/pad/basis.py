@@ -1,0 +1,249 @@
+"""The pad's pseudo-modal basis as the bearing solver consumes it, with NetCDF caching
+(paper eq. 6–7, §2.3; PHYSICS.md §1.4, §4.3–4.4; issue 3 item 5).
+
+:func:`build_pad_basis` meshes the pad on the film mesh's node lines, assembles K_s and M_s, solves the
+constrained eigenproblem and returns a frozen :class:`PadBasis`. Everything in it refers to the
+**full pad** (a half model's modal masses and stiffnesses are multiplied by 2), except ``phi_r``, which
+is a nodal field on the film mesh as given (half or full).
+
+How the bearing uses it (PHYSICS.md §1.4, §4.4), per pad with modal coordinates q (q[0] = tilt δ in
+rad, positive CCW; q[k ≥ 1] bending amplitudes in m):
+
+- film thickness      h += Σ_k q_k phi_r[k]       (phi_r outward from the journal positive)
+- modal force         Q_k = area_factor · ∫_film p phi_r[k] dA   (area_factor = 2 for a half film mesh)
+- modal equation      modal_mass[k] q̈_k + modal_stiffness[k] q_k = Q_k   (full-pad values; the
+  tilt's stiffness is ≈ 0: a frictionless pivot)
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, fields
+
+import numpy as np
+import xarray as xr
+
+import tpjb
+from tpjb.fem import hex20
+from tpjb.mesh.film import FilmMesh
+from tpjb.mesh.pad import PadMesh, build_pad_mesh
+from tpjb.pad.elasticity import elasticity_matrices
+from tpjb.pad.modes import DEFAULT_SHIFT, pseudo_modal_basis
+
+_SCALARS = {  # name: (units, long_name)
+    "radius": ("m", "journal radius R"),
+    "pad_clearance": ("m", "machined pad clearance C_p = R_s - R"),
+    "assembled_clearance": ("m", "assembled clearance C_b"),
+    "arc": ("rad", "pad arc alpha0"),
+    "offset": ("1", "pivot offset as a fraction of the arc from the leading edge"),
+    "thickness": ("m", "pad thickness"),
+    "width": ("m", "pad width L (full)"),
+    "youngs_modulus": ("Pa", "pad Young's modulus"),
+    "poisson_ratio": ("1", "pad Poisson ratio"),
+    "density": ("kg m-3", "pad density"),
+    "r_pivot": ("m", "pivot-line distance from the bearing centre R_piv = R + C_b + thickness"),
+    "pad_mass": ("kg", "mass of the full pad"),
+    "tilt_eigenvalue": ("rad2 s-2", "first eigenvalue omega^2 of the constrained model (ideally 0)"),
+    "tilt_shape_error": ("1", "M-norm deviation of the first eigenvector from the rigid tilt"),
+}
+
+
+@dataclass(frozen=True)
+class PadBasis:
+    """Pseudo-modal basis of one pad (identical for all pads of a bearing), full-pad values.
+
+    Attributes
+    ----------
+    radius, pad_clearance, assembled_clearance, thickness, width : R, C_p, C_b, Δs, L [m] (L full).
+    arc : α0 [rad]. offset : γ [-]. youngs_modulus [Pa], poisson_ratio [-], density [kg/m³].
+    n_radial : elements through the thickness. half : the film mesh (and FE model) is a half model.
+    y_lines, z_lines : node lines of the film mesh [m] (incl. midside lines), as ``FilmMesh``.
+    mode_names : ("tilt", "bending1", …).
+    frequencies_hz : (n_modes,) natural frequencies of the constrained pad [Hz] (tilt ≈ 0).
+    modal_mass : (n_modes,) **full-pad** modal masses: [kg m²/rad²] for the tilt (the moment of
+        inertia about the pivot line), [kg] for bending modes (unit max |radial| normalisation).
+    modal_stiffness : (n_modes,) **full-pad** modal stiffnesses [N m/rad², N/m] (tilt ≈ 0).
+    phi_r : (n_modes, n_film_nodes) outward radial film-face displacement per unit modal
+        coordinate [m/rad for the tilt ≈ −R_piv sin φ; m/m for bending], film-node order.
+    r_pivot : R_piv [m]. pad_mass : full pad [kg].
+    tilt_eigenvalue [rad²/s²], tilt_shape_error [-]: checks of the first eigenpair.
+    """
+
+    radius: float
+    pad_clearance: float
+    assembled_clearance: float
+    arc: float
+    offset: float
+    thickness: float
+    width: float
+    youngs_modulus: float
+    poisson_ratio: float
+    density: float
+    n_radial: int
+    half: bool
+    y_lines: np.ndarray
+    z_lines: np.ndarray
+    mode_names: tuple
+    frequencies_hz: np.ndarray
+    modal_mass: np.ndarray
+    modal_stiffness: np.ndarray
+    phi_r: np.ndarray
+    r_pivot: float
+    pad_mass: float
+    tilt_eigenvalue: float
+    tilt_shape_error: float
+
+    @property
+    def n_modes(self) -> int:
+        return len(self.mode_names)
+
+    @property
+    def pivot_inertia(self) -> float:
+        """Moment of inertia of the full pad about the pivot line [kg m²] (= modal_mass[0])."""
+        return float(self.modal_mass[0])
+
+    def matches(self, film_mesh: FilmMesh, rtol: float = 1e-12) -> bool:
+        """True if ``film_mesh`` has this basis' node lines (so ``phi_r`` is in its node order)."""
+        return (bool(film_mesh.half) == self.half
+                and film_mesh.y_lines.shape == self.y_lines.shape
+                and film_mesh.z_lines.shape == self.z_lines.shape
+                and np.allclose(film_mesh.y_lines, self.y_lines, rtol=rtol, atol=0)
+                and np.allclose(film_mesh.z_lines, self.z_lines, rtol=rtol, atol=0))
+
+    # ------------------------------------------------------------------------------ NetCDF
+    def to_dataset(self) -> xr.Dataset:
+        """xarray Dataset with CF-style ``units``/``long_name`` on every variable."""
+        ds = xr.Dataset(
+            {
+                "frequency": ("mode", self.frequencies_hz, {"units": "Hz",
+                              "long_name": "natural frequency of the constrained pad"}),
+                "modal_mass": ("mode", self.modal_mass, {
+                    "units": "kg m2 rad-2 (tilt); kg (bending)",
+                    "long_name": "full-pad modal mass"}),
+                "modal_stiffness": ("mode", self.modal_stiffness, {
+                    "units": "N m rad-2 (tilt); N m-1 (bending)",
+                    "long_name": "full-pad modal stiffness"}),
+                "phi_r": (("mode", "film_node"), self.phi_r, {
+                    "units": "m rad-1 (tilt); 1 (bending)",
+                    "long_name": "outward radial film-face displacement per unit modal coordinate"}),
+                "y_lines": ("y_line", self.y_lines, {"units": "m",
+                            "long_name": "film node lines: arc length on R from the leading edge"}),
+                "z_lines": ("z_line", self.z_lines, {"units": "m",
+                            "long_name": "film node lines: axial from the mid-plane"}),
+            },
+            coords={"mode": ("mode", list(self.mode_names))},
+        )
+        for name, (units, long_name) in _SCALARS.items():
+            ds[name] = ((), float(getattr(self, name)), {"units": units, "long_name": long_name})
+        ds.attrs.update({
+            "Conventions": "CF-1.8",
+            "title": "tpjb pad pseudo-modal basis",
+            "source": f"tpjb {tpjb.__version__} tpjb.pad.basis.build_pad_basis (Hex20 FE)",
+            "history": "computed by tpjb.pad.build_pad_basis",
+            "n_radial": int(self.n_radial),
+            "half": int(self.half),
+            "note": "modal masses and stiffnesses are full-pad values (x2 for a half model); "
+                    "phi_r is given on the film mesh's nodes",
+        })
+        return ds
+
+    def to_netcdf(self, path) -> None:
+        """Write the basis to a NetCDF file."""
+        self.to_dataset().to_netcdf(path)
+
+    @classmethod
+    def from_dataset(cls, ds: xr.Dataset) -> PadBasis:
+        kw = {name: float(ds[name].values) for name in _SCALARS}
+        return cls(**kw, n_radial=int(ds.attrs["n_radial"]), half=bool(int(ds.attrs["half"])),
+                   y_lines=ds["y_lines"].values.copy(), z_lines=ds["z_lines"].values.copy(),
+                   mode_names=tuple(str(m) for m in ds["mode"].values),
+                   frequencies_hz=ds["frequency"].values.copy(),
+                   modal_mass=ds["modal_mass"].values.copy(),
+                   modal_stiffness=ds["modal_stiffness"].values.copy(),
+                   phi_r=ds["phi_r"].values.copy())
+
+    @classmethod
+    def from_netcdf(cls, path) -> PadBasis:
+        """Read a basis written by :meth:`to_netcdf`."""
+        with xr.open_dataset(path) as ds:
+            return cls.from_dataset(ds.load())
+
+    def equals(self, other: PadBasis, rtol: float = 0.0) -> bool:
+        """Field-by-field comparison (arrays with ``np.allclose(rtol)``)."""
+        for f in fields(self):
+            a, b = getattr(self, f.name), getattr(other, f.name)
+            if isinstance(a, np.ndarray):
+                if a.shape != np.shape(b) or not np.allclose(a, b, rtol=rtol, atol=0):
+                    return False
+            elif isinstance(a, float):
+                if not np.isclose(a, b, rtol=rtol, atol=0):
+                    return False
+            elif a != b:
+                return False
+        return True
+
+
+def _check_film_mesh(film_mesh: FilmMesh, radius: float, arc: float, offset: float,
+                     width: float) -> None:
+    tol = 1e-9
+    if abs(film_mesh.radius - radius) > tol * radius:
+        raise ValueError(f"radius: {radius} m does not match film_mesh.radius {film_mesh.radius} m")
+    if abs(film_mesh.arc_length - radius * arc) > tol * radius * arc:
+        raise ValueError(f"arc: {arc} rad does not match the film mesh arc length "
+                         f"{film_mesh.arc_length} m / R")
+    if film_mesh.pivot_line < 0:
+        raise ValueError("film_mesh: no node line on the pivot (build_film_mesh(pivot_line=True))")
+    y_piv = film_mesh.y_lines[film_mesh.pivot_line]
+    if abs(y_piv - offset * radius * arc) > 1e-9 * radius * arc:
+        raise ValueError(f"offset: {offset} does not match the film mesh pivot line "
+                         f"({y_piv / (radius * arc)})")
+    w_mesh = 2 * film_mesh.z_lines[-1] if film_mesh.half else film_mesh.z_lines[-1] - film_mesh.z_lines[0]
+    if abs(w_mesh - width) > tol * width:
+        raise ValueError(f"width: {width} m does not match the film mesh width {w_mesh} m")
+
+
+def build_pad_basis(*, radius: float, pad_clearance: float, assembled_clearance: float, arc: float,
+                    offset: float, thickness: float, width: float, youngs_modulus: float,
+                    poisson_ratio: float, density: float, film_mesh: FilmMesh, n_radial: int = 4,
+                    n_modes: int = 2, shift: float = DEFAULT_SHIFT,
+                    return_mesh: bool = False) -> PadBasis | tuple[PadBasis, PadMesh]:
+    """Pseudo-modal basis of a tilting pad (tilt + n_modes − 1 bending modes).
+
+    Parameters
+    ----------
+    radius : journal radius R [m].
+    pad_clearance : C_p = R_s − R [m]. assembled_clearance : C_b [m].
+    arc : pad arc α0 [rad]. offset : pivot offset γ (fraction of the arc from the leading edge).
+    thickness : pad thickness Δs [m]. width : full pad width L [m].
+    youngs_modulus [Pa], poisson_ratio [-], density [kg/m³] : pad material.
+    film_mesh : the bearing's Q8 film mesh of one pad (half or full), with a pivot node line; the pad
+        mesh's film face is this mesh.
+    n_radial : Hex20 elements through the thickness.
+    n_modes : basis size including the tilt (1 = rigid pad).
+    shift : eigsh shift σ < 0 [rad²/s²].
+    return_mesh : also return the :class:`PadMesh` (for conduction/thermal models on the same mesh).
+
+    Returns
+    -------
+    PadBasis (and the PadMesh if ``return_mesh``).
+    """
+    _check_film_mesh(film_mesh, radius, arc, offset, width)
+    mesh = build_pad_mesh(film_mesh, pad_clearance=pad_clearance,
+                          assembled_clearance=assembled_clearance, thickness=thickness,
+                          n_radial=n_radial)
+    K, M = elasticity_matrices(mesh, youngs_modulus, poisson_ratio, density)
+    modes = pseudo_modal_basis(mesh, K, M, n_modes, shift)
+    f = mesh.volume_factor
+    pad_mass = f * density * float(hex20.volumes(mesh.coords, mesh.conn).sum())
+    names = ("tilt",) + tuple(f"bending{k}" for k in range(1, n_modes))
+    basis = PadBasis(
+        radius=float(radius), pad_clearance=float(pad_clearance),
+        assembled_clearance=float(assembled_clearance), arc=float(arc), offset=float(offset),
+        thickness=float(thickness), width=float(width), youngs_modulus=float(youngs_modulus),
+        poisson_ratio=float(poisson_ratio), density=float(density), n_radial=int(n_radial),
+        half=bool(film_mesh.half), y_lines=np.array(film_mesh.y_lines),
+        z_lines=np.array(film_mesh.z_lines), mode_names=names,
+        frequencies_hz=modes.frequencies_hz, modal_mass=f * modes.modal_mass,
+        modal_stiffness=f * modes.modal_stiffness, phi_r=modes.phi_r, r_pivot=mesh.r_pivot,
+        pad_mass=pad_mass, tilt_eigenvalue=float(modes.eigenvalues[0]),
+        tilt_shape_error=modes.tilt_shape_error)
+    return (basis, mesh) if return_mesh else basis

@@ -1,0 +1,128 @@
+"""Pad eigenmodes and the pseudo-modal basis (paper eq. 6–7; PHYSICS.md §4.3–4.4).
+
+Eigenmodes of the constrained pad (line pivot, symmetry plane) by shift-invert Lanczos
+(``scipy.sparse.linalg.eigsh``) with a *negative* shift σ, so that K − σM is positive definite
+although K is singular (the tilt). The shift-invert operator is the nested-dissection LU of
+:mod:`tpjb.pad.linalg`.
+
+Pseudo-modal basis V (columns), all fields of the *modelled* part of the pad:
+
+- column 0, the rigid tilt: the analytic rotation of 1 rad about the pivot line, positive CCW
+  (+z, the rotation sense); so its coordinate is the tilt angle δ [rad], its film-face radial
+  component is −R_piv sin φ_X (outward from the journal positive; φ_X the film node's angle about the
+  bearing centre), and its modal mass is the moment of inertia about the pivot line. The computed
+  first eigenvector is checked against it (``tilt_shape_error``).
+- columns 1…: bending eigenmodes, M-orthogonalised against the tilt and each other, scaled to unit
+  maximum |radial displacement| on the film face (sign: that entry positive, i.e. away from the
+  journal), so their coordinates are in metres.
+
+Modal mass and stiffness are diag(VᵀMV), diag(VᵀKV) of the modelled part; a half model's values are
+half the full pad's (:mod:`tpjb.pad.basis` reports full-pad values).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.sparse as sp
+import scipy.sparse.linalg as sla
+
+from tpjb.mesh.pad import PadMesh, nested_dissection
+from tpjb.pad.elasticity import free_dofs
+from tpjb.pad.linalg import SparseFactor, dof_permutation
+
+DEFAULT_SHIFT = -(2 * np.pi * 1000.0) ** 2
+"""Default eigsh shift σ [rad²/s²]: −(2π·1 kHz)², well below the first bending mode (~10 kHz)."""
+
+
+@dataclass(frozen=True)
+class PadModes:
+    """Pseudo-modal basis of the modelled part of a pad.
+
+    Attributes
+    ----------
+    eigenvalues : (n_modes,) ω² of the constrained FE model [rad²/s²], ascending (tilt ≈ 0 first).
+    shapes : (3 n_nodes, n_modes) basis vectors V (dof = 3·node + component) [m per unit coordinate].
+    modal_mass : (n_modes,) diag(VᵀMV) of the modelled part [kg m²/rad² for the tilt, kg otherwise].
+    modal_stiffness : (n_modes,) diag(VᵀKV) of the modelled part [N m/rad², N/m].
+    phi_r : (n_modes, n_film_nodes) outward radial film-face displacement of each basis vector
+        [m/rad for the tilt, m/m otherwise], film-node order.
+    tilt_shape_error : ‖v₁ − c t‖_M / ‖c t‖_M of the first eigenvector v₁ against the analytic tilt t.
+    offdiagonal : max |VᵀMV − diag| relative to the diagonal (orthogonality check).
+    """
+
+    eigenvalues: np.ndarray
+    shapes: np.ndarray
+    modal_mass: np.ndarray
+    modal_stiffness: np.ndarray
+    phi_r: np.ndarray
+    tilt_shape_error: float
+    offdiagonal: float
+
+    @property
+    def frequencies_hz(self) -> np.ndarray:
+        """Natural frequencies of the basis vectors √(k/m)/2π [Hz] (tilt ≈ 0)."""
+        return np.sqrt(np.maximum(self.modal_stiffness / self.modal_mass, 0.0)) / (2 * np.pi)
+
+
+def film_radial(mesh: PadMesh, u: np.ndarray) -> np.ndarray:
+    """Outward radial film-face component of displacement field(s) u (3 n_nodes[, k]) → (n_film[, k])."""
+    e = mesh.film_radial_directions()
+    uf = np.asarray(u).reshape(mesh.n_nodes, 3, *np.shape(u)[1:])[mesh.film_to_pad]
+    return np.einsum("fc,fc...->f...", e, uf)
+
+
+def eigenmodes(mesh: PadMesh, K: sp.spmatrix, M: sp.spmatrix, n_modes: int,
+               shift: float = DEFAULT_SHIFT) -> tuple[np.ndarray, np.ndarray]:
+    """Lowest ``n_modes`` eigenpairs of the constrained pad.
+
+    Returns eigenvalues (n_modes,) [rad²/s²] ascending and M-orthonormal eigenvectors
+    (3 n_nodes, n_modes) with zeros at the constrained unknowns.
+    """
+    if n_modes < 1:
+        raise ValueError(f"n_modes must be >= 1, got {n_modes}")
+    if not shift < 0:
+        raise ValueError(f"shift must be negative (K is singular), got {shift}")
+    free = free_dofs(mesh)
+    Kf = sp.csr_matrix(K)[free][:, free]
+    Mf = sp.csr_matrix(M)[free][:, free]
+    perm = dof_permutation(nested_dissection(mesh.grid_index), free, 3)
+    fac = SparseFactor((Kf - shift * Mf).tocsc(), perm)
+    w, v = sla.eigsh(Kf, k=n_modes, M=Mf, sigma=shift, which="LM", OPinv=fac.operator())
+    order = np.argsort(w)
+    full = np.zeros((3 * mesh.n_nodes, n_modes))
+    full[free] = v[:, order]
+    return w[order], full
+
+
+def pseudo_modal_basis(mesh: PadMesh, K: sp.spmatrix, M: sp.spmatrix, n_modes: int,
+                       shift: float = DEFAULT_SHIFT) -> PadModes:
+    """Tilt + (n_modes − 1) bending modes, normalised as in the module docstring."""
+    w, v = eigenmodes(mesh, K, M, n_modes, shift)
+    t = mesh.tilt_field().ravel()
+    Mt = M @ t
+    tMt = float(t @ Mt)
+    c = float(Mt @ v[:, 0]) / tMt
+    dv = v[:, 0] - c * t
+    tilt_err = float(np.sqrt(abs(dv @ (M @ dv)) / (c * c * tMt)))
+    V = np.empty_like(v)
+    V[:, 0] = t
+    for k in range(1, n_modes):  # a handful of modes: Gram–Schmidt in the M inner product
+        x = v[:, k].copy()
+        for m in range(k):
+            Vm = V[:, m]
+            x -= Vm * (float(Vm @ (M @ x)) / float(Vm @ (M @ Vm)))
+        r = film_radial(mesh, x)
+        i = int(np.argmax(np.abs(r)))
+        V[:, k] = x / r[i]
+    MV = M @ V
+    KV = K @ V
+    mm = V.T @ MV
+    kk = V.T @ KV
+    diag_m = np.diag(mm).copy()
+    off = mm - np.diag(diag_m)
+    offrel = float(np.max(np.abs(off) / np.sqrt(np.outer(diag_m, diag_m)))) if n_modes > 1 else 0.0
+    return PadModes(eigenvalues=w, shapes=V, modal_mass=diag_m, modal_stiffness=np.diag(kk).copy(),
+                    phi_r=film_radial(mesh, V).T.copy(), tilt_shape_error=tilt_err,
+                    offdiagonal=offrel)

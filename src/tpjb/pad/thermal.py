@@ -1,0 +1,113 @@
+"""Thermal distortion of the pad and thermal growth of the shaft (paper eq. 9, §2.4;
+PHYSICS.md §1.4, §3.6).
+
+Pad: the thermal strain ε_th = α_p (T − T_ref)[1,1,1,0,0,0] gives the load f_th = ∫ Bᵀ D ε_th dV;
+K u = f_th is solved with the pivot-line and symmetry constraints of :mod:`tpjb.pad.elasticity`.
+K is singular in the tilt direction, but a thermal load is self-equilibrated (B annihilates rigid
+motions, so tᵀ f_th = 0): one temporary extra constraint (u_x' = 0 at the back-face leading-edge node
+on the mid-plane) makes the system regular, and the tilt it adds is then removed by the M-orthogonal
+projection u ← u − t (tᵀ M u)/(tᵀ M t), t the rigid tilt field. The film-face *outward radial*
+component of u is what enters h (PHYSICS.md §1.4). The factorisation is built once per mesh and
+material and reused for every temperature field.
+
+T_ref is the temperature at which the clearances are given (default, PHYSICS.md §3.6: the supply
+temperature); the caller passes it.
+
+Shaft: ΔR_sh = α_sh R (T_shaft − T_ref), the uniform radial growth of the journal, which *reduces* h.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.sparse as sp
+
+from tpjb.fem import hex20
+from tpjb.mesh.pad import PadMesh, nested_dissection
+from tpjb.pad.elasticity import constrained_dofs, elasticity_matrices
+from tpjb.pad.linalg import SparseFactor, dof_permutation
+from tpjb.pad.modes import film_radial
+
+
+def shaft_thermal_growth(radius: float, expansion: float, shaft_temperature: float,
+                         reference_temperature: float) -> float:
+    """Radial thermal growth of the journal ΔR_sh = α_sh R (T_shaft − T_ref) [m] (paper eq. 9).
+
+    Parameters
+    ----------
+    radius : journal radius R [m]. expansion : α_sh [1/K].
+    shaft_temperature, reference_temperature : T_shaft, T_ref [K or °C, same unit].
+    """
+    return float(expansion) * float(radius) * (float(shaft_temperature) - float(reference_temperature))
+
+
+@dataclass(frozen=True)
+class ThermalDistortion:
+    """Thermal displacement of the pad with the tilt removed.
+
+    Attributes
+    ----------
+    displacement : (n_nodes, 3) nodal displacement [m] (pad frame).
+    radial_film : (n_film_nodes,) outward radial film-face displacement [m], film-node order: the
+        term u_r^th added to h.
+    tilt_removed : the tilt angle taken out by the projection [rad] (diagnostic; depends on the
+        temporary constraint, not physical).
+    """
+
+    displacement: np.ndarray
+    radial_film: np.ndarray
+    tilt_removed: float
+
+
+class PadThermalModel:
+    """Factorised thermo-elastic pad model.
+
+    Parameters
+    ----------
+    mesh : pad mesh.
+    youngs_modulus [Pa], poisson_ratio [-], expansion α_p [1/K] : pad material.
+    reference_temperature : T_ref [same unit as the temperatures passed to :meth:`solve`].
+    density : only scales M in the tilt projection, which it does not affect (uniform pad).
+    """
+
+    def __init__(self, mesh: PadMesh, youngs_modulus: float, poisson_ratio: float,
+                 expansion: float, reference_temperature: float, density: float = 1.0) -> None:
+        self.mesh = mesh
+        self.E, self.nu, self.alpha = float(youngs_modulus), float(poisson_ratio), float(expansion)
+        self.T_ref = float(reference_temperature)
+        K, M = elasticity_matrices(mesh, youngs_modulus, poisson_ratio, density)
+        self.K, self.M = K, M
+        # temporary constraint against the tilt: u_x' at the back-face leading-edge node nearest
+        # the mid-plane (|y'| large there, and the tilt moves it along x')
+        g = mesh.grid_index
+        col = g[0, :, -1]
+        col = col[col >= 0]
+        extra = int(col[np.argmin(np.abs(mesh.coords[col, 2]))])
+        fixed = np.union1d(constrained_dofs(mesh), [3 * extra])
+        self.free = np.setdiff1d(np.arange(3 * mesh.n_nodes), fixed)
+        Kff = sp.csr_matrix(K)[self.free][:, self.free]
+        perm = dof_permutation(nested_dissection(mesh.grid_index), self.free, 3)
+        self._factor = SparseFactor(Kff.tocsc(), perm)
+        self._asm = hex20.VectorAssembler(mesh.conn, mesh.n_nodes, 3)
+        t = mesh.tilt_field().ravel()
+        self._t = t
+        self._Mt = M @ t
+        self._tMt = float(t @ self._Mt)
+
+    def load(self, temperature: np.ndarray) -> np.ndarray:
+        """Thermal load vector f_th (3 n_nodes,) [N] for nodal temperatures (n_nodes,)."""
+        dT = np.asarray(temperature, dtype=float) - self.T_ref
+        fe = hex20.thermal_load(self.mesh.coords, self.mesh.conn, self.E, self.nu, self.alpha, dT)
+        return self._asm.vector(fe)
+
+    def solve(self, temperature: np.ndarray | float) -> ThermalDistortion:
+        """Thermal distortion for a nodal temperature field (n_nodes,) or a uniform temperature."""
+        T = np.broadcast_to(np.asarray(temperature, dtype=float), (self.mesh.n_nodes,))
+        f = self.load(T)
+        u = np.zeros(3 * self.mesh.n_nodes)
+        u[self.free] = self._factor.solve(f[self.free])
+        c = float(self._Mt @ u) / self._tMt
+        u -= c * self._t
+        return ThermalDistortion(displacement=u.reshape(-1, 3), radial_film=film_radial(self.mesh, u),
+                                 tilt_removed=c)
