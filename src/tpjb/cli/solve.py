@@ -65,7 +65,8 @@ def summary_table(d: dict[str, Any]) -> str:
         ("eccentricity", f"{d['eccentricity_ratio']:.4f}  attitude {d['attitude_angle_deg']:.2f} deg"),
         ("h_min / p_max", f"{d['h_min_m'] * 1e6:.2f} um / {d['p_max_pa'] / 1e6:.3f} MPa"),
         ("power loss", f"{d['power_loss_w']:.0f} W"),
-        ("flows", f"side {d['flow_side_m3_s'] * 6e4:.3f} L/min, injected {d['flow_injected_m3_s'] * 6e4:.3f} L/min"),
+        ("flows", f"side {d['flow_side_m3_s'] * 6e4:.3f} L/min, "
+                  f"injected {d['flow_injected_m3_s'] * 6e4:.3f} L/min"),
         ("pad tilts", " ".join(f"{t * 1e3:.4f}" for t in d["pad_tilt_rad"]) + " mrad"),
         ("K_red [MN/m]", f"xx {K[0][0] / 1e6:.3f}  xy {K[0][1] / 1e6:.3f}  yx {K[1][0] / 1e6:.3f}  "
                          f"yy {K[1][1] / 1e6:.3f}"),

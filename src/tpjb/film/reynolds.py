@@ -10,7 +10,8 @@ ambient edges, natural on the symmetry plane):
     ∫ h³/μ ∇w·∇p + ∫ a w p = ∫ 6U h ∂ȳw − ∫ 12 w ∂t h + ∫ a w P_inj.
 
 All pads of a bearing share one mesh and are solved as one block-diagonal system (one factorisation).
-Cavitation: ``gumbel`` solves the full-film problem and clips p < 0 in every integral (the
+Cavitation: ``none`` keeps the full-film (Sommerfeld) solution, negative pressures included (for
+verification); ``gumbel`` solves the full-film problem and clips p < 0 in every integral (the
 linearisation masks with H(p0), PHYSICS.md §2.3); ``reynolds`` (Swift–Stieber) solves the
 complementarity problem p ≥ 0, Kp − f ≥ 0, pᵀ(Kp − f) = 0 by a primal–dual active-set method and
 solves the perturbations with p = 0 on the cavitated set.
@@ -36,7 +37,7 @@ from tpjb.fem.quadrature import gauss_square
 from tpjb.film.injection import HoleIntegrals
 from tpjb.mesh.film import FilmMesh
 
-CAVITATION_MODELS = ("gumbel", "reynolds")
+CAVITATION_MODELS = ("gumbel", "reynolds", "none")
 
 
 @dataclass(frozen=True)
@@ -153,7 +154,7 @@ class ReynoldsSystem:
     # -- static problem ------------------------------------------------------------------------
     def solve(self, h: np.ndarray, mu_g: np.ndarray | float, U: float,
               injection: InjectionState | None = None, cavitation: str = "gumbel",
-              p_guess: np.ndarray | None = None) -> FilmState:
+              p_guess: np.ndarray | None = None, dhdt: np.ndarray | None = None) -> FilmState:
         """Solve the static film problem on all pads.
 
         Parameters
@@ -162,8 +163,9 @@ class ReynoldsSystem:
         mu_g : viscosity at the Gauss points (P, ne, nq) or a constant [Pa s].
         U : journal surface speed ΩR [m/s].
         injection : pressure and viscosity of the injected oil, or None without holes.
-        cavitation : ``"gumbel"`` or ``"reynolds"``.
+        cavitation : ``"gumbel"``, ``"reynolds"`` or ``"none"`` (full film).
         p_guess : (P, n) previous solution, to start the active-set iteration.
+        dhdt : (P, n) nodal squeeze velocity ∂h/∂t [m/s] (zero when None).
         """
         if cavitation not in CAVITATION_MODELS:
             raise ValueError(f"cavitation must be one of {CAVITATION_MODELS}, got {cavitation!r}")
@@ -174,19 +176,25 @@ class ReynoldsSystem:
         coef = h_g**3 / mu_g * self.wdet                                   # (P, ne, nq)
         Ke = np.matmul(coef[:, :, None, :], self._grad_pairs[None]).reshape(-1, 8, 8)
         fe = (6.0 * U) * np.matmul(h_g[:, :, None, :], self._couette[None]).reshape(-1, 8)
+        if dhdt is not None:
+            fe = fe - 12.0 * np.einsum("peq,eq,qa->pea", self.at_gauss(dhdt), self.wdet,
+                                       self.N).reshape(-1, 8)
         ab = self.band.matrix(Ke)
         f = self.band.vector(fe)
         if injection is not None and self.holes is not None:
             ab = ab + injection.reaction * self._F_band
             f = f + injection.reaction * injection.pressure * self._F_load_free
-        if cavitation == "gumbel":
+        if cavitation in ("gumbel", "none"):
             free = np.ones(f.size, dtype=bool)
             factor = BandedCholesky(ab, self.n_pads)
             x = factor.solve(f)
             iters = 0
             p_raw = self._expand(x)
-            p = np.maximum(p_raw, 0.0)
-            mask = (p_raw > 0.0).astype(float)
+            if cavitation == "none":
+                p, mask = p_raw, np.ones_like(p_raw)
+            else:
+                p = np.maximum(p_raw, 0.0)
+                mask = (p_raw > 0.0).astype(float)
         else:
             x0 = self._reduce(p_guess) if p_guess is not None else None
             x, free, factor, iters = _active_set(self.band, ab, f, x0, self.n_pads)
