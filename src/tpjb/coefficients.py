@@ -56,11 +56,22 @@ class BearingCoefficients:
         """Full dynamic stiffness ``Z(s) = K + s C + s² M`` (s = iω for harmonic motion)."""
         return self.K + s * self.C + s * s * self.M
 
+    @property
+    def coupled(self) -> np.ndarray:
+        """Mask of the coordinates that carry anything: a pad coordinate whose rows and columns are
+        all zero (an unloaded pad without inertia) is free and decoupled, and is dropped before
+        condensation."""
+        A = np.abs(self.K) + np.abs(self.C) + np.abs(self.M)
+        keep = (A.sum(axis=0) + A.sum(axis=1)) > 0.0
+        keep[:2] = True
+        return keep
+
     def reduced_impedance(self, s: complex) -> np.ndarray:
         """Journal impedance with the pad coordinates condensed, ``Z_uu − Z_us Z_ss⁻¹ Z_su``."""
-        Z = self.impedance(s)
-        if self.n_pad_dofs == 0:
-            return Z[:2, :2]
+        keep = self.coupled
+        Z = self.impedance(s)[np.ix_(keep, keep)]
+        if Z.shape[0] == 2:
+            return Z
         Zuu, Zus, Zsu, Zss = Z[:2, :2], Z[:2, 2:], Z[2:, :2], Z[2:, 2:]
         return Zuu - Zus @ np.linalg.solve(Zss, Zsu)
 
@@ -73,13 +84,16 @@ class BearingCoefficients:
         if omega > 0.0:
             Zr = self.reduced_impedance(1j * omega)
             return Zr.real.copy(), Zr.imag / omega
-        K = self.K
-        if self.n_pad_dofs == 0:
-            return K[:2, :2].copy(), self.C[:2, :2].copy()
+        A = np.abs(self.K) + np.abs(self.C)
+        keep = (A.sum(axis=0) + A.sum(axis=1)) > 0.0      # static: inertia plays no part
+        keep[:2] = True
+        K = self.K[np.ix_(keep, keep)]
+        C = self.C[np.ix_(keep, keep)]
+        if K.shape[0] == 2:
+            return K.copy(), C.copy()
         Kss_inv_Ksu = np.linalg.solve(K[2:, 2:], K[2:, :2])
         Kus_Kss_inv = np.linalg.solve(K[2:, 2:].T, K[:2, 2:].T).T
         Kr = K[:2, :2] - K[:2, 2:] @ Kss_inv_Ksu
-        C = self.C
         Cr = (C[:2, :2] - C[:2, 2:] @ Kss_inv_Ksu - Kus_Kss_inv @ C[2:, :2]
               + Kus_Kss_inv @ C[2:, 2:] @ Kss_inv_Ksu)
         return Kr, Cr

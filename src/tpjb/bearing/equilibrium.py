@@ -106,8 +106,10 @@ def start_tilts(model: BearingModel, X: np.ndarray, cond: FilmConditions, n_scan
     m_lo = np.empty(P)
     m_hi = np.empty(P)
     found = np.zeros(P, dtype=bool)
+    tiny = 1e-10 * float(np.max(np.abs(moments))) if np.any(moments) else 0.0
     for k in range(P):
-        s = np.nonzero((moments[:-1, k] < 0.0) & (moments[1:, k] >= 0.0))[0]
+        # a sign change between numerically zero moments (a pad without pressure) is no root
+        s = np.nonzero((moments[:-1, k] < -tiny) & (moments[1:, k] > tiny))[0]
         if s.size:
             j = s[0]
             hi[k], lo[k] = grid[j, k], grid[j + 1, k]
@@ -184,6 +186,13 @@ def solve_equilibrium(model: BearingModel, cond: FilmConditions, *, load: float,
             message = "converged"
             break
         K, C = model.film_coefficients(state)
+        if has_tilt:
+            # a pad that carries no pressure has a zero tilt row: freeze it as unloaded
+            dead = np.all(K[tilt_idx] == 0.0, axis=1) & ~unloaded
+            if dead.any():
+                unloaded |= dead
+                act = active_mask()
+                rnorm = float(np.max(np.abs(R / scale_r)[act]))
         J = (K + Ks)[np.ix_(act, act)]
         dX = np.zeros(model.n_coords)
         try:

@@ -1,0 +1,259 @@
+"""THD outer loop: temperature → viscosity → equilibrium → energy + mixing (paper §3 steps 2–4;
+PHYSICS.md §5.2).
+
+One outer iteration:
+
+1. viscosity at the Reynolds solver's Gauss points from the current nodal temperatures,
+   μ_g = μ(T_g) with T interpolated (:mod:`tpjb.film.viscosity`, paper eq. 5);
+2. static equilibrium of journal and pads with that viscosity frozen
+   (:func:`tpjb.bearing.equilibrium.solve_equilibrium`, started from the previous position);
+3. the film energy equation of every pad (:class:`tpjb.film.energy.FilmEnergy`, one factorisation
+   per pad) iterated with the groove mixing balance around the bearing
+   (:func:`tpjb.film.mixing.iterate_mixing`, to 0.01 K);
+4. relaxation T ← T + ω (T_new − T) (ω = 0.5 default).
+
+Converged when max |T_new − T| < ``tol_temperature`` (0.05 K) and the change of the coordinates
+between outer iterations is below ``tol_position`` × their natural scale (C_b for lengths, C_b/R_piv
+for tilts). A point that does not converge is returned with ``converged = False`` and the reason.
+
+``thd`` physics: rigid, adiabatic, non-conducting pads and no thermal growth (the film's energy
+equation is adiabatic, as the paper's). The shaft temperature (for the ETHD growth) is the
+area-mean film temperature over all pads (paper §2.4).
+
+Assumptions (documented, PHYSICS.md §3.4): each groove receives Q_s / n_pads of fresh supply at
+T_s; the injected oil comes from a separate line at T_inj (default T_s), so it is not subtracted
+from the groove supply; T_inj also sets μ_inj.
+"""
+
+from __future__ import annotations
+
+import logging
+import math
+import time
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from tpjb.bearing.equilibrium import Equilibrium, FilmConditions, solve_equilibrium
+from tpjb.bearing.model import BearingModel
+from tpjb.film.energy import EnergySolution, FilmEnergy, Injection, OilThermal
+from tpjb.film.mixing import MixingResult, iterate_mixing
+from tpjb.film.reynolds import InjectionState
+from tpjb.film.viscosity import ViscosityLaw, viscosity_law
+
+log = logging.getLogger(__name__)
+
+
+@dataclass
+class ThermalState:
+    """Result of the THD loop at one operating point.
+
+    Attributes
+    ----------
+    equilibrium : last static equilibrium (position, pressure, coefficients).
+    T : (P, n) nodal film temperature per pad [°C].
+    T_mix : (P,) leading-edge (groove) temperature of each pad [°C].
+    energies : per-pad :class:`EnergySolution` of the last energy solve.
+    mixing : last :class:`MixingResult`.
+    mu_g : (P, ne, nq) viscosity at the Reynolds Gauss points used for the last equilibrium [Pa s].
+    converged, iterations, message : outcome of the outer loop.
+    history : one dict per outer iteration (``dT_k``, ``dX``, ``T_max_c``, ``newton``, ``mixing``).
+    """
+
+    equilibrium: Equilibrium
+    T: np.ndarray
+    T_mix: np.ndarray
+    energies: list[EnergySolution]
+    mixing: MixingResult
+    mu_g: np.ndarray
+    converged: bool
+    iterations: int
+    message: str
+    history: list[dict[str, float]] = field(default_factory=list)
+
+    @property
+    def T_max_c(self) -> float:
+        """Maximum film temperature over all pads [°C]."""
+        return float(self.T.max())
+
+    @property
+    def T_mean_c(self) -> float:
+        """Area-mean film temperature over all pads [°C] (= the shaft temperature)."""
+        return float(np.mean([e.T_mean_c for e in self.energies]))
+
+    def summary(self) -> dict[str, Any]:
+        """Per-pad temperatures, flows and powers for the JSON result (SI, °C)."""
+        e = self.energies
+        return {
+            "T_leading_edge_c": [float(t) for t in self.T_mix],
+            "T_trailing_edge_c": [float(s.trailing.T_out_c) for s in e],
+            "T_pad_max_c": [float(s.T_max_c) for s in e],
+            "T_shaft_c": self.T_mean_c,
+            "dissipation_w": [float(s.dissipation) for s in e],
+            "shaft_power_w": [float(s.shaft_power) for s in e],
+            "flow_leading_m3_s": [float(s.leading.inflow) for s in e],
+            "flow_trailing_m3_s": [float(s.trailing.outflow) for s in e],
+            "flow_side_m3_s": [float(s.side.outflow) for s in e],
+            "flow_injected_m3_s": [float(s.injected_flow) for s in e],
+            "flow_drained_m3_s": [float(s.drained_flow) for s in e],
+            "flow_supplied_m3_s": [float(g.Q_supply_used) for g in self.mixing.grooves],
+            "groove_starved": [bool(g.starved) for g in self.mixing.grooves],
+            "energy_residual": [float(s.energy_residual()) for s in e],
+            "outer_iterations": self.iterations,
+            "mixing_sweeps": self.mixing.iterations,
+            "converged": self.converged,
+            "message": self.message,
+        }
+
+
+def oil_thermal(model: BearingModel) -> OilThermal:
+    """The bearing file's oil as :class:`OilThermal`."""
+    o = model.bearing.oil
+    return OilThermal(o.density, o.specific_heat, o.conductivity)
+
+
+def injection_temperature(model: BearingModel) -> float:
+    """T_inj [°C]: the file's ``injection.temperature_c`` or the supply temperature."""
+    b = model.bearing
+    T = b.injection.temperature_c if b.injection is not None else None
+    return float(b.oil.supply_temperature_c if T is None else T)
+
+
+def thermal_equilibrium(model: BearingModel, *, surface_speed: float, load: float, load_angle: float,
+                        injection_pressure: float = 0.0, cavitation: str = "gumbel",
+                        X0: np.ndarray | None = None, first_equilibrium: Equilibrium | None = None,
+                        relaxation: float = 0.5, tol_temperature: float = 0.05,
+                        tol_position: float = 1e-5, max_iter: int = 60,
+                        extra_thickness: np.ndarray | None = None,
+                        energy_options: dict[str, Any] | None = None) -> ThermalState:
+    """THD equilibrium of one operating point (module docstring).
+
+    Parameters
+    ----------
+    model : discrete bearing (mesh, Reynolds system, pad modes).
+    surface_speed : U = ΩR [m/s]. load : W [N] acting in direction ``load_angle`` [rad from +x].
+    injection_pressure : P_inj [Pa] (ignored without holes).
+    cavitation : ``gumbel`` or ``reynolds`` (passed to the Reynolds solver).
+    X0 : start coordinates (default: the equilibrium at μ(T_s), tilts bracketed).
+    first_equilibrium : an already solved equilibrium at μ(T_s) to start from (e.g. the lead's
+        two-level solve); skips step 2 of the first iteration.
+    relaxation : ω of the temperature update. tol_temperature : [K]. tol_position : relative.
+    max_iter : outer iterations.
+    extra_thickness : (P, n) fixed thermal distortion/growth added to h [m] (ETHD hook).
+    energy_options : keywords for :class:`FilmEnergy` (e.g. ``discontinuity_capturing``).
+    """
+    b = model.bearing
+    P, mesh, rs = model.n_pads, model.mesh, model.reynolds
+    law: ViscosityLaw = viscosity_law(b.oil.viscosity_points)
+    oil = oil_thermal(model)
+    Ts = float(b.oil.supply_temperature_c)
+    T_inj = injection_temperature(model)
+    mu_inj = float(law(T_inj))
+    has_holes = b.injection is not None and b.injection.holes_per_pad > 0
+    inj_state = InjectionState(injection_pressure, mu_inj, b.injection.length) if has_holes else None
+    inj = (Injection(b.hole_centres(), b.injection.diameter, b.injection.length, injection_pressure,
+                     mu_inj, T_inj) if has_holes else None)
+    Qg = b.oil.supply_flow / P
+    mix_model = b.thermal.mixing
+    lam = b.thermal.hot_oil_carry_over
+    scale_x = model.coordinate_scales()
+    opts = dict(energy_options or {})
+
+    T = np.full((P, mesh.n_nodes), Ts)
+    T_mix = np.full(P, Ts)
+    X = None if X0 is None else np.array(X0, dtype=float)
+    history: list[dict[str, float]] = []
+    converged, message = False, f"THD loop did not converge in {max_iter} outer iterations"
+    eq = first_equilibrium
+    energies: list[EnergySolution] = []
+    mix: MixingResult | None = None
+    mu_g = law(rs.at_gauss(T))
+    it = 0
+    for it in range(1, max_iter + 1):
+        mu_g = law(rs.at_gauss(T))
+        cond = FilmConditions(surface_speed=surface_speed, viscosity=mu_g, injection=inj_state,
+                              cavitation=cavitation, extra_thickness=extra_thickness)
+        if not (it == 1 and first_equilibrium is not None):
+            eq = solve_equilibrium(model, cond, load=load, load_angle=load_angle, X0=X,
+                                   scan_tilts=X is None)
+        assert eq is not None
+        if not eq.converged:
+            message = f"equilibrium failed at outer iteration {it}: {eq.message}"
+            break
+        dX = math.inf if X is None else float(np.max(np.abs((eq.X - X) / scale_x)))
+        X = eq.X.copy()
+        st = eq.state
+        mu_nodal = law(T)
+        pads = [FilmEnergy(mesh, st.h[k], st.p[k], mu_nodal[k], surface_speed, oil, inj, **opts)
+                for k in range(P)]
+        mix = iterate_mixing(lambda k, Tle, pads=pads: pads[k].solve(Tle), P, Ts, Qg,
+                             model=mix_model, carry_over=lam, T_start_c=T_mix)
+        energies = mix.solutions
+        T_new = np.stack([s.T_c for s in energies])
+        dT = float(np.max(np.abs(T_new - T)))
+        T = T + relaxation * (T_new - T)
+        T_mix = mix.T_mix_c.copy()
+        history.append({"dT_k": dT, "dX": dX, "T_max_c": float(T_new.max()),
+                        "newton": float(eq.iterations), "mixing": float(mix.iterations)})
+        log.info("THD iteration %d: max|dT| = %.3g K, dX = %.3g, T_max = %.2f C", it, dT, dX,
+                 T_new.max())
+        if dT < tol_temperature and dX < tol_position:
+            converged, message = True, "converged"
+            T = T_new
+            break
+        if not np.all(np.isfinite(T)):
+            message = f"non-finite temperature at outer iteration {it}"
+            break
+    if mix is None or eq is None:
+        raise RuntimeError(message)
+    if not mix.converged:
+        message += "; groove mixing not converged"
+    return ThermalState(equilibrium=eq, T=T, T_mix=T_mix, energies=energies, mixing=mix, mu_g=mu_g,
+                        converged=converged, iterations=it, message=message, history=history)
+
+
+def solve_point_thd(bearing, *, speed_rpm: float, load_n: float, load_angle_deg: float = 270.0,
+                    p_inj_bar: float = 0.0, cavitation: str = "gumbel", **options: Any):
+    """``solve_point`` for ``physics="thd"``: a :class:`tpjb.bearing.solve.BearingResult` with the
+    temperature outputs filled in (``T_max_c``, ``T_mean_c``, ``thermal``, ``fields["temperature"]``).
+
+    The first equilibrium is the lead's two-level isothermal solve at μ(T_s); the loop then runs on
+    the bearing's own mesh. ``options`` go to :func:`thermal_equilibrium`.
+    """
+    from tpjb.bearing import solve as S   # the isothermal driver (lead); private helpers used
+
+    op = S.OperatingPoint.from_user(speed_rpm, load_n, load_angle_deg, p_inj_bar)
+    solved, sign, load_angle = bearing, 1.0, op.load_angle
+    if bearing.rotation == "cw":
+        solved, sign, load_angle = S.mirrored(bearing), -1.0, -op.load_angle
+    model = S.bearing_model(solved, "fine")
+    S.bearing_model(solved, "coarse")
+    t0 = time.perf_counter()
+    law = viscosity_law(bearing.oil.viscosity_points)
+    Ts = bearing.oil.supply_temperature_c
+    inj = None
+    if bearing.injection is not None:
+        inj = InjectionState(op.injection_pressure, float(law(injection_temperature(model))),
+                             bearing.injection.length)
+    U = op.speed * bearing.journal_radius
+    cond0 = FilmConditions(surface_speed=U, viscosity=float(law(Ts)), injection=inj,
+                           cavitation=cavitation)
+    eq0 = S._two_level_equilibrium(solved, cond0, op.load, load_angle, None)
+    th = thermal_equilibrium(model, surface_speed=U, load=op.load, load_angle=load_angle,
+                             injection_pressure=op.injection_pressure, cavitation=cavitation,
+                             X0=eq0.X if eq0.converged else None, **options)
+    eq = th.equilibrium
+    if eq.K_film is None:      # coefficients at the final state (viscosity frozen)
+        eq.K_film, eq.C_film = model.film_coefficients(eq.state)
+    result = S._result(solved, model, eq, op, "thd", cavitation, sign)
+    result.bearing = bearing
+    result.converged = bool(th.converged and eq.converged)
+    result.message = th.message if not th.converged else eq.message
+    result.iterations = th.iterations
+    result.T_max_c = th.T_max_c
+    result.T_mean_c = th.T_mean_c
+    result.thermal = th.summary()
+    result.fields["temperature"] = th.T.copy()
+    result.wall_time = time.perf_counter() - t0
+    return result
