@@ -106,8 +106,8 @@ def test_rotating_pivots_and_load_rotates_coefficients(coarse_paper):
 
 
 def test_clockwise_bearing_is_the_mirror_image(coarse_paper):
-    cw = replace(coarse_paper, rotation="cw",
-                 pads=replace(coarse_paper.pads, pivot_angles=tuple(np.pi - a for a in coarse_paper.pads.pivot_angles)))
+    mirrored_pivots = tuple(np.pi - a for a in coarse_paper.pads.pivot_angles)
+    cw = replace(coarse_paper, rotation="cw", pads=replace(coarse_paper.pads, pivot_angles=mirrored_pivots))
     r_ccw = solve_point(coarse_paper, speed_rpm=9000, load_n=1918, viscosity_pa_s=0.014)
     r_cw = solve_point(cw, speed_rpm=9000, load_n=1918, viscosity_pa_s=0.014)
     # mirror about the y axis: x → −x

@@ -2,8 +2,8 @@
 
 import numpy as np
 
-from tpjb.config import load_bearing
 from tpjb.bearing.model import film_mesh_for
+from tpjb.config import load_bearing
 
 PAPER = "config/bearings/cerda-varela-santos-2012.yaml"
 

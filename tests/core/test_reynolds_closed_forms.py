@@ -64,7 +64,7 @@ def test_long_bearing_full_sommerfeld():
     b = plain_bearing(radius=R, clearance=C, length=0.02, pad_arc_deg=360, centres_deg=(0.0,),
                       circumferential=96, axial=2)
     m = BearingModel(b)
-    m.mesh.__dict__  # frozen dataclass; build a 1-D variant with natural side edges
+    # a 1-D variant: natural (∂p/∂z = 0) side edges
     mesh1d = replace(m.mesh, side=np.zeros(0, dtype=np.int64))
     m = BearingModel(b, mesh=mesh1d)
     # groove (pad edges, p = 0) at θ = 180°: journal displaced towards θ = 0, so the ambient line
