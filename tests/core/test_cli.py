@@ -1,0 +1,42 @@
+"""``tpjb solve``: the JSON contract of DESIGN.md §6 and one-line errors with exit status 2."""
+
+import json
+import subprocess
+import sys
+
+PAPER = "config/bearings/cerda-varela-santos-2012.yaml"
+KEYS = ["converged", "iterations", "journal_position_m", "eccentricity_ratio", "attitude_angle_deg",
+        "h_min_m", "p_max_pa", "T_max_c", "T_mean_c", "power_loss_w", "flow_side_m3_s",
+        "flow_injected_m3_s", "pad_tilt_rad", "K_reduced_n_m", "C_reduced_n_s_m", "dofs", "K_full",
+        "C_full", "M_full", "wall_time_s"]
+
+
+def _run(*args):
+    return subprocess.run([sys.executable, "-m", "tpjb.cli", *args], capture_output=True, text=True)
+
+
+def test_solve_writes_the_contract(tmp_path):
+    out = tmp_path / "r.json"
+    p = _run("solve", PAPER, "--speed-rpm", "9000", "--load-n", "1918", "--physics", "isothermal",
+             "--viscosity-pa-s", "0.014", "--mesh-circumferential", "20", "--mesh-axial", "6",
+             "--out", str(out))
+    assert p.returncode == 0, p.stderr
+    d = json.loads(out.read_text())
+    for k in KEYS:
+        assert k in d
+    assert d["converged"] is True
+    assert d["dofs"] == ["x", "y"] + [f"pad{k}_tilt" for k in range(1, 6)]
+    assert len(d["K_full"]) == 7 and len(d["M_full"][6]) == 7
+    assert len(d["pad_tilt_rad"]) == 5
+    assert d["attitude_angle_deg"] is not None and 0 < d["eccentricity_ratio"] < 1
+
+
+def test_bad_input_is_one_line_and_exit_2(tmp_path):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text(open(PAPER).read().replace("assembled_clearance_um: 102", "assembled_clearance_um: -5"))
+    p = _run("solve", str(bad), "--speed-rpm", "9000", "--load-n", "1918")
+    assert p.returncode == 2
+    assert "assembled_clearance_um" in p.stderr and "Traceback" not in p.stderr
+    assert len(p.stderr.strip().splitlines()) == 1
+    p = _run("solve", str(tmp_path / "missing.yaml"), "--speed-rpm", "9000", "--load-n", "1918")
+    assert p.returncode == 2 and "not found" in p.stderr

@@ -1,0 +1,101 @@
+"""Bad input gets a ConfigError that names the field, the value and what is allowed (issue 2, item 2)."""
+
+import copy
+
+import pytest
+import yaml
+
+from tpjb.bearing.solve import solve_point
+from tpjb.config import ConfigError, bearing_from_dict, load_bearing
+
+PAPER = "config/bearings/cerda-varela-santos-2012.yaml"
+
+
+@pytest.fixture(scope="module")
+def paper_dict():
+    with open(PAPER) as fh:
+        return yaml.safe_load(fh)
+
+
+def test_paper_bearing_in_si(paper_dict):
+    b = bearing_from_dict(paper_dict)
+    assert b.journal_radius == pytest.approx(0.0508)
+    assert b.pad_clearance == pytest.approx(121e-6)
+    assert b.preload == pytest.approx(1 - 102 / 121)
+    assert b.oil.beta == pytest.approx(0.034657359, rel=1e-8)
+    assert b.oil.viscosity(60.0) == pytest.approx(0.014, rel=1e-12)
+    assert b.pivot_radius == pytest.approx(0.061214)
+
+
+def _set(d, path, value):
+    keys = path.split(".")
+    for k in keys[:-1]:
+        d = d[k]
+    if value is _DELETE:
+        del d[keys[-1]]
+    else:
+        d[keys[-1]] = value
+
+
+_DELETE = object()
+
+BAD = [
+    ("colour", "blue", "colour", "unknown key"),
+    ("pads.colour", "blue", "pads.colour", "unknown key"),
+    ("journal_radius_mm", _DELETE, "journal_radius_mm", "missing"),
+    ("journal_radius_mm", "fifty", "journal_radius_mm", "number"),
+    ("assembled_clearance_um", -102, "assembled_clearance_um", "(0, inf]"),
+    ("assembled_clearance_um", 0, "assembled_clearance_um", "(0, inf]"),
+    ("pads.pad_radius_mm", 50.7, "pads.pad_radius_mm", "C_p"),
+    ("pads.pad_radius_mm", 50.85, "pads.pad_radius_mm", "preload"),
+    ("pads.offset", 1.0, "pads.offset", "(0, 1)"),
+    ("pads.offset", 0.0, "pads.offset", "(0, 1)"),
+    ("pads.arc_deg", 0, "pads.arc_deg", "(0, 360]"),
+    ("pads.arc_deg", 80, "pads.arc_deg", "overlap"),
+    ("pads.pivot_angles_deg", [60, 132], "pads.pivot_angles_deg", "list of 5"),
+    ("pads.type", "rocking", "pads.type", "one of"),
+    ("injection.diameter_mm", 0, "injection.diameter_mm", "(0, inf]"),
+    ("injection.positions", [[0.02, 0.0]], "injection.positions[0]", "leaves the pad"),
+    ("injection.positions", [[0.5, 21.0]], "injection.positions[0]", "leaves the pad"),
+    ("oil.viscosity_points", [[40, -0.028], [80, 0.007]], "oil.viscosity_points[0][1]", "(0, inf]"),
+    ("oil.viscosity_points", [[40, 0.007], [80, 0.028]], "oil.viscosity_points", "fall"),
+    ("oil.viscosity_points", [[40, 0.028]], "oil.viscosity_points", "at least two"),
+    ("pad_material.poisson_ratio", 0.5, "pad_material.poisson_ratio", "(-1, 0.5)"),
+    ("mesh.axial", 1, "mesh.axial", "integer"),
+    ("rotation", "sideways", "rotation", "one of"),
+]
+
+
+@pytest.mark.parametrize("path,value,field,allowed", BAD, ids=[f"{b[0]}={b[1]}" for b in BAD])
+def test_bad_bearing_field_is_named(paper_dict, path, value, field, allowed):
+    d = copy.deepcopy(paper_dict)
+    _set(d, path, value)
+    with pytest.raises(ConfigError) as info:
+        bearing_from_dict(d)
+    assert info.value.field == field
+    assert allowed in str(info.value)
+
+
+@pytest.mark.parametrize("kw,field", [
+    ({"speed_rpm": float("nan")}, "speed_rpm"),
+    ({"speed_rpm": 0.0}, "speed_rpm"),
+    ({"load_n": float("inf")}, "load_n"),
+    ({"p_inj_bar": -1.0}, "p_inj_bar"),
+    ({"physics": "magic"}, "physics"),
+    ({"cavitation": "elrod"}, "cavitation"),
+    ({"viscosity_pa_s": 0.0}, "viscosity_pa_s"),
+])
+def test_bad_operating_point_is_named(kw, field):
+    b = load_bearing(PAPER, mesh={"circumferential": 12, "axial": 4})
+    args = {"speed_rpm": 9000, "load_n": 1918, **kw}
+    with pytest.raises(ConfigError) as info:
+        solve_point(b, **args)
+    assert info.value.field == field
+
+
+def test_missing_file_and_bad_mesh_override(tmp_path):
+    with pytest.raises(FileNotFoundError):
+        load_bearing(tmp_path / "nope.yaml")
+    with pytest.raises(ConfigError) as info:
+        load_bearing(PAPER, mesh={"circumferentail": 10})
+    assert info.value.field == "mesh.circumferentail"
