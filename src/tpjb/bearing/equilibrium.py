@@ -185,7 +185,7 @@ def solve_equilibrium(model: BearingModel, cond: FilmConditions, *, load: float,
             converged = True
             message = "converged"
             break
-        K, C = model.film_coefficients(state)
+        K = model.film_stiffness(state)
         if has_tilt:
             # a pad that carries no pressure has a zero tilt row: freeze it as unloaded
             dead = np.all(K[tilt_idx] == 0.0, axis=1) & ~unloaded
@@ -234,8 +234,8 @@ def solve_equilibrium(model: BearingModel, cond: FilmConditions, *, load: float,
     else:
         if rnorm < tol:
             converged, message = True, "converged"
+    K, C = model.film_coefficients(state)
     if converged and has_tilt:
-        K, _ = model.film_coefficients(state)
         kdd = np.diag(K)[tilt_idx]
         if np.any(kdd[~unloaded] < 0.0):
             bad = [int(k) + 1 for k in np.nonzero((kdd < 0.0) & ~unloaded)[0]]
@@ -244,7 +244,6 @@ def solve_equilibrium(model: BearingModel, cond: FilmConditions, *, load: float,
     if unloaded.any():
         names = ", ".join(str(int(k) + 1) for k in np.nonzero(unloaded)[0])
         message += f"; unloaded pad(s) {names}: tilt frozen where the pivot moment vanishes"
-    K, C = model.film_coefficients(state)
     return Equilibrium(X=X, state=state, converged=converged, iterations=it, residual=rnorm,
                        message=message, K_film=K, C_film=C)
 

@@ -130,10 +130,12 @@ class BearingModel:
 
     def film_coefficients(self, state: FilmState) -> tuple[np.ndarray, np.ndarray]:
         """Film stiffness and damping (n_coords × n_coords), f = −K q − C q̇ (film part only)."""
-        G = self.sensitivities
-        dp = self.reynolds.perturb(state, G, velocity=False)
-        dv = self.reynolds.perturb(state, G, velocity=True)
-        return self._assemble(dp), self._assemble(dv)
+        dv = self.reynolds.perturb(state, self.sensitivities, velocity=True)
+        return self.film_stiffness(state), self._assemble(dv)
+
+    def film_stiffness(self, state: FilmState) -> np.ndarray:
+        """Film stiffness only (the Newton Jacobian), −∂Q/∂X."""
+        return self._assemble(self.reynolds.perturb(state, self.sensitivities, velocity=False))
 
     def _assemble(self, dp: np.ndarray) -> np.ndarray:
         # I[i, j, k] = ∫_pad k (∂p/∂q_j) g_i dA for field i, column j

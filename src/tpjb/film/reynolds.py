@@ -26,7 +26,7 @@ Both reuse the factorisation of the static operator.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -79,6 +79,7 @@ class FilmState:
     fe: np.ndarray                # (P*ne, 8) Couette element vectors
     injection: InjectionState | None
     active_set_iterations: int = 0
+    cache: dict = field(default_factory=dict)
 
 
 class ReynoldsSystem:
@@ -124,6 +125,7 @@ class ReynoldsSystem:
         self._grad_pairs = np.einsum("eqad,eqbd->eqab", self.dN, self.dN).reshape(
             mesh.n_elements, len(wts), 64)
         self._couette = self.wdet[..., None] * self.dN[..., 0]         # (ne, nq, 8)
+        self._dN_t = np.ascontiguousarray(self.dN.transpose(0, 1, 3, 2))  # (ne, nq, 2, 8)
         self.holes = holes if holes is not None and holes.hole_elements.size else None
         if self.holes is not None:
             import scipy.sparse as sp
@@ -141,11 +143,12 @@ class ReynoldsSystem:
     # -- interpolation -------------------------------------------------------------------------
     def at_gauss(self, nodal: np.ndarray) -> np.ndarray:
         """Nodal fields (..., P, n) → Gauss-point values (..., P, ne, nq)."""
-        return np.einsum("qa,...pea->...peq", self.N, nodal[..., self.mesh.conn])
+        return nodal[..., self.mesh.conn] @ self.N.T
 
     def gradient_at_gauss(self, nodal: np.ndarray) -> np.ndarray:
         """Nodal fields (P, n) → gradients (P, ne, nq, 2) [per m]."""
-        return np.einsum("eqad,pea->peqd", self.dN, nodal[:, self.mesh.conn])
+        x = nodal[:, self.mesh.conn][:, :, None, :, None]                    # (P, ne, 1, 8, 1)
+        return (self._dN_t[None] @ x)[..., 0]
 
     def integrate(self, nodal_a: np.ndarray, nodal_b: np.ndarray) -> np.ndarray:
         """∫ a b dA over each pad's modelled film, both nodal (P, n) → (P,) [no area factor]."""
@@ -214,12 +217,10 @@ class ReynoldsSystem:
         """
         g_g = self.at_gauss(g)                                            # (k, P, ne, nq)
         if velocity:
-            fe = -12.0 * np.einsum("kpeq,qa->kpea", g_g * self.wdet, self.N)
+            fe = -12.0 * ((g_g * self.wdet) @ self.N)                      # (k, P, ne, 8)
         else:
-            fe = (6.0 * state.U) * np.einsum("kpeq,eqa->kpea", g_g * self.wdet, self.dN[..., 0])
-            grad_p0 = self.gradient_at_gauss(state.p_raw)                # (P, ne, nq, 2)
-            c = 3.0 * state.h_g**2 / state.mu_g * self.wdet               # (P, ne, nq)
-            fe -= np.einsum("kpeq,eqad,peqd->kpea", g_g * c, self.dN, grad_p0)
+            fe = (6.0 * state.U) * (g_g[..., None, :] @ self._couette[None, None])[..., 0, :]
+            fe -= ((g_g * self._p0_term(state))[..., None, :] @ self._p0_grad(state)[None])[..., 0, :]
         k = g.shape[0]
         fe = np.moveaxis(fe, 0, -1).reshape(-1, 8, k)                      # (P*ne, 8, k)
         rhs = self.band.vector(fe)                                         # (n_red, k)
@@ -227,6 +228,19 @@ class ReynoldsSystem:
         x = state.factor.solve(rhs)
         out = np.stack([self._expand(x[:, j]) for j in range(k)])
         return out * state.mask[None]
+
+    def _p0_term(self, state: FilmState) -> np.ndarray:
+        """3h²/μ · |J|w at the Gauss points (P, ne, nq), cached on the state."""
+        if state.cache.get("c3") is None:
+            state.cache["c3"] = 3.0 * state.h_g**2 / state.mu_g * self.wdet
+        return state.cache["c3"]
+
+    def _p0_grad(self, state: FilmState) -> np.ndarray:
+        """∇N_a·∇p0 at the Gauss points (P, ne, nq, 8), cached on the state."""
+        if state.cache.get("gp0") is None:
+            grad_p0 = self.gradient_at_gauss(state.p_raw)                 # (P, ne, nq, 2)
+            state.cache["gp0"] = (self.dN[None] @ grad_p0[..., None])[..., 0]
+        return state.cache["gp0"]
 
     # -- post-processing -----------------------------------------------------------------------
     def boundary_outflows(self, state: FilmState) -> dict[str, np.ndarray]:
