@@ -17,6 +17,8 @@ rad, positive CCW; q[k ≥ 1] bending amplitudes in m):
 
 from __future__ import annotations
 
+import logging
+import time
 from dataclasses import dataclass, fields
 
 import numpy as np
@@ -28,6 +30,8 @@ from tpjb.mesh.film import FilmMesh
 from tpjb.mesh.pad import PadMesh, build_pad_mesh
 from tpjb.pad.elasticity import elasticity_matrices
 from tpjb.pad.modes import DEFAULT_SHIFT, pseudo_modal_basis
+
+log = logging.getLogger(__name__)
 
 _SCALARS = {  # name: (units, long_name)
     "radius": ("m", "journal radius R"),
@@ -227,11 +231,18 @@ def build_pad_basis(*, radius: float, pad_clearance: float, assembled_clearance:
     PadBasis (and the PadMesh if ``return_mesh``).
     """
     _check_film_mesh(film_mesh, radius, arc, offset, width)
+    t0 = time.perf_counter()
     mesh = build_pad_mesh(film_mesh, pad_clearance=pad_clearance,
                           assembled_clearance=assembled_clearance, thickness=thickness,
                           n_radial=n_radial)
+    t1 = time.perf_counter()
     K, M = elasticity_matrices(mesh, youngs_modulus, poisson_ratio, density)
+    t2 = time.perf_counter()
     modes = pseudo_modal_basis(mesh, K, M, n_modes, shift)
+    t3 = time.perf_counter()
+    log.info("pad basis: %d Hex20 elements, %d dofs; mesh %.2f s, assembly %.2f s, "
+             "eigensolve (%d modes) %.2f s", mesh.n_elements, 3 * mesh.n_nodes, t1 - t0, t2 - t1,
+             n_modes, t3 - t2)
     f = mesh.volume_factor
     pad_mass = f * density * float(hex20.volumes(mesh.coords, mesh.conn).sum())
     names = ("tilt",) + tuple(f"bending{k}" for k in range(1, n_modes))
