@@ -4,7 +4,7 @@ the closed form of an annular sector (``conftest.sector_mass_inertia``).
 
 Tolerance of the integrals: nodes are on the exact circles; between them the quadratic edges deviate
 from the arcs by O(Δψ⁴) relative (Δψ = element angle); for 10 circumferential elements over 60°
-(Δψ = 0.105) the measured volume error is ~3e-7, and it falls ~16× per halving (checked below).
+(Δψ = 0.105) the measured volume error is 2.5e-7, and it falls 16× per halving (checked: > 10×).
 """
 
 import numpy as np
