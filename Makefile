@@ -15,8 +15,7 @@ $(STAMP): pyproject.toml
 	touch $(STAMP)
 
 run: $(STAMP)
-	$(BIN)/tpjb solve config/bearings/cerda-varela-santos-2012.yaml --speed-rpm 9000 --load-n 1918 \
-	    --physics isothermal --viscosity-pa-s 0.014 --summary
+	$(BIN)/snakemake --cores $(CORES) --workflow-profile workflow/profiles/default
 
 test: $(STAMP)
 	$(BIN)/python -m pytest -q

@@ -3,17 +3,19 @@
 bearings:
   bearing2:
     file: config/bearings/cerda-varela-santos-2012.yaml
-    # Static load [N]; null takes it from the rotor's static solution (rotor_static). The paper's
-    # 391 kg rotor on two bearings gives about 1918 N each.
-    load_n: 1918.0
-    load_angle_deg: 270          # load acts in -y (between... on pad 4 at 276 deg)
-    rotor_nodes: []              # rotor nodes this database serves, e.g. [8, 50]
+    # Static load [N]; null takes it from the rotor's static solution (rotor_static): the 391 kg
+    # rotor on its two bearings, about 1918 N each (the mean of the two serves both).
+    load_n: null
+    load_angle_deg: 270          # load acts in -y, close to pad 4's pivot (276 deg)
+    rotor_nodes: [8, 50]         # rotor nodes this database serves (bearing 1 = bearing 2)
 
 solver:
-  physics: ethd                  # isothermal | thd | ethd
-  modes_per_pad: 1               # bending modes per pad besides the tilt
+  # The paper's runs are ETHD; until tpjb.bearing.solve_point accepts thermal physics the default run is
+  # isothermal at mu(60 degC) = 0.014 Pa s, a representative film temperature. Switch to thd/ethd here.
+  physics: isothermal            # isothermal | thd | ethd
+  modes_per_pad: 1               # pad coordinates per pad (1 = rigid tilt only; more needs tpjb.pad modes)
   cavitation: gumbel             # the paper's choice; reynolds = Swift-Stieber complementarity
-  viscosity_pa_s: null           # constant viscosity (isothermal only)
+  viscosity_pa_s: 0.014          # constant viscosity (isothermal only); null = mu at the supply temperature
   mesh: null                     # override of the bearing file's mesh block, e.g. {circumferential: 24, axial: 8}
 
 grid:
@@ -32,7 +34,7 @@ surrogate:
   n_restarts: 3
 
 rotor:
-  file: null                     # e.g. config/rotors/cerda-varela-santos-2012.yaml; null skips the rotor stages
+  file: config/rotors/compressor-391kg.yaml   # null skips the rotor stages
   coefficients: database         # database | surrogate
   reduced: false                 # true: 2x2 reduced sets instead of full sets with pad DOFs
   n_modes: 8

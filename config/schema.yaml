@@ -34,7 +34,7 @@ properties:
     default: {}
     properties:
       physics: {enum: [isothermal, thd, ethd], default: ethd}
-      modes_per_pad: {type: integer, minimum: 0, default: 1}
+      modes_per_pad: {type: integer, minimum: 1, default: 1, description: "pad coordinates per pad (1 = rigid tilt only)"}
       cavitation: {enum: [gumbel, reynolds], default: gumbel}
       viscosity_pa_s:
         description: constant viscosity for isothermal physics [Pa s]; null = from the oil's law

@@ -270,7 +270,7 @@ def solve_point_dataset(bearing_file: str | Path, *, speed_rpm: float, p_inj_bar
     t0 = time.perf_counter()
     try:
         if solver is None:
-            from tpjb.bearing import solve_point as solver
+            solver = _solver()
         from tpjb.config import load_bearing
 
         bearing = load_bearing(bearing_file, mesh=dict(mesh) if mesh else None)
@@ -292,24 +292,42 @@ def solve_point_dataset(bearing_file: str | Path, *, speed_rpm: float, p_inj_bar
     return point_dataset(result, speed_rpm=speed_rpm, p_inj_bar=p_inj_bar, attrs=attrs, fields=fields)
 
 
+def _solver() -> Callable[..., Any]:
+    try:
+        from tpjb.bearing import solve_point
+    except ImportError:  # tpjb.bearing without its package __init__ re-export
+        from tpjb.bearing.solve import solve_point
+    return solve_point
+
+
 def fields_dataarrays(fields: Any) -> dict[str, xr.DataArray]:
     """Per-pad nodal fields of a solver result as DataArrays with dims ``(pad, node)``.
 
     Accepts a sequence (one entry per pad) of mappings, or a mapping name → (n_pad, n_node)
-    array. Recognised names: ``theta`` [rad], ``z`` [m], ``pressure`` [Pa], ``film_thickness``
-    [m], ``temperature`` [degC]; others are kept with unit ``1``. Pads with different node counts
-    are padded with NaN. Unknown shapes are skipped (with a log message), never fatal.
+    array, where a 1-D (n_node,) array is shared by all pads. Recognised names: ``theta`` [rad],
+    ``z`` [m], ``pressure`` [Pa], ``film_thickness`` [m], ``temperature`` [degC]; others are kept
+    with unit ``1``. Pads with different node counts are padded with NaN. Unknown shapes are
+    skipped (with a log message), never fatal.
     """
     if fields is None:
         return {}
     units = {"theta": ("rad", "node angle from +x"), "z": ("m", "node axial coordinate"),
+             "y": ("m", "node circumferential coordinate from the leading edge"),
              "pressure": ("Pa", "film pressure"), "film_thickness": ("m", "film thickness"),
              "h": ("m", "film thickness"), "temperature": ("degree_Celsius", "film temperature"),
              "T": ("degree_Celsius", "film temperature"), "p": ("Pa", "film pressure")}
     try:
         if isinstance(fields, Mapping):
-            per_name = {k: [np.asarray(a, dtype=float).reshape(-1) for a in v] for k, v in fields.items()
-                        if v is not None}
+            arrays = {k: np.asarray(v, dtype=float) for k, v in fields.items() if v is not None}
+            n_pad = next((a.shape[0] for a in arrays.values() if a.ndim == 2), 1)
+            per_name = {}
+            for k, a in arrays.items():
+                if a.ndim == 1:  # shared by every pad (e.g. the axial coordinate)
+                    a = np.broadcast_to(a, (n_pad, a.size))
+                if a.ndim != 2 or a.shape[0] != n_pad:
+                    log.info("field %s with shape %s not stored", k, a.shape)
+                    continue
+                per_name[k] = list(a)
         else:
             pads = [dict(p) if isinstance(p, Mapping) else vars(p) for p in fields]
             names = [k for k in pads[0] if all(k in p for p in pads)]

@@ -158,6 +158,13 @@ def paper_figure_inputs(wildcards):
             "fields": fields, "rotor": rotor}
 
 
+# Cheap bookkeeping rules run in the main Snakemake process on a cluster, not as SLURM jobs.
+localrules:
+    all,
+    rotor_static,
+    report,
+
+
 wildcard_constraints:
     bearing="[A-Za-z0-9_-]+",
     rpm=r"\d+",

@@ -9,7 +9,7 @@ logging.basicConfig(filename=snakemake.log[0], level=logging.INFO, force=True,
                     format="%(asctime)s %(levelname)s %(name)s: %(message)s")
 
 from tpjb import export, rotor  # noqa: E402
-from tpjb.plots import paper  # noqa: E402
+from tpjb.plots.rotor import campbell_figure  # noqa: E402
 
 p = snakemake.params
 sources = export.load_sources({b: snakemake.input[b] for b in p.bearing_nodes})
@@ -20,4 +20,5 @@ camp = rotor.campbell(system, speeds, p.p_inj_bar, n_modes=p.n_modes, reduced=p.
 ds = export.campbell_dataset(camp, p.p_inj_bar, {"rotor_file": snakemake.input.rotor,
                                                  "coefficients": p.coefficients})
 export.write_dataset(ds, snakemake.output.nc)
-paper.campbell_figure(ds, rf.speed_range_rpm).savefig(snakemake.output.fig)
+campbell_figure(camp, snakemake.output.fig, rf.speed_range_rpm,
+                title=f"Campbell diagram, {p.p_inj_bar:g} bar injection ({p.coefficients})")

@@ -9,7 +9,7 @@ logging.basicConfig(filename=snakemake.log[0], level=logging.INFO, force=True,
                     format="%(asctime)s %(levelname)s %(name)s: %(message)s")
 
 from tpjb import export, rotor  # noqa: E402
-from tpjb.plots import paper  # noqa: E402
+from tpjb.plots.rotor import stability_figure  # noqa: E402
 
 p = snakemake.params
 sources = export.load_sources({b: snakemake.input[b] for b in p.bearing_nodes})
@@ -19,4 +19,4 @@ speeds = np.linspace(p.speeds["start"], p.speeds["stop"], p.speeds["num"])
 smap = rotor.stability_map(system, speeds, [p.p_inj_bar], n_modes=p.n_modes, reduced=p.reduced)
 ds = export.stability_dataset(smap, {"rotor_file": snakemake.input.rotor, "coefficients": p.coefficients})
 export.write_dataset(ds, snakemake.output.nc)
-paper.stability_figure([ds], rf.speed_range_rpm).savefig(snakemake.output.fig)
+stability_figure(smap, snakemake.output.fig, rf.speed_range_rpm)

@@ -43,6 +43,11 @@ def fields_figure(points: Mapping[float, xr.Dataset], speed_rpm: float,
     names : fields to show, one column each.
     """
     ps = sorted(points)
+    names = [n for n in names if any(f"field_{n}" in points[p] for p in ps)]
+    has_h = any("field_film_thickness" in points[p] for p in ps)
+    if "temperature" not in names and "film_thickness" not in names and has_h:
+        names.append("film_thickness")  # isothermal runs have no temperature field
+    names = names or ["pressure"]
     fig = Figure(figsize=(5.2 * len(names), 2.2 * len(ps) + 0.6), layout="constrained")
     axes = np.atleast_2d(fig.subplots(len(ps), len(names), squeeze=False))
     for j, name in enumerate(names):
@@ -66,7 +71,7 @@ def fields_figure(points: Mapping[float, xr.Dataset], speed_rpm: float,
             ax.set_title(f"{ax.get_title()} — {p:g} bar" + ("" if ok else " (NOT CONVERGED)"), fontsize=9)
             if cs is not None:
                 fig.colorbar(cs, ax=ax, shrink=0.9)
-    fig.suptitle(f"Film pressure and temperature at {speed_rpm:g} rpm")
+    fig.suptitle(f"Film {' and '.join(n.replace('_', ' ') for n in names)} at {speed_rpm:g} rpm")
     return fig
 
 
@@ -209,20 +214,22 @@ def pick_modes(ds: xr.Dataset) -> tuple[int, int]:
 def damping_figure(datasets: Sequence[xr.Dataset]) -> Figure:
     """Damping ratios of two rotor modes against speed per injection pressure (paper Fig. 11).
 
-    The modes are chosen on the first dataset (normally 0 bar) by :func:`pick_modes` and followed in
-    the others by their tracked index.
+    The two modes are chosen in each dataset (pressure) by :func:`pick_modes`; the legend gives the
+    tracked mode index, so a change of mode between pressures stays visible.
     """
-    m1, m2 = pick_modes(datasets[0])
     fig = Figure(figsize=(11, 4), layout="constrained")
     axes = fig.subplots(1, 2)
-    for ax, m, label in ((axes[0], m1, "mode 1 (least damped)"), (axes[1], m2, "mode 2 (first forward)")):
+    picks = [pick_modes(ds) for ds in datasets]
+    panels = ((axes[0], "mode 1 (least damped)"), (axes[1], "mode 2 (first forward)"))
+    for i, (ax, label) in enumerate(panels):
         for k, ds in enumerate(datasets):
-            if m in ds["mode"].values:
-                ax.plot(ds["speed_rpm"].values, ds["damping_ratio"].sel(mode=m).values, "o-", ms=3,
-                        color=COLORS[k % len(COLORS)], label=f"{ds.attrs.get('p_inj_bar', 0):g} bar")
+            m = picks[k][i]
+            ax.plot(ds["speed_rpm"].values, ds["damping_ratio"].sel(mode=m).values, "o-", ms=3,
+                    color=COLORS[k % len(COLORS)],
+                    label=f"{ds.attrs.get('p_inj_bar', 0):g} bar (tracked mode {m})")
         ax.set_xlabel("speed [rpm]")
         ax.set_ylabel("damping ratio [-]")
-        ax.set_title(f"{label}: tracked mode {m}")
+        ax.set_title(label)
         ax.grid(alpha=0.3)
         ax.legend(fontsize=8)
     return fig

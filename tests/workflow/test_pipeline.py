@@ -1,0 +1,112 @@
+"""Workflow integration: the `.test` configuration end to end in a temporary directory.
+
+Checks (issue 6): the run completes; database variables carry ``units`` and ``long_name``; a second
+``snakemake -n`` has nothing to do; a point forced to fail (``debug.fail_points``) is recorded with
+``converged = 0`` and its message, masked in the database and listed in the report; removing one
+point file reruns that point and what depends on it, nothing else; the surrogate's held-out error
+table is written.
+"""
+
+from __future__ import annotations
+
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+import xarray as xr
+
+REPO = Path(__file__).resolve().parents[2]
+SNAKEMAKE = Path(sys.executable).with_name("snakemake")
+
+pytest.importorskip("snakemake")
+try:
+    from tpjb.database import _solver
+
+    _solver()
+except ImportError:  # the solver has not landed
+    pytest.skip("tpjb.bearing.solve_point not available", allow_module_level=True)
+
+
+def run(workdir: Path, *args: str) -> subprocess.CompletedProcess:
+    exe = str(SNAKEMAKE) if SNAKEMAKE.exists() else shutil.which("snakemake")
+    cmd = [exe, "--snakefile", str(REPO / "Snakefile"), "--configfile", str(REPO / ".test" / "config.yaml"),
+           "--directory", str(workdir), "--cores", "2", *args]
+    env = {**os.environ, "PYTHONWARNINGS": "ignore"}
+    return subprocess.run(cmd, capture_output=True, text=True, env=env, timeout=600)
+
+
+@pytest.fixture(scope="module")
+def workdir(tmp_path_factory) -> Path:
+    wd = tmp_path_factory.mktemp("pipeline")
+    proc = run(wd)
+    assert proc.returncode == 0, proc.stderr[-4000:]
+    return wd
+
+
+def test_outputs_exist(workdir):
+    res = workdir / "results"
+    for rel in ("database/bearing2.nc", "database/bearing2_points.nc", "database/bearing2_coefficients.csv",
+                "surrogate/bearing2.nc", "surrogate/bearing2_validation.csv", "mesh/bearing2.nc",
+                "modal/bearing2.nc", "validation/summary.md", "report.md"):
+        assert (res / rel).is_file(), rel
+    assert any((res / "figures").glob("fig08_*")), "no performance figure"
+
+
+def test_database_units_and_reproduction_attrs(workdir):
+    with xr.open_dataset(workdir / "results/database/bearing2.nc") as db:
+        for name, da in db.data_vars.items():
+            if name == "error":
+                continue
+            assert "units" in da.attrs and "long_name" in da.attrs, name
+        assert db["K_reduced"].dims == ("speed_rpm", "p_inj_bar", "row", "col")
+        for key in ("bearing_file", "load_n", "load_angle_deg", "physics", "modes_per_pad", "cavitation",
+                    "mesh", "Conventions", "config_hash", "tpjb_version", "history"):
+            assert key in db.attrs, key
+        assert db.sizes["speed_rpm"] >= 2 and db.sizes["p_inj_bar"] >= 2
+        point = xr.open_dataset(workdir / "results/ethd/bearing2/rpm~4500/pinj~0.nc")
+        with point:
+            xr.testing.assert_allclose(db["K_reduced"].sel(speed_rpm=4500, p_inj_bar=0).drop_vars(
+                ["speed_rpm", "p_inj_bar"]), point["K_reduced"].drop_vars(["speed_rpm", "p_inj_bar"]))
+
+
+def test_forced_failure_is_recorded_and_masked(workdir):
+    with xr.open_dataset(workdir / "results/ethd/bearing2/rpm~9000/pinj~4000.nc") as p:
+        assert int(p["converged"]) == 0
+        assert "forced" in p.attrs["error"]
+    with xr.open_dataset(workdir / "results/database/bearing2.nc") as db:
+        assert int(db["converged"].sel(speed_rpm=9000, p_inj_bar=40)) == 0
+        assert np.isnan(db["K_reduced"].sel(speed_rpm=9000, p_inj_bar=40)).all()
+        assert int(db["converged"].sum()) >= 1
+    report = (workdir / "results/report.md").read_text()
+    assert "failed" in report and "| 9000 | 40 |" in report
+
+
+def test_surrogate_held_out_table(workdir):
+    lines = (workdir / "results/surrogate/bearing2_validation.csv").read_text().splitlines()
+    assert lines[0].startswith("output,units")
+    assert any(line.startswith('"K_reduced[x,x]"') or line.startswith("K_reduced[x,x]") for line in lines[1:])
+
+
+def test_second_dry_run_has_nothing_to_do(workdir):
+    proc = run(workdir, "-n")
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    assert "Nothing to be done" in proc.stdout + proc.stderr
+
+
+def test_resume_recomputes_only_the_missing_point(workdir):
+    # an interrupted run: one grid point and everything after the grid not yet written
+    (workdir / "results/ethd/bearing2/rpm~4500/pinj~4000.nc").unlink()
+    for rel in ("database/bearing2.nc", "database/bearing2_points.nc", "database/bearing2_coefficients.csv"):
+        (workdir / "results" / rel).unlink()
+    proc = run(workdir, "-n", "--quiet", "rules")
+    out = proc.stdout + proc.stderr
+    assert proc.returncode == 0, out[-2000:]
+    lines = {line.split()[0]: line.split()[-1] for line in out.splitlines()
+             if line.strip() and line.split()[-1].isdigit() and not line.startswith("total")}
+    assert lines.get("ethd_point") == "1", out
+    proc = run(workdir)
+    assert proc.returncode == 0, proc.stderr[-4000:]
