@@ -24,6 +24,7 @@ from tpjb.coefficients import BearingCoefficients
 from tpjb.config.bearing import Bearing
 from tpjb.config.errors import ConfigError, check_number
 from tpjb.film.reynolds import CAVITATION_MODELS, InjectionState
+from tpjb.pad.basis import PadBasis
 
 PHYSICS_MODELS = ("isothermal", "thd", "ethd")
 BAR = 1e5
@@ -172,7 +173,7 @@ def mirrored(bearing: Bearing) -> Bearing:
 def solve_point(bearing: Bearing, *, speed_rpm: float, load_n: float, load_angle_deg: float = 270.0,
                 p_inj_bar: float = 0.0, physics: str = "isothermal", viscosity_pa_s: float | None = None,
                 modes_per_pad: int = 1, cavitation: str = "gumbel",
-                modes: PadModes | None = None) -> BearingResult:
+                basis: PadBasis | None = None) -> BearingResult:
     """Solve one operating point: static equilibrium, flows, power and dynamic coefficients.
 
     Parameters
@@ -182,9 +183,11 @@ def solve_point(bearing: Bearing, *, speed_rpm: float, load_n: float, load_angle
         on the journal in direction ``load_angle_deg`` (270 = −y).
     physics : ``isothermal`` (constant viscosity), ``thd`` or ``ethd``.
     viscosity_pa_s : constant viscosity for ``isothermal`` [Pa s]; default μ(T_supply).
-    modes_per_pad : pad coordinates per pad (1 = rigid tilt).
+    modes_per_pad : pad coordinates per pad: 1 = rigid tilt (analytic −R_piv sin φ field unless a
+        ``basis`` is given), N > 1 = tilt and N − 1 bending modes of the Hex20 pad model.
     cavitation : ``gumbel`` or ``reynolds``.
-    modes : precomputed pad modes (flexible pads); rigid tilt when None.
+    basis : precomputed pseudo-modal basis of the pad (:func:`tpjb.pad.basis.build_pad_basis`, e.g.
+        read from the pipeline's NetCDF); built and cached here when flexible pads need one.
     """
     op = OperatingPoint.from_user(speed_rpm, load_n, load_angle_deg, p_inj_bar)
     if physics not in PHYSICS_MODELS:
@@ -194,9 +197,16 @@ def solve_point(bearing: Bearing, *, speed_rpm: float, load_n: float, load_angle
     if physics != "isothermal":
         raise ConfigError("physics", physics, "thermal physics is not available in this build yet; "
                           "use 'isothermal'")
-    if modes is None and modes_per_pad != 1 and bearing.pads.type == "tilting":
-        raise ConfigError("modes_per_pad", modes_per_pad, "flexible pads need a modal basis; "
-                          "only 1 (rigid tilt) is available without one")
+    if isinstance(modes_per_pad, bool) or not isinstance(modes_per_pad, int) or not 1 <= modes_per_pad <= 12:
+        raise ConfigError("modes_per_pad", modes_per_pad, "must be an integer in [1, 12]")
+    if modes_per_pad > 1 and bearing.pads.type != "tilting":
+        raise ConfigError("modes_per_pad", modes_per_pad, "fixed pads are rigid; use 1")
+    modes = None
+    if bearing.pads.type == "tilting" and (modes_per_pad > 1 or basis is not None):
+        from tpjb.bearing.flexible import pad_basis_for, pad_modes_from_basis
+
+        modes = pad_modes_from_basis(bearing, basis or pad_basis_for(bearing, modes_per_pad),
+                                     modes_per_pad)
     if viscosity_pa_s is None:
         mu = float(bearing.oil.viscosity(bearing.oil.supply_temperature_c))
     else:

@@ -1,0 +1,74 @@
+"""Flexible pads in the bearing model: the pad's pseudo-modal basis as pad coordinates
+(paper §2.3, eqs. 6–7; PHYSICS.md §4.4; issue 3 item 4).
+
+The basis (:mod:`tpjb.pad.basis`) is computed on the bearing's own film mesh, so its film-face
+radial fields ``phi_r`` are nodal fields of that mesh; they become the film-thickness sensitivities
+of the pad coordinates, and the modal masses and stiffnesses (full pad) join the structural
+matrices. The tilt's modal stiffness, numerically ≈ 0 for the frictionless line pivot, is replaced by
+the bearing file's pivot stiffness (0 by default), so that one mode per pad reproduces the rigid
+model. Coordinate names follow DESIGN.md §6: ``tilt``, then ``mode1``, ``mode2``… for bending.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from tpjb.bearing.model import PadModes, film_mesh_for
+from tpjb.config.bearing import Bearing
+from tpjb.config.errors import ConfigError
+from tpjb.pad.basis import PadBasis, build_pad_basis
+
+_BASES: dict[tuple[Bearing, int], PadBasis] = {}
+
+
+def pad_basis_for(bearing: Bearing, n_modes: int) -> PadBasis:
+    """The (cached) pseudo-modal basis of the bearing's pad on its film mesh."""
+    if bearing.pads.type != "tilting":
+        raise ConfigError("pads.type", bearing.pads.type, "flexible pads need tilting pads")
+    key = (bearing, int(n_modes))
+    if key not in _BASES:
+        mesh = film_mesh_for(bearing)
+        mat = bearing.pad_material
+        _BASES[key] = build_pad_basis(
+            radius=bearing.journal_radius, pad_clearance=bearing.pad_clearance,
+            assembled_clearance=bearing.assembled_clearance, arc=bearing.pads.arc,
+            offset=bearing.pads.offset, thickness=bearing.pads.thickness, width=bearing.pads.width,
+            youngs_modulus=mat.youngs_modulus, poisson_ratio=mat.poisson_ratio, density=mat.density,
+            film_mesh=mesh, n_radial=bearing.mesh.radial, n_modes=n_modes)
+        if len(_BASES) > 8:
+            _BASES.pop(next(iter(_BASES)))
+    return _BASES[key]
+
+
+_MODES: dict[tuple[Bearing, int, int], tuple[PadBasis, PadModes]] = {}
+
+
+def pad_modes_from_basis(bearing: Bearing, basis: PadBasis, n_modes: int | None = None) -> PadModes:
+    """Pad coordinates of a (possibly truncated) modal basis, checked against the bearing's mesh.
+
+    The same object is returned for the same (bearing, basis, n_modes), so that the discrete
+    models built on it are cached too.
+    """
+    n = basis.n_modes if n_modes is None else int(n_modes)
+    key = (bearing, id(basis), n)
+    if key in _MODES and _MODES[key][0] is basis:
+        return _MODES[key][1]
+    modes = _pad_modes(bearing, basis, n)
+    _MODES[key] = (basis, modes)
+    if len(_MODES) > 16:
+        _MODES.pop(next(iter(_MODES)))
+    return modes
+
+
+def _pad_modes(bearing: Bearing, basis: PadBasis, n: int) -> PadModes:
+    if not 1 <= n <= basis.n_modes:
+        raise ConfigError("modes_per_pad", n, f"must lie in [1, {basis.n_modes}] for this modal basis")
+    mesh = film_mesh_for(bearing)
+    if not basis.matches(mesh):
+        raise ConfigError("modal basis", "film mesh", "was computed on another film mesh than the "
+                          "bearing's (rebuild it for this bearing file and mesh level)")
+    names = ("tilt",) + tuple(f"mode{k}" for k in range(1, n))
+    stiffness = np.array(basis.modal_stiffness[:n], dtype=float)
+    stiffness[0] = bearing.pads.pivot_stiffness
+    return PadModes(names=names, fields=np.array(basis.phi_r[:n], dtype=float), stiffness=stiffness,
+                    mass=np.array(basis.modal_mass[:n], dtype=float))
