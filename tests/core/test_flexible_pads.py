@@ -58,7 +58,8 @@ def test_perturbation_with_bending_coordinates_matches_finite_differences(coarse
     for j in range(m.n_coords):
         d = np.zeros(m.n_coords)
         d[j] = 1e-5 * s[j]
-        Kfd[:, j] = -(m.forces(film_state(m, X + d, cond)) - m.forces(film_state(m, X - d, cond))) / (2 * d[j])
+        fp, fm = m.forces(film_state(m, X + d, cond)), m.forces(film_state(m, X - d, cond))
+        Kfd[:, j] = -(fp - fm) / (2 * d[j])
     assert np.max(np.abs(K - Kfd) / np.abs(K).max(axis=1, keepdims=True)) < 1e-4
 
 
