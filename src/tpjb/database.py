@@ -244,6 +244,7 @@ def solve_point_dataset(bearing_file: str | Path, *, speed_rpm: float, p_inj_bar
                         load_angle_deg: float = 270.0, physics: str = "ethd", modes_per_pad: int = 1,
                         cavitation: str = "gumbel", mesh: Mapping[str, Any] | None = None,
                         viscosity_pa_s: float | None = None, force_failure: bool = False,
+                        basis_file: str | Path | None = None,
                         solver: Callable[..., Any] | None = None) -> xr.Dataset:
     """Solve one point with ``tpjb.bearing.solve_point`` and return :func:`point_dataset`.
 
@@ -257,6 +258,7 @@ def solve_point_dataset(bearing_file: str | Path, *, speed_rpm: float, p_inj_bar
     speed_rpm, p_inj_bar, load_n, load_angle_deg, physics, modes_per_pad, cavitation, mesh,
     viscosity_pa_s : as in :func:`global_attrs` and ``tpjb.bearing.solve_point``.
     force_failure : record the point as failed without solving (tests of failure handling).
+    basis_file : pad modal basis (:func:`modal_dataset` file), used when ``modes_per_pad > 1``.
     solver : replacement for ``tpjb.bearing.solve_point`` (same keywords), for tests.
     """
     attrs = global_attrs(bearing_file=str(bearing_file), load_n=load_n, load_angle_deg=load_angle_deg,
@@ -274,11 +276,15 @@ def solve_point_dataset(bearing_file: str | Path, *, speed_rpm: float, p_inj_bar
         from tpjb.config import load_bearing
 
         bearing = load_bearing(bearing_file, mesh=dict(mesh) if mesh else None)
+        extra = {}
+        if basis_file is not None and int(modes_per_pad) > 1:
+            extra["modes"] = pad_modes(bearing, basis_file, modes_per_pad)
         log.info("solving %s at %g rpm, %g bar, %g N (%s)", bearing_file, speed_rpm, p_inj_bar, load_n,
                  physics)
         res = solver(bearing, speed_rpm=float(speed_rpm), load_n=float(load_n),
                      load_angle_deg=float(load_angle_deg), p_inj_bar=float(p_inj_bar), physics=physics,
-                     viscosity_pa_s=viscosity_pa_s, modes_per_pad=int(modes_per_pad), cavitation=cavitation)
+                     viscosity_pa_s=viscosity_pa_s, modes_per_pad=int(modes_per_pad), cavitation=cavitation,
+                     **extra)
     except Exception as exc:  # noqa: BLE001 - recorded, never silent
         tb = traceback.format_exc().strip().splitlines()
         msg = f"{type(exc).__name__}: {exc}"
@@ -496,27 +502,34 @@ def film_mesh_dataset(bearing: Any) -> xr.Dataset:
 
 
 def modal_dataset(bearing: Any, modes_per_pad: int) -> xr.Dataset:
-    """The pad modal basis of the bearing, as far as :mod:`tpjb.pad` provides it.
+    """The pad pseudo-modal basis of the bearing (``tpjb.pad.PadBasis.to_dataset``).
 
-    Uses ``tpjb.pad.modal_basis_dataset(bearing, modes_per_pad)`` when the pad module offers it;
-    otherwise returns the film mesh with ``status = "film mesh only"`` so that the stage's output
-    exists and grows with the pad model.
+    Built by ``tpjb.bearing.flexible.pad_basis_for(bearing, modes_per_pad)`` on the bearing's own
+    film mesh (tilt + bending modes, full-pad modal masses and stiffnesses, film-face radial
+    shapes), readable back with ``tpjb.pad.PadBasis.from_netcdf``. Where that builder is not
+    available, returns the film mesh with ``status = "film mesh only"`` so that the stage's output
+    exists.
     """
     try:
-        from tpjb import pad
-
-        builder = getattr(pad, "modal_basis_dataset", None)
-    except ImportError:
-        builder = None
-    if builder is not None:
-        ds = builder(bearing, modes_per_pad)
-        ds.attrs.setdefault("status", "modal basis from tpjb.pad")
+        from tpjb.bearing.flexible import pad_basis_for
+    except ImportError as err:
+        ds = film_mesh_dataset(bearing)
+        ds.attrs["title"] = "tpjb pad modal basis (film mesh only)"
+        ds.attrs["status"] = f"film mesh only: pad basis builder not available ({err})"
+        ds.attrs["modes_per_pad"] = int(modes_per_pad)
         return ds
-    ds = film_mesh_dataset(bearing)
-    ds.attrs["title"] = "tpjb pad modal basis (film mesh only)"
-    ds.attrs["status"] = "film mesh only: tpjb.pad.modal_basis_dataset not available"
-    ds.attrs["modes_per_pad"] = int(modes_per_pad)
+    ds = pad_basis_for(bearing, int(modes_per_pad)).to_dataset()
+    ds.attrs["status"] = f"pseudo-modal basis from tpjb.pad, {int(modes_per_pad)} coordinate(s) per pad"
+    ds.attrs["bearing"] = bearing.name
     return ds
+
+
+def pad_modes(bearing: Any, basis_file: str | Path, modes_per_pad: int) -> Any:
+    """Pad coordinates for ``solve_point(..., modes=...)`` from a basis file of :func:`modal_dataset`."""
+    from tpjb.bearing.flexible import pad_modes_from_basis
+    from tpjb.pad import PadBasis
+
+    return pad_modes_from_basis(bearing, PadBasis.from_netcdf(basis_file), int(modes_per_pad))
 
 
 # ----------------------------------------------------------------------------------------------

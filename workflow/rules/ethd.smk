@@ -7,6 +7,8 @@ rule ethd_point:
     input:
         bearing=lambda wc: repo_file(config["bearings"][wc.bearing]["file"]),
         loads=f"{RESULTS}/rotor/static_loads.json",
+        # the pad basis only matters (and is only waited for) with flexible pads
+        modal=lambda wc: [f"{RESULTS}/modal/{wc.bearing}.nc"] if config["solver"]["modes_per_pad"] > 1 else [],
     output:
         f"{RESULTS}/ethd/{{bearing}}/rpm~{{rpm}}/pinj~{{kpa}}.nc",
     params:

@@ -21,5 +21,6 @@ bearing_file = configured if os.path.exists(configured) else snakemake.input.bea
 ds = database.solve_point_dataset(bearing_file, speed_rpm=snakemake.params.speed_rpm,
                                   p_inj_bar=snakemake.params.p_inj_bar, load_n=load["load_n"],
                                   load_angle_deg=load["load_angle_deg"],
-                                  force_failure=snakemake.params.force_failure, **s)
+                                  force_failure=snakemake.params.force_failure,
+                                  basis_file=snakemake.input.modal[0] if snakemake.input.modal else None, **s)
 database.write(ds, snakemake.output[0])
