@@ -24,7 +24,7 @@ def pad(n_c=10, n_a=4, n_r=2, half=True, holes=()):
                               n_radial=n_r)
 
 
-def sector_mass_inertia():
+def sector_mass_inertia(p1=-OFFSET * ARC, p2=(1 - OFFSET) * ARC):
     """Closed form for the annular sector a ≤ r ≤ b, ψ1 ≤ ψ ≤ ψ2 about O_p, full width L.
 
     m = ρ L α0 (b² − a²)/2; with the pivot P at distance b from O_p on ψ = 0,
@@ -32,8 +32,8 @@ def sector_mass_inertia():
     I_P = ρ L [α0 (b⁴ − a⁴)/4 + b² α0 (b² − a²)/2 − (2/3) b (b³ − a³)(sin ψ2 − sin ψ1)].
     """
     a, b = R + CP, R + CP + DS
-    p1, p2 = -OFFSET * ARC, (1 - OFFSET) * ARC
-    m = RHO * L * ARC * (b * b - a * a) / 2
-    inertia = RHO * L * (ARC * (b**4 - a**4) / 4 + b * b * ARC * (b * b - a * a) / 2
+    arc = p2 - p1
+    m = RHO * L * arc * (b * b - a * a) / 2
+    inertia = RHO * L * (arc * (b**4 - a**4) / 4 + b * b * arc * (b * b - a * a) / 2
                          - 2 * b * (b**3 - a**3) / 3 * (np.sin(p2) - np.sin(p1)))
     return m, inertia

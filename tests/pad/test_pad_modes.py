@@ -138,3 +138,30 @@ def test_build_pad_basis_rejects_mismatched_geometry():
         build_pad_basis(**{**GEOM, "offset": 0.5}, film_mesh=fm, n_radial=1, n_modes=1)
     with pytest.raises(ValueError, match="width"):
         build_pad_basis(**{**GEOM, "width": 0.05}, film_mesh=fm, n_radial=1, n_modes=1)
+
+
+def test_bearing_angle_placement_gives_exact_tilt_shape():
+    fm = film(n_c=10, n_a=2)
+    basis, pm = build_pad_basis(**GEOM, film_mesh=fm, n_radial=1, n_modes=2, angles="bearing",
+                                return_mesh=True)
+    phi = fm.nodes[:, 0] / R - GEOM["offset"] * GEOM["arc"]
+    assert np.allclose(basis.phi_r[0], -basis.r_pivot * np.sin(phi), rtol=0,
+                       atol=1e-13 * basis.r_pivot)
+    # the pad's own angular extent about O_p differs from the film's by O(d/R)
+    psi = pm.film_angles()
+    assert not np.isclose(psi.max() - psi.min(), GEOM["arc"], rtol=1e-5)
+    inertia = sector_mass_inertia(psi.min(), psi.max())[1]
+    assert basis.pivot_inertia == pytest.approx(inertia, rel=1e-5)
+    assert basis.angles == "bearing"
+
+
+def test_rigid_basis_needs_no_eigensolve(tmp_path):
+    fm = film(n_c=10, n_a=2)
+    rigid = build_pad_basis(**GEOM, film_mesh=fm, n_radial=1, n_modes=1)
+    flex = build_pad_basis(**GEOM, film_mesh=fm, n_radial=1, n_modes=2)
+    assert rigid.mode_names == ("tilt",)
+    assert np.array_equal(rigid.phi_r[0], flex.phi_r[0])
+    assert rigid.modal_mass[0] == pytest.approx(flex.modal_mass[0], rel=1e-14)
+    assert np.isnan(rigid.tilt_shape_error)
+    rigid.to_netcdf(tmp_path / "rigid.nc")
+    assert PadBasis.from_netcdf(tmp_path / "rigid.nc").equals(rigid)

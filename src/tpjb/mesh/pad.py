@@ -9,7 +9,9 @@ pads are identical; pad k's frame is the global frame rotated by θ_p,k.
   d = C_p − C_b (the pad's centre of curvature sits d from O *away from* the pivot), so the gap at
   the pivot is C_b (DESIGN.md §2).
 - The pad-local polar angle ψ about O_p is identified with the film angle φ = θ − θ_p: the film node
-  at arc length y (on the journal radius R, from the leading edge) sits at ψ = y/R − γ α0.
+  at arc length y (on the journal radius R, from the leading edge) sits at ψ = y/R − γ α0
+  (``angles="pad"``, default). Option ``angles="bearing"`` instead puts it on the bearing radius at φ,
+  which removes the O(d/R) difference between the tilt's radial shape and −R_piv sin φ.
 - Radial node lines r ∈ [R_s, R_s + Δs] about O_p, uniform, including the Hex20 mid-edge lines.
 - The pivot line is on the back face at ψ = 0, i.e. at x' = R_s + Δs − d = R + C_b + Δs = R_piv,
   y' = 0, for all z. The film mesh must have a node line there (``build_film_mesh(pivot_line=True)``).
@@ -102,7 +104,8 @@ class PadMesh:
         return e
 
     def film_angles(self) -> np.ndarray:
-        """Film angle φ = y/R − γ α0 of every film node [rad] (identified with ψ about O_p)."""
+        """Pad-local angle ψ about O_p of every film-face node [rad] (= φ = y/R − γ α0 for
+        ``angles="pad"``)."""
         k0 = self.film_to_pad
         return np.arctan2(self.coords[k0, 1], self.coords[k0, 0] + self.shift)
 
@@ -174,7 +177,7 @@ def box_mesh(x_lines: np.ndarray, y_lines: np.ndarray,
 
 
 def build_pad_mesh(film_mesh: FilmMesh, *, pad_clearance: float, assembled_clearance: float,
-                   thickness: float, n_radial: int = 4) -> PadMesh:
+                   thickness: float, n_radial: int = 4, angles: str = "pad") -> PadMesh:
     """Hex20 mesh of one pad built on the node lines of ``film_mesh``.
 
     Parameters
@@ -185,6 +188,11 @@ def build_pad_mesh(film_mesh: FilmMesh, *, pad_clearance: float, assembled_clear
     assembled_clearance : assembled clearance C_b [m] (preload offset d = C_p − C_b).
     thickness : pad thickness Δs [m].
     n_radial : number of elements through the thickness.
+    angles : placement of the film-face nodes. ``"pad"`` (default): pad-local angle about O_p
+        ψ = φ = y/R − γ α0. ``"bearing"``: the film-face node of film angle φ lies on the bearing
+        radius at φ (ψ = atan2(ρ sin φ, ρ cos φ + d), ρ = −d cos φ + √(R_s² − d² sin² φ)), so the
+        tilt's radial component is exactly −R_piv sin φ with the film's φ; the radial node lines
+        still run along the pad's own radii about O_p.
     """
     if film_mesh.pivot_line < 0:
         raise ValueError("film_mesh.pivot_line: the pad mesh needs a film node line on the pivot "
@@ -202,6 +210,11 @@ def build_pad_mesh(film_mesh: FilmMesh, *, pad_clearance: float, assembled_clear
     ny, nz, nr = len(film_mesh.y_lines), len(film_mesh.z_lines), 2 * n_radial + 1
     grid, conn = hex20_grid(ny, nz, nr)
     psi = (np.asarray(film_mesh.y_lines) - y_piv) / R            # ψ = y/R − γ α0, exactly 0 at pivot
+    if angles == "bearing":
+        rho = -d * np.cos(psi) + np.sqrt(Rs**2 - (d * np.sin(psi)) ** 2)
+        psi = np.arctan2(rho * np.sin(psi), rho * np.cos(psi) + d)
+    elif angles != "pad":
+        raise ValueError(f"angles: must be 'pad' or 'bearing', got {angles!r}")
     r = np.linspace(Rs, Rs + float(thickness), nr)
     ii, jj, kk = np.nonzero(grid >= 0)
     n = grid[ii, jj, kk]

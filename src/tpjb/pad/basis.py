@@ -69,7 +69,9 @@ class PadBasis:
     phi_r : (n_modes, n_film_nodes) outward radial film-face displacement per unit modal
         coordinate [m/rad for the tilt ≈ −R_piv sin φ; m/m for bending], film-node order.
     r_pivot : R_piv [m]. pad_mass : full pad [kg].
-    tilt_eigenvalue [rad²/s²], tilt_shape_error [-]: checks of the first eigenpair.
+    tilt_eigenvalue [rad²/s²], tilt_shape_error [-]: checks of the first eigenpair (for a rigid
+        basis, n_modes = 1, no eigensolve is done: the Rayleigh quotient of the tilt and NaN).
+    angles : film-face node placement of the pad mesh ("pad" or "bearing").
     """
 
     radius: float
@@ -95,6 +97,7 @@ class PadBasis:
     pad_mass: float
     tilt_eigenvalue: float
     tilt_shape_error: float
+    angles: str = "pad"
 
     @property
     def n_modes(self) -> int:
@@ -145,6 +148,7 @@ class PadBasis:
             "history": "computed by tpjb.pad.build_pad_basis",
             "n_radial": int(self.n_radial),
             "half": int(self.half),
+            "angles": self.angles,
             "note": "modal masses and stiffnesses are full-pad values (x2 for a half model); "
                     "phi_r is given on the film mesh's nodes",
         })
@@ -158,6 +162,7 @@ class PadBasis:
     def from_dataset(cls, ds: xr.Dataset) -> PadBasis:
         kw = {name: float(ds[name].values) for name in _SCALARS}
         return cls(**kw, n_radial=int(ds.attrs["n_radial"]), half=bool(int(ds.attrs["half"])),
+                   angles=str(ds.attrs.get("angles", "pad")),
                    y_lines=ds["y_lines"].values.copy(), z_lines=ds["z_lines"].values.copy(),
                    mode_names=tuple(str(m) for m in ds["mode"].values),
                    frequencies_hz=ds["frequency"].values.copy(),
@@ -179,7 +184,7 @@ class PadBasis:
                 if a.shape != np.shape(b) or not np.allclose(a, b, rtol=rtol, atol=0):
                     return False
             elif isinstance(a, float):
-                if not np.isclose(a, b, rtol=rtol, atol=0):
+                if not np.isclose(a, b, rtol=rtol, atol=0, equal_nan=True):
                     return False
             elif a != b:
                 return False
@@ -208,7 +213,7 @@ def _check_film_mesh(film_mesh: FilmMesh, radius: float, arc: float, offset: flo
 def build_pad_basis(*, radius: float, pad_clearance: float, assembled_clearance: float, arc: float,
                     offset: float, thickness: float, width: float, youngs_modulus: float,
                     poisson_ratio: float, density: float, film_mesh: FilmMesh, n_radial: int = 4,
-                    n_modes: int = 2, shift: float = DEFAULT_SHIFT,
+                    n_modes: int = 2, shift: float = DEFAULT_SHIFT, angles: str = "pad",
                     return_mesh: bool = False) -> PadBasis | tuple[PadBasis, PadMesh]:
     """Pseudo-modal basis of a tilting pad (tilt + n_modes − 1 bending modes).
 
@@ -224,6 +229,8 @@ def build_pad_basis(*, radius: float, pad_clearance: float, assembled_clearance:
     n_radial : Hex20 elements through the thickness.
     n_modes : basis size including the tilt (1 = rigid pad).
     shift : eigsh shift σ < 0 [rad²/s²].
+    angles : film-face node placement, see :func:`tpjb.mesh.pad.build_pad_mesh` ("pad" default;
+        "bearing" makes phi_r[0] exactly −R_piv sin φ).
     return_mesh : also return the :class:`PadMesh` (for conduction/thermal models on the same mesh).
 
     Returns
@@ -234,7 +241,7 @@ def build_pad_basis(*, radius: float, pad_clearance: float, assembled_clearance:
     t0 = time.perf_counter()
     mesh = build_pad_mesh(film_mesh, pad_clearance=pad_clearance,
                           assembled_clearance=assembled_clearance, thickness=thickness,
-                          n_radial=n_radial)
+                          n_radial=n_radial, angles=angles)
     t1 = time.perf_counter()
     K, M = elasticity_matrices(mesh, youngs_modulus, poisson_ratio, density)
     t2 = time.perf_counter()
@@ -256,5 +263,5 @@ def build_pad_basis(*, radius: float, pad_clearance: float, assembled_clearance:
         frequencies_hz=modes.frequencies_hz, modal_mass=f * modes.modal_mass,
         modal_stiffness=f * modes.modal_stiffness, phi_r=modes.phi_r, r_pivot=mesh.r_pivot,
         pad_mass=pad_mass, tilt_eigenvalue=float(modes.eigenvalues[0]),
-        tilt_shape_error=modes.tilt_shape_error)
+        tilt_shape_error=modes.tilt_shape_error, angles=angles)
     return (basis, mesh) if return_mesh else basis

@@ -98,11 +98,21 @@ def eigenmodes(mesh: PadMesh, K: sp.spmatrix, M: sp.spmatrix, n_modes: int,
 
 def pseudo_modal_basis(mesh: PadMesh, K: sp.spmatrix, M: sp.spmatrix, n_modes: int,
                        shift: float = DEFAULT_SHIFT) -> PadModes:
-    """Tilt + (n_modes − 1) bending modes, normalised as in the module docstring."""
-    w, v = eigenmodes(mesh, K, M, n_modes, shift)
+    """Tilt + (n_modes − 1) bending modes, normalised as in the module docstring.
+
+    For ``n_modes == 1`` (rigid pad) no eigensolve is done: the basis is the analytic tilt,
+    ``eigenvalues`` holds its Rayleigh quotient and ``tilt_shape_error`` is NaN.
+    """
     t = mesh.tilt_field().ravel()
     Mt = M @ t
     tMt = float(t @ Mt)
+    if n_modes == 1:
+        V = t[:, None]
+        m0, k0 = tMt, float(t @ (K @ t))
+        return PadModes(eigenvalues=np.array([k0 / m0]), shapes=V, modal_mass=np.array([m0]),
+                        modal_stiffness=np.array([k0]), phi_r=film_radial(mesh, V).T.copy(),
+                        tilt_shape_error=float("nan"), offdiagonal=0.0)
+    w, v = eigenmodes(mesh, K, M, n_modes, shift)
     c = float(Mt @ v[:, 0]) / tMt
     dv = v[:, 0] - c * t
     tilt_err = float(np.sqrt(abs(dv @ (M @ dv)) / (c * c * tMt)))
