@@ -76,3 +76,24 @@ def test_half_and_full_thermal_chain_agree():
     assert tf.heat_from_film_full == pytest.approx(th.heat_from_film_full, rel=1e-10)
     # the chain's film-face distortion is of the expected size: ~α ΔT Δs / ... a few µm for 30 K
     assert 1e-7 < np.abs(dh.radial_film).max() < 1e-4
+
+
+def test_thermoelastic_chain_for_all_pads():
+    from tpjb.pad import PadThermoElastic
+
+    fm, pm = pad(n_c=10, n_a=2, n_r=1)
+    chain = PadThermoElastic(pm, 45.0, E, NU, ALPHA, reference_temperature=50.0)
+    y = fm.nodes[:, 0] / fm.arc_length
+    T_film = np.stack([55.0 + 20.0 * y, 60.0 + 30.0 * y])
+    state = chain.solve(T_film, [52.0, 54.0], 50.0)
+    assert state.radial_film.shape == (2, fm.n_nodes)
+    for k in range(2):
+        t = PadConduction(pm, 45.0).solve(film=T_film[k], leading=[52.0, 54.0][k], back=50.0)
+        d = PadThermalModel(pm, E, NU, ALPHA, 50.0).solve(t.temperature)
+        assert np.allclose(state.radial_film[k], d.radial_film, rtol=0, atol=1e-15)
+        assert state.heat_from_film[k] == pytest.approx(t.heat_from_film_full)
+    assert np.all(state.pad_max_temperature <= T_film.max(axis=1) + 1e-9)
+    # a convective back face instead of the supply temperature on it
+    conv = PadThermoElastic(pm, 45.0, E, NU, ALPHA, 50.0, robin={"back": 1e3})
+    s2 = conv.solve(T_film, [52.0, 54.0], 50.0, ambient={"back": 50.0})
+    assert np.all(s2.heat_from_film < state.heat_from_film)     # finite h: less heat leaves

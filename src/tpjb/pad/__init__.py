@@ -18,7 +18,14 @@ The pad mesh itself is :func:`tpjb.mesh.pad.build_pad_mesh`.
 from tpjb.pad.basis import PadBasis, build_pad_basis
 from tpjb.pad.conduction import PadConduction, PadTemperature
 from tpjb.pad.modes import PadModes, pseudo_modal_basis
-from tpjb.pad.thermal import PadThermalModel, ThermalDistortion, shaft_thermal_growth
+from tpjb.pad.thermal import (
+    PadThermalModel,
+    PadThermalState,
+    PadThermoElastic,
+    ThermalDistortion,
+    shaft_thermal_growth,
+)
 
 __all__ = ["PadBasis", "PadConduction", "PadModes", "PadTemperature", "PadThermalModel",
-           "ThermalDistortion", "build_pad_basis", "pseudo_modal_basis", "shaft_thermal_growth"]
+           "PadThermalState", "PadThermoElastic", "ThermalDistortion", "build_pad_basis",
+           "pseudo_modal_basis", "shaft_thermal_growth"]

@@ -111,3 +111,77 @@ class PadThermalModel:
         u -= c * self._t
         return ThermalDistortion(displacement=u.reshape(-1, 3), radial_film=film_radial(self.mesh, u),
                                  tilt_removed=c)
+
+
+@dataclass(frozen=True)
+class PadThermalState:
+    """Conduction and distortion of every pad of a bearing (ETHD, paper §2.4).
+
+    Attributes
+    ----------
+    radial_film : (P, n_film_nodes) outward radial film-face thermal displacement per pad [m], the
+        u_r^th term of h (without the shaft growth).
+    heat_from_film : (P,) heat conducted from the film into each full pad [W].
+    pad_max_temperature : (P,) maximum pad temperature [input unit].
+    temperatures : list of P :class:`~tpjb.pad.conduction.PadTemperature`.
+    """
+
+    radial_film: np.ndarray
+    heat_from_film: np.ndarray
+    pad_max_temperature: np.ndarray
+    temperatures: list
+
+
+class PadThermoElastic:
+    """Pad conduction followed by thermal distortion, both factorised once (reused for all pads of
+    a bearing, which are identical, and across THD iterations).
+
+    Parameters
+    ----------
+    mesh : pad mesh (:func:`tpjb.mesh.pad.build_pad_mesh` on the bearing's film mesh).
+    conductivity : k_p [W/(m K)]. youngs_modulus [Pa], poisson_ratio [-], expansion α_p [1/K].
+    reference_temperature : T_ref at which the clearances hold (recommended: T_supply).
+    robin : optional face → h [W/(m² K)] for convective faces (the Dirichlet faces are then the
+        paper's minus those listed here); ambient temperatures are passed to :meth:`solve`.
+    """
+
+    def __init__(self, mesh: PadMesh, conductivity: float, youngs_modulus: float,
+                 poisson_ratio: float, expansion: float, reference_temperature: float,
+                 robin: dict[str, float] | None = None) -> None:
+        from tpjb.pad.conduction import PadConduction
+
+        robin = dict(robin or {})
+        dirichlet = tuple(f for f in ("film", "leading", "back") if f not in robin)
+        self.conduction = PadConduction(mesh, conductivity, dirichlet=dirichlet, robin=robin)
+        self.distortion = PadThermalModel(mesh, youngs_modulus, poisson_ratio, expansion,
+                                          reference_temperature)
+
+    def solve(self, film_temperature: np.ndarray, leading_temperature: np.ndarray,
+              supply_temperature: float, ambient: dict[str, float] | None = None) -> PadThermalState:
+        """Temperatures and distortions of P pads.
+
+        Parameters
+        ----------
+        film_temperature : (P, n_film_nodes) film nodal temperature per pad (or (n_film_nodes,)).
+        leading_temperature : (P,) mixing temperature at each pad's leading edge (or a scalar).
+        supply_temperature : T_s on the pad backs.
+        ambient : Robin face → T_∞ (same for all pads).
+        """
+        Tf = np.atleast_2d(np.asarray(film_temperature, dtype=float))
+        n_pads = Tf.shape[0]
+        Tl = np.broadcast_to(np.asarray(leading_temperature, dtype=float), (n_pads,))
+        dirichlet = self.conduction.dirichlet
+        temps, radial = [], []
+        for k in range(n_pads):  # a handful of pads; each solve reuses the factorisations
+            kw = {}
+            if "leading" in dirichlet:
+                kw["leading"] = Tl[k]
+            if "back" in dirichlet:
+                kw["back"] = supply_temperature
+            t = self.conduction.solve(film=Tf[k], ambient=ambient, **kw)
+            temps.append(t)
+            radial.append(self.distortion.solve(t.temperature).radial_film)
+        return PadThermalState(radial_film=np.array(radial),
+                               heat_from_film=np.array([t.heat_from_film_full for t in temps]),
+                               pad_max_temperature=np.array([t.temperature.max() for t in temps]),
+                               temperatures=temps)
