@@ -80,3 +80,15 @@ def test_factorisation_reuse_is_linear():
 def test_shaft_growth():
     assert shaft_thermal_growth(R, 1.2e-5, 80.0, 50.0) == pytest.approx(1.2e-5 * R * 30.0)
     assert shaft_thermal_growth(R, 1.2e-5, 50.0, 50.0) == 0.0
+
+
+def test_precomputed_thermal_load_matches_element_kernel():
+    _, pm = pad(n_c=6, n_a=2, n_r=1)
+    model = PadThermalModel(pm, E, NU, ALPHA, reference_temperature=20.0)
+    T = 20.0 + 50.0 * np.random.default_rng(5).random(pm.n_nodes)
+    fe = hex20.thermal_load(pm.coords, pm.conn, E, NU, ALPHA, T - 20.0)
+    f = np.bincount(hex20.dof_connectivity(pm.conn).ravel(), weights=fe.ravel(),
+                    minlength=3 * pm.n_nodes)
+    assert np.allclose(model.load(T), f, rtol=0, atol=1e-12 * np.abs(f).max())
+    # self-equilibrated: no work on the rigid tilt
+    assert abs(pm.tilt_field().ravel() @ f) < 1e-10 * np.abs(f).max() * pm.r_pivot

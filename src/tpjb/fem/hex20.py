@@ -217,6 +217,14 @@ def thermal_load(coords: np.ndarray, conn: np.ndarray, youngs_modulus: float,
     return f.reshape(conn.shape[0], 60)
 
 
+def thermal_coupling(coords: np.ndarray, conn: np.ndarray) -> np.ndarray:
+    """Element coupling C_(a i) b = ∫ ∂ᵢN_a N_b dV, (n_el, 60, 20) [m²]: the thermal load is
+    f = (3λ + 2μ) α C ΔT_nodal (same as :func:`thermal_load`, precomputable once per mesh)."""
+    N, dN, wdet = _geometry(coords, conn)
+    C = np.einsum("eqai,qb,eq->eaib", dN, N, wdet, optimize=True)
+    return C.reshape(conn.shape[0], 60, 20)
+
+
 def gauss_strains(coords: np.ndarray, conn: np.ndarray, u: np.ndarray) -> np.ndarray:
     """Small-strain tensors at the Gauss points, (n_el, 27, 3, 3), from nodal displacements (n, 3)."""
     _, dN, _ = _geometry(coords, conn)

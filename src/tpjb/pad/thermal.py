@@ -89,7 +89,13 @@ class PadThermalModel:
         Kff = sp.csr_matrix(K)[self.free][:, self.free]
         perm = dof_permutation(nested_dissection(mesh.grid_index), self.free, 3)
         self._factor = SparseFactor(Kff.tocsc(), perm)
-        self._asm = hex20.VectorAssembler(mesh.conn, mesh.n_nodes, 3)
+        lam, mu = hex20.lame(youngs_modulus, poisson_ratio)
+        Ce = hex20.thermal_coupling(mesh.coords, mesh.conn)          # (n_el, 60, 20)
+        dconn = hex20.dof_connectivity(mesh.conn)
+        rows = np.repeat(dconn, 20, axis=1).ravel()
+        cols = np.tile(mesh.conn, (1, 60)).ravel()
+        self._C = sp.csr_matrix(((3 * lam + 2 * mu) * self.alpha * Ce.ravel(), (rows, cols)),
+                                shape=(3 * mesh.n_nodes, mesh.n_nodes))   # f_th = C (T − T_ref)
         t = mesh.tilt_field().ravel()
         self._t = t
         self._Mt = M @ t
@@ -97,9 +103,7 @@ class PadThermalModel:
 
     def load(self, temperature: np.ndarray) -> np.ndarray:
         """Thermal load vector f_th (3 n_nodes,) [N] for nodal temperatures (n_nodes,)."""
-        dT = np.asarray(temperature, dtype=float) - self.T_ref
-        fe = hex20.thermal_load(self.mesh.coords, self.mesh.conn, self.E, self.nu, self.alpha, dT)
-        return self._asm.vector(fe)
+        return self._C @ (np.asarray(temperature, dtype=float) - self.T_ref)
 
     def solve(self, temperature: np.ndarray | float) -> ThermalDistortion:
         """Thermal distortion for a nodal temperature field (n_nodes,) or a uniform temperature."""
