@@ -76,6 +76,9 @@ def add_parser(subparsers: Any) -> None:
         q.add_argument("--reduced", action="store_true",
                        help="bearings as synchronously reduced 2x2 sets instead of the full set "
                             "with pad DOFs")
+        q.add_argument("--table-rpm", default=None,
+                       help="solve file bearings only at these speeds (a,b,c or start:stop:step) "
+                            "and interpolate the full coefficient sets in between")
         q.add_argument("--cb-modes", type=int, default=None,
                        help="Craig-Bampton reduction of the shaft to N fixed-interface modes")
         q.add_argument("--out", default=None, help="JSON output file (default: stdout)")
@@ -112,8 +115,13 @@ def _system(args: argparse.Namespace):
     from tpjb.rotor import RotorSystem
 
     rf = load_rotor(args.rotor_file)
+    table = None
+    if args.table_rpm is not None:
+        table = tuple(parse_speeds(args.table_rpm, "--table-rpm"))
+        if len(table) < 2 or table[0] <= 0:
+            raise ConfigError("--table-rpm", args.table_rpm, "needs two or more speeds above 0 rpm")
     sups = rf.supports(physics=args.physics, viscosity_pa_s=args.viscosity_pa_s,
-                       modes_per_pad=args.modes_per_pad, cavitation=args.cavitation)
+                       modes_per_pad=args.modes_per_pad, cavitation=args.cavitation, table_rpm=table)
     if args.cb_modes is not None and args.cb_modes < 1:
         raise ConfigError("--cb-modes", args.cb_modes, "must be a positive integer")
     system = RotorSystem(rf.rotor, sups, zeta=rf.damping_ratio, cb_modes=args.cb_modes)

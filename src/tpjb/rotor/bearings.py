@@ -123,6 +123,10 @@ class SolvedBearing:
     can start at 0 rpm. A negative load (the bearing pulled up) is solved as its magnitude acting
     in the opposite direction.
 
+    With ``table_rpm`` the bearing is solved only at those speeds (for the load and pressure
+    asked) and the full coefficient sets are interpolated linearly in speed between them (held,
+    with a warning, outside): a Bode plot over 100 speeds then costs a dozen solves.
+
     Attributes
     ----------
     bearing : the object returned by ``tpjb.config.load_bearing``
@@ -137,13 +141,17 @@ class SolvedBearing:
     cavitation: str = "gumbel"
     load_angle_deg: float = 270.0
     min_speed_rpm: float = 500.0
+    table_rpm: tuple[float, ...] | None = None
     _cache: dict = field(default_factory=dict, repr=False)
 
     def result(self, speed_rpm: float, load_n: float, p_inj_bar: float) -> Any:
         """The solver's result object at the point (cached)."""
         key = (round(float(speed_rpm), 6), round(float(load_n), 6), round(float(p_inj_bar), 6))
         if key not in self._cache:
-            from tpjb.bearing import solve_point
+            try:
+                from tpjb.bearing import solve_point
+            except ImportError:          # tpjb.bearing without a package __init__
+                from tpjb.bearing.solve import solve_point
 
             angle = self.load_angle_deg if load_n >= 0 else (self.load_angle_deg + 180.0) % 360.0
             res = solve_point(self.bearing, speed_rpm=float(speed_rpm), load_n=abs(float(load_n)),
@@ -161,7 +169,10 @@ class SolvedBearing:
             warnings.warn(f"no hydrodynamic film at {speed_rpm:g} rpm: bearing coefficients of "
                           f"{self.min_speed_rpm:g} rpm used", ExtrapolationWarning, stacklevel=2)
             speed_rpm = self.min_speed_rpm
-        return self.result(speed_rpm, load_n, p_inj_bar).coefficients
+        if self.table_rpm is None:
+            return self.result(speed_rpm, load_n, p_inj_bar).coefficients
+        sets = tuple(self.result(s, load_n, p_inj_bar).coefficients for s in self.table_rpm)
+        return FullSetBearing(sets, tuple(self.table_rpm)).coefficients(speed_rpm, load_n, p_inj_bar)
 
 
 @dataclass(frozen=True)

@@ -87,8 +87,8 @@ def damped_modes(sm: SystemMatrices, n_modes: int | None = 8, min_rotor_fraction
     lam, V = lam[keep], V[:, keep]
     nr = sm.n_rotor
     Mr = sm.M[:nr, :nr]
-    e_tot = np.einsum("im,ij,jm->m", V.conj(), sm.M, V).real
-    e_rot = np.einsum("im,ij,jm->m", V[:nr].conj(), Mr, V[:nr]).real
+    e_tot = np.sum(V.conj() * (sm.M @ V), axis=0).real
+    e_rot = np.sum(V[:nr].conj() * (Mr @ V[:nr]), axis=0).real
     frac = e_rot / e_tot
     keep = frac >= min_rotor_fraction
     lam, V, frac = lam[keep], V[:, keep], frac[keep]
