@@ -66,14 +66,15 @@ def _reynolds(m, h, holes, P_inj):
     p = np.zeros(m.n_nodes)
     free = np.setdiff1d(np.arange(m.n_nodes), m.dirichlet)
     p[free] = spla.spsolve(K[free][:, free].tocsc(), f[free])
-    return np.maximum(p, 0.0)
+    return np.maximum(p, 0.0), p
 
 
 def _solve(P_inj, hole=True, half=True, nc=30, na=8, T_in=55.0, **kw):
     m, holes, h = _pad(nc, na if half else 2 * na, half, hole)
-    p = _reynolds(m, h, holes, P_inj)
+    p, p_raw = _reynolds(m, h, holes, P_inj)
     inj = Injection(holes, D0, L0, P_inj, MU_INJ, 50.0) if hole else None
-    fe = FilmEnergy(m, h, p, MU, U, OIL, inj, **kw)
+    # the orifice law takes the unclipped pressure (FilmEnergy docstring, ``p_injection``)
+    fe = FilmEnergy(m, h, p, MU, U, OIL, inj, p_injection=p_raw, **kw)
     return m, p, fe, fe.solve(T_in)
 
 

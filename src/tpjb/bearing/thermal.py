@@ -30,6 +30,7 @@ from __future__ import annotations
 import logging
 import math
 import time
+import warnings
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -38,7 +39,7 @@ import numpy as np
 from tpjb.bearing.equilibrium import Equilibrium, FilmConditions, solve_equilibrium
 from tpjb.bearing.model import BearingModel
 from tpjb.film.energy import EnergySolution, FilmEnergy, Injection, OilThermal
-from tpjb.film.mixing import MixingResult, iterate_mixing
+from tpjb.film.mixing import MixingResult, StarvationWarning, iterate_mixing
 from tpjb.film.reynolds import InjectionState
 from tpjb.film.viscosity import ViscosityLaw, viscosity_law
 
@@ -185,10 +186,12 @@ def thermal_equilibrium(model: BearingModel, *, surface_speed: float, load: floa
         X = eq.X.copy()
         st = eq.state
         mu_nodal = law(T)
-        pads = [FilmEnergy(mesh, st.h[k], st.p[k], mu_nodal[k], surface_speed, oil, inj, **opts)
-                for k in range(P)]
-        mix = iterate_mixing(lambda k, Tle, pads=pads: pads[k].solve(Tle), P, Ts, Qg,
-                             model=mix_model, carry_over=lam, T_start_c=T_mix)
+        pads = [FilmEnergy(mesh, st.h[k], st.p[k], mu_nodal[k], surface_speed, oil, inj,
+                           p_injection=st.p_raw[k], **opts) for k in range(P)]
+        with warnings.catch_warnings():          # starvation is reported once, at the end
+            warnings.simplefilter("ignore", StarvationWarning)
+            mix = iterate_mixing(lambda k, Tle, pads=pads: pads[k].solve(Tle), P, Ts, Qg,
+                                 model=mix_model, carry_over=lam, T_start_c=T_mix)
         energies = mix.solutions
         T_new = np.stack([s.T_c for s in energies])
         dT = float(np.max(np.abs(T_new - T)))
@@ -209,6 +212,10 @@ def thermal_equilibrium(model: BearingModel, *, surface_speed: float, load: floa
         raise RuntimeError(message)
     if not mix.converged:
         message += "; groove mixing not converged"
+    starved = [k + 1 for k, g in enumerate(mix.grooves) if g.starved]
+    if starved:
+        warnings.warn(f"groove(s) feeding pad(s) {starved} starved: the pads draw more oil than "
+                      "the upstream pad and the supply provide", StarvationWarning, stacklevel=2)
     return ThermalState(equilibrium=eq, T=T, T_mix=T_mix, energies=energies, mixing=mix, mu_g=mu_g,
                         converged=converged, iterations=it, message=message, history=history)
 
@@ -221,7 +228,7 @@ def solve_point_thd(bearing, *, speed_rpm: float, load_n: float, load_angle_deg:
     The first equilibrium is the lead's two-level isothermal solve at μ(T_s); the loop then runs on
     the bearing's own mesh. ``options`` go to :func:`thermal_equilibrium`.
     """
-    from tpjb.bearing import solve as S   # the isothermal driver (lead); private helpers used
+    from tpjb.bearing import solve as S  # the isothermal driver (lead); private helpers used
 
     op = S.OperatingPoint.from_user(speed_rpm, load_n, load_angle_deg, p_inj_bar)
     solved, sign, load_angle = bearing, 1.0, op.load_angle

@@ -275,6 +275,11 @@ class FilmEnergy:
     source : optional extra source s(y, z) [W/m²] evaluated at quadrature points.
     T_ambient_c : temperature of oil entering across the trailing or side edges [°C]
         (default: the leading-edge temperature of each solve).
+    p_injection : (n_nodes,) pressure [Pa] used in the orifice law w (default ``p``). With Gumbel
+        pass the *unclipped* solution: the orifice conductance is so large (π d0⁴/(128 μ_inj l0)
+        ≈ 1.5e-7 m³/(s Pa) for the paper's hole) that clipping a few kPa of suction in a hole at
+        low P_inj changes the injected flow by 1e-4 m³/s, and only the unclipped field satisfies the
+        Reynolds mass balance Q_inj = Q_out.
     hole_subcells : composite-rule cells per direction in elements meeting a hole.
     discontinuity_capturing : C_dc ≥ 0 of the optional crosswind discontinuity-capturing diffusion
         (Codina 1993 type, κ_dc = ½ max(0, C_dc − 1/Pe) h̃ |R|/(ρc_p h |∇T|) across the streamlines);
@@ -287,7 +292,8 @@ class FilmEnergy:
                  stabilisation: Stabilisation = "supg", pressure_work: float = 0.0,
                  wall_htc: np.ndarray | float = 0.0, T_wall_c: np.ndarray | float = 0.0,
                  source: Callable[[np.ndarray, np.ndarray], np.ndarray] | None = None,
-                 T_ambient_c: float | None = None, hole_subcells: int = 4,
+                 T_ambient_c: float | None = None, p_injection: np.ndarray | None = None,
+                 hole_subcells: int = 4,
                  discontinuity_capturing: float = 0.0, dc_iterations: int = 60,
                  dc_tolerance: float = 1e-3) -> None:
         if stabilisation not in ("supg", "none"):
@@ -296,6 +302,7 @@ class FilmEnergy:
         self.mesh = mesh
         self.h = _as_nodal(h, n, "h")
         self.p = _as_nodal(p, n, "p")
+        self.p_inj = self.p if p_injection is None else _as_nodal(p_injection, n, "p_injection")
         mu_n = _as_nodal(mu, n, "mu")
         if np.any(self.h <= 0.0):
             raise ValueError(f"film thickness must be positive; min h = {self.h.min():.3e} m")
@@ -368,7 +375,7 @@ class FilmEnergy:
         q = np.stack([0.5 * self.U * hq - c * gp[..., 0], -c * gp[..., 1]], axis=-1)
         inj = self.injection
         if inj is not None:
-            w = inj.velocity(xq[..., 0], xq[..., 1], pq)
+            w = inj.velocity(xq[..., 0], xq[..., 1], self.p_inj[conn] @ N.T)
             chi = inj.indicator(xq[..., 0], xq[..., 1])
             T_inj = inj.temperature_c
         else:
