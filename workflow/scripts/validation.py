@@ -17,6 +17,12 @@ except ImportError as err:
     tv = None
     log.warning("tpjb.validation not available (%s): reference data plotted without comparison", err)
 
+# eps absolute, attitude in degrees, coefficients relative to the row's largest direct term
+TOLERANCES = {
+    "lund": {"eps": 0.01, "phi_deg": 0.5, "coefficient": 0.03, "source": "issue 2 / tpjb.validation"},
+    "someya": {"eps": 0.01, "phi_deg": 0.5, "coefficient": 0.06,
+               "source": "ROSS's rtol 0.06 for these tables; groove width assumed 10 deg"},
+}
 figdir = Path(snakemake.output.figdir)
 figdir.mkdir(parents=True, exist_ok=True)
 cols = ["dataset", "quantity", "x", "reference", "computed", "abs_error", "rel_error", "tolerance", "passes"]
@@ -24,11 +30,14 @@ summary = []
 md = ["# Validation against the literature", ""]
 for path in snakemake.input.datasets:
     name = Path(path).stem
-    rows, status = [], "comparison not computed (tpjb.validation missing)"
-    if tv is not None and hasattr(tv, "compare"):
+    rows, status = [], "comparison not computed (no tpjb.validation function for this dataset yet)"
+    if tv is not None and "two_axial_groove" in name and hasattr(tv, "two_axial_groove_table"):
         try:
-            rows = [dict(r) for r in tv.compare(path, **snakemake.params.solver)]
-            status = f"{sum(bool(r.get('passes')) for r in rows)}/{len(rows)} within tolerance"
+            tol = TOLERANCES["someya" if "someya" in name else "lund"]
+            rows = [dict(r) for r in vplots.two_axial_groove_rows(
+                tv.two_axial_groove_table(name, data_dir=Path(path).parent), tol)]
+            status = (f"{sum(bool(r['passes']) for r in rows)}/{len(rows)} values within tolerance "
+                      f"({tol['source']})")
         except Exception as exc:  # noqa: BLE001 - reported, the other datasets still run
             status = f"comparison failed: {type(exc).__name__}: {exc}"
             log.exception("dataset %s", name)
@@ -40,11 +49,15 @@ for path in snakemake.input.datasets:
         summary.append({"dataset": name, **{c: r.get(c, "") for c in cols[1:]}})
     md += [f"## {name}", "", f"Status: {status}.", "", f"![{name}](figures/{fname})", ""]
     if rows:
-        md += ["| quantity | x | reference | computed | rel. error | tolerance | passes |",
-               "|---|---|---|---|---|---|---|"]
-        md += [f"| {r.get('quantity')} | {r.get('x')} | {r.get('reference')} | {r.get('computed')} | "
-               f"{r.get('rel_error')} | {r.get('tolerance')} | {r.get('passes')} |" for r in rows]
-        md.append("")
+        md += ["| quantity | n | max abs. error | max rel. error | tolerance | within |",
+               "|---|---|---|---|---|---|"]
+        for q in dict.fromkeys(r["quantity"] for r in rows):
+            sel = [r for r in rows if r["quantity"] == q]
+            md.append(f"| {q} | {len(sel)} | {max(abs(r['abs_error']) for r in sel):.3g} | "
+                      f"{max(abs(r['rel_error']) for r in sel):.3g} | {sel[0]['tolerance']:g} | "
+                      f"{sum(bool(r['passes']) for r in sel)}/{len(sel)} |")
+        md += ["", "Errors: eps and attitude absolute, coefficients relative to the row's largest direct "
+               "term; every row in summary.csv.", ""]
 if not snakemake.input.datasets:
     md.append("No dataset in the literature directory.")
 with open(snakemake.output.table, "w", newline="") as f:

@@ -34,14 +34,17 @@ def read_csv_columns(path: str) -> dict[str, np.ndarray]:
 
 
 def dataset_figure(name: str, table: Mapping[str, np.ndarray], rows: Sequence[Mapping[str, Any]] = (),
-                   max_panels: int = 8) -> Figure:
-    """Each numeric column of a literature table against its abscissa, computed values overlaid."""
+                   max_panels: int = 12) -> Figure:
+    """The compared quantities (else every numeric column) of a literature table against its
+    abscissa, tpjb's values overlaid."""
     xname = next((a for a in ABSCISSAE if a in table), next(iter(table)))
     x = table[xname]
-    ys = [k for k, v in table.items() if k != xname and v.dtype.kind == "f" and not k.endswith(("_rad", "_K"))
-          and k not in ("speed_rad_s", "load_N")][:max_panels]
+    compared = [q for q in dict.fromkeys(str(r["quantity"]) for r in rows) if q in table]
+    ys = compared or [k for k, v in table.items() if k != xname and v.dtype.kind == "f"
+                      and not k.endswith(("_rad", "_K")) and k not in ("speed_rad_s", "load_N")]
+    ys = ys[:max_panels]
     n = max(len(ys), 1)
-    ncol = min(4, n)
+    ncol = min(5, n)
     nrow = int(np.ceil(n / ncol))
     fig = Figure(figsize=(3.2 * ncol, 2.8 * nrow), layout="constrained")
     axes = np.atleast_1d(fig.subplots(nrow, ncol, squeeze=False).ravel())
@@ -66,3 +69,24 @@ def dataset_figure(name: str, table: Mapping[str, np.ndarray], rows: Sequence[Ma
     axes[0].legend(fontsize=7)
     fig.suptitle(name + ("" if rows else " (reference data only: comparison not computed)"), fontsize=10)
     return fig
+
+
+def two_axial_groove_rows(results: Sequence[Mapping[str, Any]], tolerances: Mapping[str, float]
+                          ) -> list[dict[str, Any]]:
+    """Comparison rows (``quantity, x, reference, computed, abs_error, rel_error, tolerance,
+    passes``) from ``tpjb.validation.two_axial_groove_table`` results.
+
+    ``x`` is the Sommerfeld number; ``eps`` and ``phi_deg`` are judged on their absolute errors
+    (``tolerances["eps"]``, ``["phi_deg"]``), the coefficients on the error relative to the row's
+    largest direct term (``tolerances["coefficient"]``), as ``tpjb.validation`` defines them.
+    """
+    rows = []
+    for r in results:
+        for q, ref in r["reference"].items():
+            err = float(r["error"][q])
+            tol = float(tolerances.get(q, tolerances["coefficient"]))
+            comp = float(r["tpjb"][q])
+            rows.append({"quantity": q, "x": float(r["S"]), "reference": float(ref), "computed": comp,
+                         "abs_error": comp - float(ref), "rel_error": err, "tolerance": tol,
+                         "passes": bool(abs(err) <= tol and r.get("converged", True))})
+    return rows
