@@ -151,9 +151,10 @@ def report(rf, synthetic: bool) -> None:
         system = RotorSystem(rf.rotor, sups, zeta=rf.damping_ratio, cb_modes=40)
         cm = campbell(system, np.arange(500.0, 12001.0, 250.0), n_modes=8)
         campbell_summary(cm, "  ")
-        st = stability_map(system, STAB_RPM, [p], n_modes=8)
+        st = stability_map(system, STAB_RPM, [p], n_modes=None, max_frequency_hz=2 * mcs / 60)
         onset = st.onset_speed_rpm[0]
-        print(f"  least log decrement (500-20000 rpm): {np.round(st.least_log_decrement[0], 3).tolist()}")
+        print(f"  least log decrement of the modes below {2 * mcs:g} cpm (500-20000 rpm): "
+              f"{np.round(st.least_log_decrement[0], 3).tolist()}")
         print(f"     of modes at [cpm] {np.round(st.least_mode_hz[0] * 60).tolist()}")
         print(f"  onset speed: {'none up to 20000 rpm' if not np.isfinite(onset) else f'{onset:.0f} rpm'}")
         lv = level_one(system, mcs, mid, np.linspace(0, 4e7, 41), p)

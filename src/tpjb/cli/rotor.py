@@ -102,7 +102,11 @@ def add_parser(subparsers: Any) -> None:
     s = sub.add_parser("stability", help="stability map and API 617 Level-I style map")
     common(s)
     s.add_argument("--p-inj-bar", default="0", help="comma-separated injection pressures [bar]")
-    s.add_argument("--n-modes", type=int, default=8)
+    s.add_argument("--n-modes", type=int, default=None,
+                   help="modes considered (lowest first; default: all below --max-frequency-hz)")
+    s.add_argument("--max-frequency-hz", type=float, default=None,
+                   help="highest damped frequency considered (default: twice the maximum "
+                        "continuous speed)")
     s.add_argument("--level1-node", type=int, default=None,
                    help="node for the applied cross-coupled stiffness (Level-I map)")
     s.add_argument("--level1-q-n-m", default="0:2e7:1e6",
@@ -265,16 +269,20 @@ def run_stability(args: argparse.Namespace) -> int:
     rf, system = _system(args)
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
-        st = stability_map(system, speeds, pressures, args.n_modes, reduced=args.reduced)
+        fmax = args.max_frequency_hz
+        if fmax is None and args.n_modes is None:
+            fmax = 2 * rf.speed_range_rpm[1] / 60.0
+        st = stability_map(system, speeds, pressures, args.n_modes, reduced=args.reduced,
+                           max_frequency_hz=fmax)
         lv = None
         if args.level1_node is not None:
             q = parse_speeds(args.level1_q_n_m, "--level1-q-n-m")
             lv = level_one(system, rf.speed_range_rpm[1], args.level1_node, q, pressures[0],
-                           args.n_modes, args.reduced)
+                           args.n_modes or 8, args.reduced)
     payload = {
         **_common_info(rf, system, args), "speed_rpm": speeds, "p_inj_bar": pressures,
         "least_log_decrement": st.least_log_decrement, "least_mode_hz": st.least_mode_hz,
-        "onset_speed_rpm": st.onset_speed_rpm,
+        "onset_speed_rpm": st.onset_speed_rpm, "max_frequency_hz": fmax,
         "warnings": sorted({str(w.message) for w in caught}),
     }
     if lv is not None:

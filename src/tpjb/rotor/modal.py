@@ -80,10 +80,20 @@ def eigen(sm: SystemMatrices) -> tuple[np.ndarray, np.ndarray]:
 
 
 def damped_modes(sm: SystemMatrices, n_modes: int | None = 8, min_rotor_fraction: float = 0.5,
-                 min_frequency_hz: float = 1e-3) -> Modes:
-    """Rotor modes of the assembled system at its speed (see module docstring)."""
+                 min_frequency_hz: float = 1e-3, max_frequency_hz: float | None = None) -> Modes:
+    """Rotor modes of the assembled system at its speed (see module docstring).
+
+    Parameters
+    ----------
+    sm : assembled system
+    n_modes : keep at most this many (lowest damped frequency first); None: all
+    min_rotor_fraction : drop modes with less of their kinetic-energy norm in the rotor
+    min_frequency_hz, max_frequency_hz : band of damped frequencies kept [Hz]
+    """
     lam, V = eigen(sm)
     keep = lam.imag > 2 * np.pi * min_frequency_hz
+    if max_frequency_hz is not None:
+        keep &= lam.imag <= 2 * np.pi * max_frequency_hz
     lam, V = lam[keep], V[:, keep]
     nr = sm.n_rotor
     Mr = sm.M[:nr, :nr]
@@ -219,15 +229,23 @@ class StabilityMap:
 
 
 def stability_map(system: RotorSystem, speeds_rpm: Sequence[float], p_inj_bar: Sequence[float] = (0.0,),
-                  n_modes: int = 8, reduced: bool = False) -> StabilityMap:
-    """Stability map (PHYSICS.md §7.3): least log decrement vs speed, onset speed per pressure."""
+                  n_modes: int | None = 8, reduced: bool = False,
+                  max_frequency_hz: float | None = None) -> StabilityMap:
+    """Stability map (PHYSICS.md §7.3): least log decrement vs speed, onset speed per pressure.
+
+    The least log decrement is taken over the rotor modes kept by :func:`damped_modes`: the
+    ``n_modes`` lowest and/or those below ``max_frequency_hz``. A frequency ceiling (e.g. twice
+    the maximum continuous speed) gives a set of modes that does not change with speed; a mode
+    count alone may let a lightly damped high mode drop out where low modes crowd in.
+    """
     sp = np.asarray(speeds_rpm, float)
     P = np.asarray(p_inj_bar, float)
     least = np.zeros((P.size, sp.size))
     f = np.zeros_like(least)
     for a, p in enumerate(P):
         for k, s in enumerate(sp):
-            md = damped_modes(system.matrices(s, p, reduced=reduced), n_modes)
+            md = damped_modes(system.matrices(s, p, reduced=reduced), n_modes,
+                              max_frequency_hz=max_frequency_hz)
             j = int(np.argmin(md.log_decrements))
             least[a, k], f[a, k] = md.log_decrements[j], md.frequencies_hz[j]
     onset = np.array([np.nan if (c := crossing(sp, least[a])) is None else c for a in range(P.size)])
