@@ -235,6 +235,94 @@ def _hole_elements(mesh: FilmMesh, centres: np.ndarray, d0: float) -> np.ndarray
     return meets
 
 
+_GEOMETRY: dict[tuple, dict] = {}
+
+
+def _mesh_geometry(mesh: FilmMesh, injection: Injection | None, hole_subcells: int) -> dict:
+    """Mesh-only quadrature data (cached per mesh and hole layout): groups of elements with their
+    rule, shape functions, gradients, Laplacians, inverse Jacobians, points, hole F and χ, and the
+    assembler. Cached by object identity; the mesh is immutable."""
+    holes = () if injection is None else tuple(map(tuple, np.atleast_2d(injection.centres)))
+    d0 = 0.0 if injection is None else float(injection.diameter)
+    key = (id(mesh), holes, d0, int(hole_subcells))
+    hit = _GEOMETRY.get(key)
+    if hit is not None and hit["mesh"] is mesh:
+        return hit
+    if holes:
+        in_hole = _hole_elements(mesh, np.array(holes), d0)
+    else:
+        in_hole = np.zeros(mesh.n_elements, dtype=bool)
+    rules = [(np.nonzero(~in_hole)[0], gauss_square(3)),
+             (np.nonzero(in_hole)[0], composite_square(3, hole_subcells))]
+    groups = []
+    for elems, (pts, wts) in rules:
+        if elems.size == 0:
+            continue
+        conn = mesh.conn[elems]
+        N = q8.shape(pts)
+        dNr = q8.shape_derivatives(pts)
+        dN, detJ = element_gradients(mesh.nodes, conn, dNr)
+        xe = mesh.nodes[conn]
+        J = np.einsum("ead,qaD->eqdD", xe, dNr)
+        Jinv = np.linalg.inv(J)                                 # [D, d] = ∂ξ_D/∂x_d
+        H = _q8_second_derivatives(pts)                         # (nq, 8, 3): ξξ, ηη, ξη
+        # affine-element Laplacian: Σ_d (Σ_DE H_DE Jinv_Dd Jinv_Ed)
+        a = (Jinv[..., 0, :] ** 2).sum(-1)                      # (e, q)
+        b = (Jinv[..., 1, :] ** 2).sum(-1)
+        c = (Jinv[..., 0, :] * Jinv[..., 1, :]).sum(-1)
+        lap = (H[None, :, :, 0] * a[..., None] + H[None, :, :, 1] * b[..., None]
+               + 2.0 * H[None, :, :, 2] * c[..., None])
+        xq = np.einsum("qa,ead->eqd", N, xe)
+        if holes:
+            F = hole_function(xq[..., 0], xq[..., 1], np.array(holes), d0)
+        else:
+            F = np.zeros(detJ.shape)
+        groups.append(dict(elems=elems, conn=conn, N=N, dN=dN, wdet=detJ * wts, lap=lap,
+                           Jinv=Jinv, xq=xq, F=F, chi=(F > 0.0).astype(float)))
+    dNn, _ = element_gradients(mesh.nodes, mesh.conn, q8.shape_derivatives(q8.NODES))
+    geo = {"mesh": mesh, "groups": groups, "asm": Assembler(mesh.conn, mesh.n_nodes),
+           "node_dN": dNn, "node_count": np.bincount(mesh.conn.ravel(), minlength=mesh.n_nodes),
+           "edges": _edge_geometry(mesh)}
+    if len(_GEOMETRY) > 16:
+        _GEOMETRY.pop(next(iter(_GEOMETRY)))
+    _GEOMETRY[key] = geo
+    return geo
+
+
+def _edge_geometry(mesh: FilmMesh) -> dict[str, list[dict[str, np.ndarray]]]:
+    """Boundary edges of the rectangular film mesh with a 5-point Gauss rule on each."""
+    xe = mesh.nodes[mesh.conn]
+    y0, y1 = mesh.y_lines[0], mesh.y_lines[-1]
+    z0, z1 = mesh.z_lines[0], mesh.z_lines[-1]
+    tol = 1e-9 * max(y1 - y0, z1 - z0)
+    # (element mask, fixed reference coordinate index, its value = outward normal sign)
+    parts = {
+        "leading": [(np.abs(xe[:, 0, 0] - y0) < tol, 0, -1.0)],
+        "trailing": [(np.abs(xe[:, 1, 0] - y1) < tol, 0, 1.0)],
+        "side": [(np.abs(xe[:, 2, 1] - z1) < tol, 1, 1.0)],
+    }
+    if not mesh.half:
+        parts["side"].append((np.abs(xe[:, 0, 1] - z0) < tol, 1, -1.0))
+    xg, wg = gauss_line(5)
+    out: dict[str, list[dict[str, np.ndarray]]] = {}
+    for name, lst in parts.items():
+        out[name] = []
+        for mask, ax, val in lst:
+            elems = np.nonzero(mask)[0]
+            if elems.size == 0:
+                continue
+            pts = np.zeros((len(xg), 2))
+            pts[:, ax] = val
+            pts[:, 1 - ax] = xg
+            dNr = q8.shape_derivatives(pts)
+            conn = mesh.conn[elems]
+            dN, _ = element_gradients(mesh.nodes, conn, dNr)
+            J = np.einsum("ead,qaD->eqdD", mesh.nodes[conn], dNr)
+            dl = np.linalg.norm(J[..., 1 - ax], axis=-1) * wg     # edge length weights
+            out[name].append(dict(conn=conn, N=q8.shape(pts), dN=dN, dl=dl, ax=ax, sign=val))
+    return out
+
+
 def _xi_coth(pe: np.ndarray) -> np.ndarray:
     """coth(Pe) − 1/Pe, stable for small and large Pe."""
     out = np.empty_like(pe)
@@ -322,29 +410,26 @@ class FilmEnergy:
         self.dc_iterations = int(dc_iterations)
         self.dc_tolerance = float(dc_tolerance)
         self.dc_info: dict[str, float] = {}
-        self.asm = Assembler(mesh.conn, n)
+        if injection is not None and not np.atleast_2d(injection.centres).size:
+            injection = None
+            self.injection = None
+        geo = _mesh_geometry(mesh, injection, hole_subcells)
+        self.asm = geo["asm"]
 
         # quadrature groups: plain 3×3 elements and composite-rule hole elements
         self.groups: list[dict[str, np.ndarray]] = []
-        if injection is not None and np.atleast_2d(injection.centres).size:
-            in_hole = _hole_elements(mesh, injection.centres, injection.diameter)
-        else:
-            in_hole = np.zeros(mesh.n_elements, dtype=bool)
-        rules = [(np.nonzero(~in_hole)[0], gauss_square(3)),
-                 (np.nonzero(in_hole)[0], composite_square(3, hole_subcells))]
         Ke = np.zeros((mesh.n_elements, 8, 8))
         fe = np.zeros((mesh.n_elements, 8))
-        for elems, (pts, wts) in rules:
-            if elems.size == 0:
-                continue
-            g = self._gauss_fields(elems, pts, wts)
+        for base in geo["groups"]:
+            elems = base["elems"]
+            g = self._gauss_fields(base)
             Ke[elems], fe[elems] = self._element_system(g)
             if self.c_dc > 0.0:
                 self._dc_setup(g)
             self.groups.append(g)
         self.K = self.asm.matrix(Ke).tocsr()
         self.f = self.asm.vector(fe)
-        self._boundary_setup()
+        self._boundary_setup(geo)
         free = np.ones(n, dtype=bool)
         free[self.dirichlet] = False
         self.free = np.nonzero(free)[0]
@@ -352,19 +437,9 @@ class FilmEnergy:
         self._lu = spla.splu(self.K[self.free][:, self.free].tocsc())
 
     # ------------------------------------------------------------------ fields at quadrature points
-    def _gauss_fields(self, elems: np.ndarray, pts: np.ndarray, wts: np.ndarray) -> dict[str, np.ndarray]:
-        mesh, oil = self.mesh, self.oil
-        conn = mesh.conn[elems]
-        N = q8.shape(pts)                                       # (nq, 8)
-        dN, detJ = element_gradients(mesh.nodes, conn, q8.shape_derivatives(pts))
-        xe = mesh.nodes[conn]
-        J = np.einsum("ead,qaD->eqdD", xe, q8.shape_derivatives(pts))
-        Jinv = np.linalg.inv(J)                                 # [D, d] = ∂ξ_D/∂x_d
-        H_ref = _q8_second_derivatives(pts)                     # (nq, 8, 3)
-        Href = np.stack([np.stack([H_ref[..., 0], H_ref[..., 2]], -1),
-                         np.stack([H_ref[..., 2], H_ref[..., 1]], -1)], -2)  # (nq, 8, 2, 2)
-        lap = np.einsum("qaDE,eqDd,eqEd->eqa", Href, Jinv, Jinv)   # affine-element Laplacian
-        xq = np.einsum("qa,ead->eqd", N, xe)
+    def _gauss_fields(self, base: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
+        oil = self.oil
+        conn, N, dN, xq = base["conn"], base["N"], base["dN"], base["xq"]
         he, pe = self.h[conn], self.p[conn]
         hq = he @ N.T                                           # (ne, nq)
         gh = np.einsum("eqad,ea->eqd", dN, he)
@@ -375,8 +450,8 @@ class FilmEnergy:
         q = np.stack([0.5 * self.U * hq - c * gp[..., 0], -c * gp[..., 1]], axis=-1)
         inj = self.injection
         if inj is not None:
-            w = inj.velocity(xq[..., 0], xq[..., 1], self.p_inj[conn] @ N.T)
-            chi = inj.indicator(xq[..., 0], xq[..., 1])
+            w = (inj.pressure - self.p_inj[conn] @ N.T) * base["F"] / (4.0 * inj.viscosity * inj.length)
+            chi = base["chi"]
             T_inj = inj.temperature_c
         else:
             w = np.zeros_like(hq)
@@ -391,7 +466,8 @@ class FilmEnergy:
         phi_pois = c * np.einsum("eqd,eqd->eq", gp, gp)
         phi_jet = (4.0 / 3.0) * muq / hq * w**2
         s = self.source(xq[..., 0], xq[..., 1]) if self.source is not None else np.zeros_like(hq)
-        return dict(elems=elems, N=N, dN=dN, wdet=detJ * wts, lap=lap, Jinv=Jinv, xq=xq, h=hq, gh=gh,
+        return dict(elems=base["elems"], N=N, dN=dN, wdet=base["wdet"], lap=base["lap"],
+                    Jinv=base["Jinv"], xq=xq, h=hq, gh=gh,
                     p=pq, gp=gp, mu=muq, q=q, w=w, chi=chi, T_inj=np.asarray(T_inj),
                     sigma_inj=sigma_inj, alpha=alpha, Tw=Tw, phi_shear=phi_shear, phi_pois=phi_pois,
                     phi_jet=phi_jet, s=s)
@@ -403,20 +479,25 @@ class FilmEnergy:
         sigma = g["sigma_inj"] + g["alpha"]
         src = (g["phi_shear"] + g["phi_pois"] + g["phi_jet"] + self.pressure_work * g["p"] * g["w"]
                + g["sigma_inj"] * g["T_inj"] + g["alpha"] * g["Tw"] + g["s"])
-        adv = rc * np.einsum("eqd,eqbd->eqb", q, dN)            # ρc_p q·∇N_b
-        # Galerkin
-        Ke = np.einsum("eq,qa,eqb->eab", wdet, N, adv)
-        Ke += np.einsum("eq,eqad,eqbd->eab", k * hq * wdet, dN, dN)
-        Ke += np.einsum("eq,qa,qb->eab", sigma * wdet, N, N)
-        fe = np.einsum("eq,qa->ea", src * wdet, N)
+        adv = rc * (q[..., 0:1] * dN[..., 0] + q[..., 1:2] * dN[..., 1])   # ρc_p q·∇N_b (e, q, b)
+        NT = N.T[None]                                                    # (1, 8, q)
+        # Galerkin: convection, conduction, reaction (batched matrix products over elements)
+        Ke = (NT * wdet[:, None, :]) @ adv
+        kw = (k * hq * wdet)[:, None, :]
+        dNx, dNz = dN[..., 0], dN[..., 1]
+        Ke += (np.swapaxes(dNx, 1, 2) * kw) @ dNx + (np.swapaxes(dNz, 1, 2) * kw) @ dNz
+        Ke += (NT * (sigma * wdet)[:, None, :]) @ N[None]
+        fe = (src * wdet) @ N
         if self.stabilisation == "supg":
             tau = self._tau(g, sigma)
             a = q / hq[..., None]
-            wa = np.einsum("eqd,eqad->eqa", a, dN)                # a·∇N_a
+            wa = a[..., 0:1] * dNx + a[..., 1:2] * dNz                     # a·∇N_a (e, q, a)
             # strong operator on N_b: ρc q·∇N_b − k h ∇²N_b − k ∇h·∇N_b + σ N_b
-            Lb = adv - k * hq[..., None] * g["lap"] - k * np.einsum("eqd,eqbd->eqb", g["gh"], dN)
-            Lb = Lb + sigma[..., None] * N[None, :, :]
-            Ke += np.einsum("eq,eqa,eqb->eab", tau * wdet, wa, Lb)
+            Lb = (adv - k * hq[..., None] * g["lap"]
+                  - k * (g["gh"][..., 0:1] * dNx + g["gh"][..., 1:2] * dNz)
+                  + sigma[..., None] * N[None])
+            tw = (tau * wdet)[..., None]
+            Ke += np.swapaxes(wa * tw, 1, 2) @ Lb
             fe += np.einsum("eq,eqa->ea", tau * src * wdet, wa)
         return Ke, fe
 
@@ -435,28 +516,25 @@ class FilmEnergy:
         return tau / (1.0 + tau * sigma / (rc * g["h"]))
 
     # ------------------------------------------------------------------ boundaries
-    def _boundary_setup(self) -> None:
-        """Boundary edges, nodal q·n, and the inflow (Dirichlet) node sets."""
+    def _boundary_setup(self, geo: dict) -> None:
+        """Edge flows (T-independent parts), nodal q·n, and the inflow (Dirichlet) node sets."""
         mesh = self.mesh
-        xe = mesh.nodes[mesh.conn]
-        y0, y1 = mesh.y_lines[0], mesh.y_lines[-1]
         z0, z1 = mesh.z_lines[0], mesh.z_lines[-1]
-        tol = 1e-9 * max(y1 - y0, z1 - z0)
-        # (element mask, fixed reference coordinate index, value, outward sign)
-        parts = {
-            "leading": [(np.abs(xe[:, 0, 0] - y0) < tol, 0, -1.0)],
-            "trailing": [(np.abs(xe[:, 1, 0] - y1) < tol, 0, 1.0)],
-            "side": [(np.abs(xe[:, 2, 1] - z1) < tol, 1, 1.0)],
-        }
-        if not mesh.half:
-            parts["side"].append((np.abs(xe[:, 0, 1] - z0) < tol, 1, -1.0))
-        self._edges = {name: [(np.nonzero(m)[0], ax, val) for m, ax, val in lst]
-                       for name, lst in parts.items()}
+        self._edges: dict[str, list[tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]]] = {}
+        for name, lst in geo["edges"].items():
+            self._edges[name] = []
+            for e in lst:
+                conn, N, ax = e["conn"], e["N"], e["ax"]
+                hq = self.h[conn] @ N.T
+                gpn = np.einsum("eqa,ea->eq", e["dN"][..., ax], self.p[conn])
+                c = hq**3 / (12.0 * np.exp(self.log_mu[conn] @ N.T))
+                qa = (0.5 * self.U * hq if ax == 0 else 0.0) - c * gpn
+                qn = e["sign"] * qa
+                self._edges[name].append((conn, N, np.maximum(qn, 0.0) * e["dl"],
+                                          np.maximum(-qn, 0.0) * e["dl"]))
         # nodal q·n from element gradients at the element's own nodes (averaged over elements)
-        dNn = q8.shape_derivatives(q8.NODES)
-        dN, _ = element_gradients(mesh.nodes, mesh.conn, dNn)    # (ne, 8 pts, 8, 2)
-        gp = np.einsum("eqad,ea->eqd", dN, self.p[mesh.conn])
-        cnt = np.bincount(mesh.conn.ravel(), minlength=mesh.n_nodes)
+        gp = np.einsum("eqad,ea->eqd", geo["node_dN"], self.p[mesh.conn])
+        cnt = geo["node_count"]
         gpn = np.stack([np.bincount(mesh.conn.ravel(), weights=gp[..., d].ravel(),
                                     minlength=mesh.n_nodes) / cnt for d in range(2)], -1)
         mu = np.exp(self.log_mu)
@@ -475,38 +553,14 @@ class FilmEnergy:
         self.dirichlet = np.concatenate([self.dirichlet_leading, other]).astype(np.int64)
 
     def _edge_flow(self, name: str, T: np.ndarray) -> BoundaryFlow:
-        xg, wg = gauss_line(5)
         out = inn = hout = hin = 0.0
-        mesh = self.mesh
-        for elems, ax, val in self._edges[name]:
-            if elems.size == 0:
-                continue
-            pts = np.zeros((len(xg), 2))
-            pts[:, ax] = val
-            pts[:, 1 - ax] = xg
-            N = q8.shape(pts)
-            dNr = q8.shape_derivatives(pts)
-            conn = mesh.conn[elems]
-            xe = mesh.nodes[conn]
-            dN, _ = element_gradients(mesh.nodes, conn, dNr)
-            J = np.einsum("ead,qaD->eqdD", xe, dNr)
-            tvec = J[..., 1 - ax]                                 # tangent along the edge
-            dl = np.linalg.norm(tvec, axis=-1) * wg
-            nvec = np.zeros_like(tvec)
-            nvec[..., ax] = val                                  # rectangular film mesh
-            hq = self.h[conn] @ N.T
-            gp = np.einsum("eqad,ea->eqd", dN, self.p[conn])
-            muq = np.exp(self.log_mu[conn] @ N.T)
-            c = hq**3 / (12.0 * muq)
-            qv = np.stack([0.5 * self.U * hq - c * gp[..., 0], -c * gp[..., 1]], -1)
-            qn = np.einsum("eqd,eqd->eq", qv, nvec)
+        for conn, N, qp, qm in self._edges[name]:
             Tq = T[conn] @ N.T
-            qp, qm = np.maximum(qn, 0.0), np.maximum(-qn, 0.0)
-            out += np.sum(qp * dl)
-            inn += np.sum(qm * dl)
-            hout += np.sum(qp * Tq * dl)
-            hin += np.sum(qm * Tq * dl)
-        af = mesh.area_factor
+            out += float(qp.sum())
+            inn += float(qm.sum())
+            hout += float(np.sum(qp * Tq))
+            hin += float(np.sum(qm * Tq))
+        af = self.mesh.area_factor
         return BoundaryFlow(outflow=af * out, inflow=af * inn,
                             T_out_c=hout / out if out > 0 else float("nan"),
                             T_in_c=hin / inn if inn > 0 else float("nan"))
