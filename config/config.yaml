@@ -23,8 +23,8 @@ grid:
   p_inj_bar: [0, 20, 40]
 
 design:                          # surrogate training points besides the grid, and held-out points
-  n_points: 12
-  n_holdout: 6
+  n_points: 20
+  n_holdout: 10
   seed: 2012
   speed_range_rpm: [3000, 12000]
   p_inj_range_bar: [0, 40]

@@ -20,7 +20,7 @@ rel = lambda f: Path(f).relative_to(res).as_posix()  # noqa: E731
 sv = cfg["solver"]
 L = ["# tpjb pipeline report", "",
      f"tpjb {__version__}; physics `{sv['physics']}`, cavitation `{sv['cavitation']}`, "
-     f"{sv['modes_per_pad']} bending mode(s) per pad, mesh override `{sv['mesh']}`.", ""]
+     f"{sv['modes_per_pad']} coordinate(s) per pad (1 = rigid tilt), mesh override `{sv['mesh']}`.", ""]
 
 loads = json.loads(Path(inp.loads).read_text())
 L += ["## Static loads", "", "| bearing | load [N] | direction [deg] | rotor nodes |", "|---|---|---|---|"]
