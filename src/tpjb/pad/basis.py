@@ -29,7 +29,7 @@ from tpjb.fem import hex20
 from tpjb.mesh.film import FilmMesh
 from tpjb.mesh.pad import PadMesh, build_pad_mesh
 from tpjb.pad.elasticity import elasticity_matrices
-from tpjb.pad.modes import DEFAULT_SHIFT, pseudo_modal_basis
+from tpjb.pad.modes import DEFAULT_SHIFT, pseudo_modal_basis, representative_pressure
 
 log = logging.getLogger(__name__)
 
@@ -61,7 +61,7 @@ class PadBasis:
     arc : α0 [rad]. offset : γ [-]. youngs_modulus [Pa], poisson_ratio [-], density [kg/m³].
     n_radial : elements through the thickness. half : the film mesh (and FE model) is a half model.
     y_lines, z_lines : node lines of the film mesh [m] (incl. midside lines), as ``FilmMesh``.
-    mode_names : ("tilt", "bending1", …).
+    mode_names : ("tilt", "bending1", …[, "static1"]).
     frequencies_hz : (n_modes,) natural frequencies of the constrained pad [Hz] (tilt ≈ 0).
     modal_mass : (n_modes,) **full-pad** modal masses: [kg m²/rad²] for the tilt (the moment of
         inertia about the pivot line), [kg] for bending modes (unit max |radial| normalisation).
@@ -214,6 +214,7 @@ def build_pad_basis(*, radius: float, pad_clearance: float, assembled_clearance:
                     offset: float, thickness: float, width: float, youngs_modulus: float,
                     poisson_ratio: float, density: float, film_mesh: FilmMesh, n_radial: int = 4,
                     n_modes: int = 2, shift: float = DEFAULT_SHIFT, angles: str = "pad",
+                    static_correction: bool = False,
                     return_mesh: bool = False) -> PadBasis | tuple[PadBasis, PadMesh]:
     """Pseudo-modal basis of a tilting pad (tilt + n_modes − 1 bending modes).
 
@@ -231,6 +232,9 @@ def build_pad_basis(*, radius: float, pad_clearance: float, assembled_clearance:
     shift : eigsh shift σ < 0 [rad²/s²].
     angles : film-face node placement, see :func:`tpjb.mesh.pad.build_pad_mesh` ("pad" default;
         "bearing" makes phi_r[0] exactly −R_piv sin φ).
+    static_correction : append one static-correction vector ("static1"): the static response to
+        the film-like pressure :func:`~tpjb.pad.modes.representative_pressure`, M- and
+        K-orthogonal to the modes (PHYSICS.md §4.4); n_modes + 1 coordinates in total.
     return_mesh : also return the :class:`PadMesh` (for conduction/thermal models on the same mesh).
 
     Returns
@@ -245,14 +249,16 @@ def build_pad_basis(*, radius: float, pad_clearance: float, assembled_clearance:
     t1 = time.perf_counter()
     K, M = elasticity_matrices(mesh, youngs_modulus, poisson_ratio, density)
     t2 = time.perf_counter()
-    modes = pseudo_modal_basis(mesh, K, M, n_modes, shift)
+    static = representative_pressure(mesh)[None] if static_correction else None
+    modes = pseudo_modal_basis(mesh, K, M, n_modes, shift, static_pressures=static)
     t3 = time.perf_counter()
     log.info("pad basis: %d Hex20 elements, %d dofs; mesh %.2f s, assembly %.2f s, "
              "eigensolve (%d modes) %.2f s", mesh.n_elements, 3 * mesh.n_nodes, t1 - t0, t2 - t1,
              n_modes, t3 - t2)
     f = mesh.volume_factor
     pad_mass = f * density * float(hex20.volumes(mesh.coords, mesh.conn).sum())
-    names = ("tilt",) + tuple(f"bending{k}" for k in range(1, n_modes))
+    names = (("tilt",) + tuple(f"bending{k}" for k in range(1, n_modes))
+             + (("static1",) if static_correction else ()))
     basis = PadBasis(
         radius=float(radius), pad_clearance=float(pad_clearance),
         assembled_clearance=float(assembled_clearance), arc=float(arc), offset=float(offset),

@@ -73,8 +73,18 @@ def film_radial(mesh: PadMesh, u: np.ndarray) -> np.ndarray:
     return np.einsum("fc,fc...->f...", e, uf)
 
 
+def _shift_invert(mesh: PadMesh, K: sp.spmatrix, M: sp.spmatrix, shift: float):
+    if not shift < 0:
+        raise ValueError(f"shift must be negative (K is singular), got {shift}")
+    free = free_dofs(mesh)
+    Kf = sp.csr_matrix(K)[free][:, free]
+    Mf = sp.csr_matrix(M)[free][:, free]
+    perm = dof_permutation(nested_dissection(mesh.grid_index), free, 3)
+    return free, Kf, Mf, SparseFactor((Kf - shift * Mf).tocsc(), perm)
+
+
 def eigenmodes(mesh: PadMesh, K: sp.spmatrix, M: sp.spmatrix, n_modes: int,
-               shift: float = DEFAULT_SHIFT) -> tuple[np.ndarray, np.ndarray]:
+               shift: float = DEFAULT_SHIFT, _si=None) -> tuple[np.ndarray, np.ndarray]:
     """Lowest ``n_modes`` eigenpairs of the constrained pad.
 
     Returns eigenvalues (n_modes,) [rad²/s²] ascending and M-orthonormal eigenvectors
@@ -82,13 +92,7 @@ def eigenmodes(mesh: PadMesh, K: sp.spmatrix, M: sp.spmatrix, n_modes: int,
     """
     if n_modes < 1:
         raise ValueError(f"n_modes must be >= 1, got {n_modes}")
-    if not shift < 0:
-        raise ValueError(f"shift must be negative (K is singular), got {shift}")
-    free = free_dofs(mesh)
-    Kf = sp.csr_matrix(K)[free][:, free]
-    Mf = sp.csr_matrix(M)[free][:, free]
-    perm = dof_permutation(nested_dissection(mesh.grid_index), free, 3)
-    fac = SparseFactor((Kf - shift * Mf).tocsc(), perm)
+    free, Kf, Mf, fac = _si if _si is not None else _shift_invert(mesh, K, M, shift)
     w, v = sla.eigsh(Kf, k=n_modes, M=Mf, sigma=shift, which="LM", OPinv=fac.operator())
     order = np.argsort(w)
     full = np.zeros((3 * mesh.n_nodes, n_modes))
@@ -96,30 +100,95 @@ def eigenmodes(mesh: PadMesh, K: sp.spmatrix, M: sp.spmatrix, n_modes: int,
     return w[order], full
 
 
-def pseudo_modal_basis(mesh: PadMesh, K: sp.spmatrix, M: sp.spmatrix, n_modes: int,
-                       shift: float = DEFAULT_SHIFT) -> PadModes:
-    """Tilt + (n_modes − 1) bending modes, normalised as in the module docstring.
+def representative_pressure(mesh: PadMesh) -> np.ndarray:
+    """Film-like pressure shape p = sin(π s) cos(π z/L) (s = y/(R α0), z from the mid-plane), zero
+    on the leading, trailing and side edges; the default load of the static-correction vector."""
+    x = mesh.coords[mesh.film_to_pad]
+    psi = np.arctan2(x[:, 1], x[:, 0] + mesh.shift)
+    s = (psi - psi.min()) / (psi.max() - psi.min())
+    L = 2 * np.abs(x[:, 2]).max() if mesh.half else x[:, 2].max() - x[:, 2].min()
+    return np.sin(np.pi * s) * np.cos(np.pi * x[:, 2] / L)
 
-    For ``n_modes == 1`` (rigid pad) no eigensolve is done: the basis is the analytic tilt,
-    ``eigenvalues`` holds its Rayleigh quotient and ``tilt_shape_error`` is NaN.
+
+def static_response(mesh: PadMesh, K: sp.spmatrix, M: sp.spmatrix, force: np.ndarray,
+                    shift: float = DEFAULT_SHIFT, _si=None, rtol: float = 1e-11,
+                    max_iter: int = 60) -> np.ndarray:
+    """Static displacement (3 n_nodes,) [m] under nodal forces (3 n_nodes,) [N], inertia relief.
+
+    The force's moment about the pivot line is balanced by the pad's rotational inertia (its tilt
+    component removed: f' = f − M t (tᵀf)/(tᵀMt)), K u = f' is solved by the shift-invert factor,
+    u ← (K − σM)⁻¹ (f' − σ M u) (contraction |σ|/(λ₂ − σ) ≈ 10⁻² per step), and the tilt is removed
+    from u (M-orthogonal projection).
     """
+    free, Kf, Mf, fac = _si if _si is not None else _shift_invert(mesh, K, M, shift)
+    t = mesh.tilt_field().ravel()[free]
+    Mt = Mf @ t
+    tMt = float(t @ Mt)
+    f = np.asarray(force, dtype=float)[free]
+    f = f - Mt * (t @ f) / tMt
+    u = np.zeros_like(f)
+    for _ in range(max_iter):
+        u = fac.solve(f - shift * (Mf @ u))
+        u -= t * (Mt @ u) / tMt
+        if np.linalg.norm(Kf @ u - f) <= rtol * np.linalg.norm(f):
+            break
+    else:
+        raise RuntimeError("static_response: the shift-invert iteration did not converge")
+    out = np.zeros(3 * mesh.n_nodes)
+    out[free] = u
+    return out
+
+
+def pseudo_modal_basis(mesh: PadMesh, K: sp.spmatrix, M: sp.spmatrix, n_modes: int,
+                       shift: float = DEFAULT_SHIFT,
+                       static_pressures: np.ndarray | None = None) -> PadModes:
+    """Tilt + (n_modes − 1) bending modes [+ static-correction vectors], normalised as in the
+    module docstring.
+
+    ``static_pressures`` : optional (n_static, n_film_nodes) film pressures [Pa] (film-node order);
+    for each, the static response (:func:`static_response` of the consistent film load) is appended,
+    M-orthogonalised against the modes; a Rayleigh–Ritz step on these vectors keeps VᵀMV and VᵀKV
+    diagonal (eigenvectors are K-orthogonal to anything M-orthogonal to them). They capture the
+    static deflection that truncated bending modes miss (PHYSICS.md §4.4); their "frequencies" are
+    Rayleigh quotients. For ``n_modes == 1`` and no static vectors no eigensolve is done: the basis is
+    the analytic tilt, ``eigenvalues`` holds its Rayleigh quotient and ``tilt_shape_error`` is NaN.
+    """
+    from tpjb.pad.elasticity import film_pressure_load
+
     t = mesh.tilt_field().ravel()
     Mt = M @ t
     tMt = float(t @ Mt)
-    if n_modes == 1:
+    n_static = 0 if static_pressures is None else int(np.atleast_2d(static_pressures).shape[0])
+    if n_modes < 1:
+        raise ValueError(f"n_modes must be >= 1, got {n_modes}")
+    if n_modes == 1 and n_static == 0:
         V = t[:, None]
         m0, k0 = tMt, float(t @ (K @ t))
         return PadModes(eigenvalues=np.array([k0 / m0]), shapes=V, modal_mass=np.array([m0]),
                         modal_stiffness=np.array([k0]), phi_r=film_radial(mesh, V).T.copy(),
                         tilt_shape_error=float("nan"), offdiagonal=0.0)
-    w, v = eigenmodes(mesh, K, M, n_modes, shift)
+    si = _shift_invert(mesh, K, M, shift)
+    w, v = eigenmodes(mesh, K, M, max(n_modes, 1), shift, _si=si)
     c = float(Mt @ v[:, 0]) / tMt
     dv = v[:, 0] - c * t
     tilt_err = float(np.sqrt(abs(dv @ (M @ dv)) / (c * c * tMt)))
-    V = np.empty_like(v)
+    cols = [t] + [v[:, k] for k in range(1, n_modes)]
+    if n_static:
+        S = np.column_stack([static_response(mesh, K, M, film_pressure_load(mesh, p), shift, _si=si)
+                             for p in np.atleast_2d(static_pressures)])
+        Vm = np.column_stack(cols)
+        S -= Vm @ np.linalg.solve(Vm.T @ (M @ Vm), Vm.T @ (M @ S))
+        ks, ms = S.T @ (K @ S), S.T @ (M @ S)
+        from scipy.linalg import eigh
+        lam, Q = eigh(0.5 * (ks + ks.T), 0.5 * (ms + ms.T))
+        S = S @ Q
+        cols += [S[:, k] for k in range(n_static)]
+        w = np.concatenate([w[:n_modes], lam])
+    n_tot = len(cols)
+    V = np.empty((3 * mesh.n_nodes, n_tot))
     V[:, 0] = t
-    for k in range(1, n_modes):  # a handful of modes: Gram–Schmidt in the M inner product
-        x = v[:, k].copy()
+    for k in range(1, n_tot):  # a handful of vectors: Gram–Schmidt in the M inner product
+        x = cols[k].copy()
         for m in range(k):
             Vm = V[:, m]
             x -= Vm * (float(Vm @ (M @ x)) / float(Vm @ (M @ Vm)))
@@ -132,7 +201,7 @@ def pseudo_modal_basis(mesh: PadMesh, K: sp.spmatrix, M: sp.spmatrix, n_modes: i
     kk = V.T @ KV
     diag_m = np.diag(mm).copy()
     off = mm - np.diag(diag_m)
-    offrel = float(np.max(np.abs(off) / np.sqrt(np.outer(diag_m, diag_m)))) if n_modes > 1 else 0.0
-    return PadModes(eigenvalues=w, shapes=V, modal_mass=diag_m, modal_stiffness=np.diag(kk).copy(),
-                    phi_r=film_radial(mesh, V).T.copy(), tilt_shape_error=tilt_err,
-                    offdiagonal=offrel)
+    offrel = float(np.max(np.abs(off) / np.sqrt(np.outer(diag_m, diag_m)))) if n_tot > 1 else 0.0
+    return PadModes(eigenvalues=w[:n_tot], shapes=V, modal_mass=diag_m,
+                    modal_stiffness=np.diag(kk).copy(), phi_r=film_radial(mesh, V).T.copy(),
+                    tilt_shape_error=tilt_err, offdiagonal=offrel)
