@@ -255,8 +255,7 @@ def rotor_system(rotor_file: str, sources: Mapping[str, Any], bearing_nodes: Map
         if spec.node in node_to:
             supports.append(Support(node=sup.node, model=models[node_to[spec.node]], name=sup.name,
                                     carries_load=sup.carries_load))
-            log.info("node %d: %s from bearing database %s", spec.node, type(supports[-1].model).__name__,
-                     node_to[spec.node])
+            log.info("node %d: %s from %s", spec.node, type(supports[-1].model).__name__, node_to[spec.node])
         else:
             supports.append(sup)
             log.info("node %d: rotor file's own model %s", spec.node, type(sup.model).__name__)

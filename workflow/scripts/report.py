@@ -119,14 +119,31 @@ else:
 
 L += ["## Validation against the literature", "", f"See [validation/summary.md]({rel(inp.literature)}) "
       "and [validation/summary.csv](validation/summary.csv).", ""]
-bench = sorted((res / "benchmarks" / "ethd").rglob("*.tsv"))
-if bench:
-    t = []
-    for b in bench:
-        with open(b) as fh:
-            row = list(csv.DictReader(fh, delimiter="\t"))
-        if row:
-            t.append(float(row[0]["s"]))
-    L += ["## Cost", "", f"{len(t)} bearing solves, {np.sum(t):.1f} s in all (mean {np.mean(t):.2f} s, "
-          f"max {np.max(t):.2f} s per job, from the Snakemake benchmark files).", ""]
+by_rule: dict[str, list[tuple[float, float]]] = {}
+current = {f"rpm~{int(round(float(s_)))}/pinj~{int(round(float(p_) * 100))}"
+           for f in inp.databases
+           for s_, p_ in zip(*(database.read(Path(f).with_name(Path(f).stem + "_points.nc"))[c].values
+                               for c in ("speed_rpm", "p_inj_bar")), strict=True)}
+names = {"ethd": "ethd_point", "modal": "modal_basis"}
+for b in sorted((res / "benchmarks").rglob("*.tsv")):
+    parts = b.relative_to(res / "benchmarks").parts
+    rule = names.get(parts[0], parts[0].removesuffix(".tsv"))
+    if rule == "rotor":
+        rule = "rotor_" + b.stem.split("_pinj")[0]
+    if rule == "ethd_point" and "/".join(parts[-2:]).removesuffix(".tsv") not in current:
+        continue  # a point of an earlier configuration
+    with open(b) as fh:
+        row = next(csv.DictReader(fh, delimiter="\t"), None)
+    if row:
+        by_rule.setdefault("ethd_point" if rule == "ethd" else rule, []).append(
+            (float(row["s"]), float(row["max_rss"]) if row["max_rss"] not in ("", "-") else float("nan")))
+if by_rule:
+    L += ["## Cost", "", "Wall time and peak memory per job, from the Snakemake benchmark files "
+          "(on 2 cores two jobs run at once; the report's own is from its previous run).", "",
+          "| rule | jobs | total [s] | max per job [s] | max RSS [MB] |", "|---|---|---|---|---|"]
+    for rule, v in sorted(by_rule.items()):
+        t = [x for x, _ in v]
+        m = [y for _, y in v]
+        L.append(f"| {rule} | {len(v)} | {sum(t):.1f} | {max(t):.1f} | {np.nanmax(m):.0f} |")
+    L.append("")
 Path(snakemake.output[0]).write_text("\n".join(L) + "\n")
