@@ -10,7 +10,9 @@ Checks and tolerances:
   |φ_r + R_piv sin φ| ≤ 1.01 (d/R_s) R_piv |sin φ| (d/R_s = 3.7e-4 for the paper pad).
 - Modal mass of the 1-rad tilt = moment of inertia about the pivot line: full-pad value within 1e-6
   of the annular-sector closed form (geometric O(Δψ⁴) error, see test_pad_mesh).
-- Half and full models give the same symmetric modes: frequencies to 1e-8, film shapes to 1e-6.
+- Half and full models give the same symmetric modes: frequencies to 1e-8, film shapes to 1e-6; the
+  full pad's antisymmetric (twisting) modes, lower than the first symmetric bending mode, are
+  skipped by the default ``axial_modes="symmetric"``.
 - Modal force: Vᵀ f (consistent pad-face load of the film pressure) equals ∫ p φ_r dA on the film
   mesh to 0.5 %: the film integrates on radius R, the pad face is at R_s (C_p/R = 0.24 %), and
   φ_r is taken along the radius from the bearing centre, the pad normal along the radius from O_p,
@@ -78,7 +80,13 @@ def test_half_and_full_models_agree():
     ff, pf = pad(n_c=10, n_a=4, n_r=2, half=False)
     args = (GEOM["youngs_modulus"], GEOM["poisson_ratio"], GEOM["density"])
     mh = pseudo_modal_basis(ph, *elasticity_matrices(ph, *args), 3)
-    mf = pseudo_modal_basis(pf, *elasticity_matrices(pf, *args), 7)
+    mf = pseudo_modal_basis(pf, *elasticity_matrices(pf, *args), 7, axial_modes="all")
+    # the full pad has antisymmetric (twisting) modes below the first symmetric bending mode ...
+    assert mf.frequencies_hz[1] < 0.95 * mh.frequencies_hz[1]
+    # ... which the default "symmetric" selection skips: then the full pad gives the half basis
+    ms = pseudo_modal_basis(pf, *elasticity_matrices(pf, *args), 3)
+    assert np.allclose(ms.frequencies_hz[1:], mh.frequencies_hz[1:], rtol=1e-8)
+    assert np.allclose(ms.modal_mass, 2 * mh.modal_mass, rtol=1e-6)
     assert mf.modal_mass[0] == pytest.approx(2 * mh.modal_mass[0], rel=1e-12)
     # film node of the full mesh at the same (y, z) as each half-mesh node
     key_f = {(round(y, 12), round(z, 12)): n for n, (y, z) in enumerate(ff.nodes)}
@@ -88,6 +96,9 @@ def test_half_and_full_models_agree():
         assert mf.frequencies_hz[j] == pytest.approx(mh.frequencies_hz[k], rel=1e-8)
         assert np.allclose(mf.phi_r[j][idx], mh.phi_r[k], atol=1e-6)
         assert mf.modal_mass[j] == pytest.approx(2 * mh.modal_mass[k], rel=1e-6)
+    key_f2 = {(round(y, 12), round(z, 12)): n for n, (y, z) in enumerate(ff.nodes)}
+    idx2 = np.array([key_f2[(round(y, 12), round(z, 12))] for y, z in fh.nodes])
+    assert np.allclose(ms.phi_r[:, idx2], mh.phi_r, atol=1e-6)
 
 
 def _film_integral(fm, p, phi):

@@ -214,7 +214,7 @@ def build_pad_basis(*, radius: float, pad_clearance: float, assembled_clearance:
                     offset: float, thickness: float, width: float, youngs_modulus: float,
                     poisson_ratio: float, density: float, film_mesh: FilmMesh, n_radial: int = 4,
                     n_modes: int = 2, shift: float = DEFAULT_SHIFT, angles: str = "pad",
-                    static_correction: bool = False,
+                    static_correction: bool = False, axial_modes: str = "symmetric",
                     return_mesh: bool = False) -> PadBasis | tuple[PadBasis, PadMesh]:
     """Pseudo-modal basis of a tilting pad (tilt + n_modes − 1 bending modes).
 
@@ -235,6 +235,9 @@ def build_pad_basis(*, radius: float, pad_clearance: float, assembled_clearance:
     static_correction : append one static-correction vector ("static1"): the static response to
         the film-like pressure :func:`~tpjb.pad.modes.representative_pressure`, M- and
         K-orthogonal to the modes (PHYSICS.md §4.4); n_modes + 1 coordinates in total.
+    axial_modes : "symmetric" (default: on a full pad, skip the antisymmetric twisting modes so that
+        it gives the half model's basis) or "all" (full pad only), see
+        :func:`~tpjb.pad.modes.pseudo_modal_basis`.
     return_mesh : also return the :class:`PadMesh` (for conduction/thermal models on the same mesh).
 
     Returns
@@ -250,7 +253,8 @@ def build_pad_basis(*, radius: float, pad_clearance: float, assembled_clearance:
     K, M = elasticity_matrices(mesh, youngs_modulus, poisson_ratio, density)
     t2 = time.perf_counter()
     static = representative_pressure(mesh)[None] if static_correction else None
-    modes = pseudo_modal_basis(mesh, K, M, n_modes, shift, static_pressures=static)
+    modes = pseudo_modal_basis(mesh, K, M, n_modes, shift, static_pressures=static,
+                               axial_modes=axial_modes)
     t3 = time.perf_counter()
     log.info("pad basis: %d Hex20 elements, %d dofs; mesh %.2f s, assembly %.2f s, "
              "eigensolve (%d modes) %.2f s", mesh.n_elements, 3 * mesh.n_nodes, t1 - t0, t2 - t1,

@@ -139,9 +139,28 @@ def static_response(mesh: PadMesh, K: sp.spmatrix, M: sp.spmatrix, force: np.nda
     return out
 
 
+def mirror_dofs(mesh: PadMesh) -> tuple[np.ndarray, np.ndarray]:
+    """Mirror z → −z of a full pad as a dof permutation and sign: (Pu)[d] = sign[d] u[perm[d]].
+
+    Requires node lines symmetric about the mid-plane; raises otherwise.
+    """
+    g = mesh.grid_index
+    zl = mesh.coords[g[0, :, 0], 2]                     # every z line has a node at i = k = 0
+    if mesh.half or not np.allclose(zl, -zl[::-1], rtol=0, atol=1e-12 * np.abs(zl).max()):
+        raise ValueError("axial_modes: 'symmetric' on a full pad needs z node lines symmetric about "
+                         "the mid-plane (use axial_modes='all' for this mesh)")
+    ok = g >= 0
+    mirror = np.empty(mesh.n_nodes, dtype=np.int64)
+    mirror[g[ok]] = g[:, ::-1, :][ok]
+    perm = (3 * mirror[:, None] + np.arange(3)).ravel()
+    sign = np.tile([1.0, 1.0, -1.0], mesh.n_nodes)
+    return perm, sign
+
+
 def pseudo_modal_basis(mesh: PadMesh, K: sp.spmatrix, M: sp.spmatrix, n_modes: int,
                        shift: float = DEFAULT_SHIFT,
-                       static_pressures: np.ndarray | None = None) -> PadModes:
+                       static_pressures: np.ndarray | None = None,
+                       axial_modes: str = "symmetric") -> PadModes:
     """Tilt + (n_modes − 1) bending modes [+ static-correction vectors], normalised as in the
     module docstring.
 
@@ -152,7 +171,14 @@ def pseudo_modal_basis(mesh: PadMesh, K: sp.spmatrix, M: sp.spmatrix, n_modes: i
     static deflection that truncated bending modes miss (PHYSICS.md §4.4); their "frequencies" are
     Rayleigh quotients. For ``n_modes == 1`` and no static vectors no eigensolve is done: the basis is
     the analytic tilt, ``eigenvalues`` holds its Rayleigh quotient and ``tilt_shape_error`` is NaN.
+
+    ``axial_modes`` : "symmetric" (default) keeps only modes symmetric about the mid-plane — all of a
+    half model's modes are; on a full pad the antisymmetric (twisting) modes, which a symmetric film
+    pressure does not excite, are skipped so that the full pad gives the half model's basis
+    (DESIGN.md §2). "all" keeps every mode (full pad: e.g. for a misaligned journal).
     """
+    if axial_modes not in ("symmetric", "all"):
+        raise ValueError(f"axial_modes: must be 'symmetric' or 'all', got {axial_modes!r}")
     from tpjb.pad.elasticity import film_pressure_load
 
     t = mesh.tilt_field().ravel()
@@ -168,7 +194,22 @@ def pseudo_modal_basis(mesh: PadMesh, K: sp.spmatrix, M: sp.spmatrix, n_modes: i
                         modal_stiffness=np.array([k0]), phi_r=film_radial(mesh, V).T.copy(),
                         tilt_shape_error=float("nan"), offdiagonal=0.0)
     si = _shift_invert(mesh, K, M, shift)
-    w, v = eigenmodes(mesh, K, M, max(n_modes, 1), shift, _si=si)
+    if axial_modes == "all" or mesh.half:
+        w, v = eigenmodes(mesh, K, M, n_modes, shift, _si=si)
+    else:
+        perm, sign = mirror_dofs(mesh)
+        k = 2 * n_modes + 2
+        while True:
+            w, v = eigenmodes(mesh, K, M, k, shift, _si=si)
+            Mv = M @ v
+            parity = np.einsum("dk,dk->k", Mv, sign[:, None] * v[perm])   # vᵀ M P v
+            keep = np.nonzero(parity > 0.5)[0]
+            if len(keep) >= n_modes or k >= 8 * n_modes + 8:
+                break
+            k *= 2
+        if len(keep) < n_modes:
+            raise RuntimeError(f"only {len(keep)} symmetric modes among the lowest {k}")
+        w, v = w[keep[:n_modes]], v[:, keep[:n_modes]]
     c = float(Mt @ v[:, 0]) / tMt
     dv = v[:, 0] - c * t
     tilt_err = float(np.sqrt(abs(dv @ (M @ dv)) / (c * c * tMt)))
