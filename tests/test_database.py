@@ -92,3 +92,15 @@ def test_solve_command_reproduces_point(attrs):
     cmd = db.solve_command(attrs, 4500, 20)
     assert cmd.startswith("tpjb solve config/bearings/x.yaml --speed-rpm 4500 --load-n 1918")
     assert "--physics thd" in cmd and "--p-inj-bar 20" in cmd
+
+
+def test_from_tpjb_solve_json_files(tmp_path, attrs):
+    import json
+
+    for r in (3000, 9000):
+        for p in (0, 40):
+            d = synthetic_result(r, p) | {"speed_rpm": r, "p_inj_bar": p}
+            (tmp_path / f"{r}_{p}.json").write_text(json.dumps(d))
+    grid = db.from_json_files(sorted(tmp_path.glob("*.json")), attrs=attrs)
+    assert grid["K_reduced"].dims == ("speed_rpm", "p_inj_bar", "row", "col")
+    assert float(grid["h_min"].sel(speed_rpm=9000, p_inj_bar=40)) == synthetic_result(9000, 40)["h_min_m"]

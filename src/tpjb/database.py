@@ -145,7 +145,7 @@ def global_attrs(*, bearing_file: str, load_n: float, load_angle_deg: float = 27
 
 def solve_command(attrs: Mapping[str, Any], speed_rpm: float, p_inj_bar: float) -> str:
     """The ``tpjb solve`` command line that reproduces one point of a database with ``attrs``."""
-    cmd = (f"tpjb solve {attrs['bearing_file']} --speed-rpm {speed_rpm:g} --load-n {attrs['load_n']:g} "
+    cmd = (f"tpjb solve {attrs['bearing_file']} --speed-rpm {speed_rpm:g} --load-n {attrs['load_n']:.12g} "
            f"--load-angle-deg {attrs['load_angle_deg']:g} --p-inj-bar {p_inj_bar:g} "
            f"--physics {attrs['physics']} --modes-per-pad {attrs['modes_per_pad']} "
            f"--cavitation {attrs['cavitation']}")
@@ -440,6 +440,25 @@ def to_grid(points: xr.Dataset) -> xr.Dataset:
         ds[name].attrs = dict(da.attrs)
     ds.attrs = dict(points.attrs)
     return ds
+
+
+def from_json_files(paths: Iterable[str | Path], *, attrs: Mapping[str, Any] | None = None) -> xr.Dataset:
+    """A point database from ``tpjb solve --out`` JSON files (DESIGN.md §6).
+
+    Speed and pressure come from each file's ``speed_rpm`` and ``p_inj_bar`` keys. Returns the
+    grid form when the points fill a speed × pressure grid, else the point form.
+    """
+    points = []
+    for path in paths:
+        with open(path) as fh:
+            result = json.load(fh)
+        points.append(point_dataset(result, speed_rpm=float(result["speed_rpm"]),
+                                    p_inj_bar=float(result.get("p_inj_bar", 0.0)), attrs=attrs))
+    ds = combine_points(points, attrs=attrs)
+    try:
+        return to_grid(ds)
+    except ValueError:
+        return ds
 
 
 def build(point_files: Iterable[str | Path], *, attrs: Mapping[str, Any] | None = None) -> xr.Dataset:
