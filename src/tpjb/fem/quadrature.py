@@ -5,12 +5,12 @@ An n-point rule integrates polynomials of degree 2n − 1 exactly in each coordi
 
 from __future__ import annotations
 
-from functools import lru_cache
+from functools import cache
 
 import numpy as np
 
 
-@lru_cache(maxsize=None)
+@cache
 def gauss_line(n: int) -> tuple[np.ndarray, np.ndarray]:
     """Points (n,) and weights (n,) of the n-point Gauss–Legendre rule on [-1, 1]."""
     if n < 1:
@@ -21,7 +21,7 @@ def gauss_line(n: int) -> tuple[np.ndarray, np.ndarray]:
     return x, w
 
 
-@lru_cache(maxsize=None)
+@cache
 def gauss_square(n: int) -> tuple[np.ndarray, np.ndarray]:
     """Tensor rule on [-1, 1]²: points (n², 2) as (ξ, η), ξ fastest, and weights (n²,)."""
     x, w = gauss_line(n)
@@ -33,7 +33,7 @@ def gauss_square(n: int) -> tuple[np.ndarray, np.ndarray]:
     return pts, wts
 
 
-@lru_cache(maxsize=None)
+@cache
 def gauss_cube(n: int) -> tuple[np.ndarray, np.ndarray]:
     """Tensor rule on [-1, 1]³: points (n³, 3) as (ξ, η, ζ), ξ fastest, and weights (n³,)."""
     x, w = gauss_line(n)
