@@ -76,11 +76,19 @@ def fields_figure(points: Mapping[float, xr.Dataset], speed_rpm: float,
 
 
 def performance_figure(db: xr.Dataset) -> Figure:
-    """h_min, T_max and T_mean against speed, one curve per injection pressure (paper Fig. 8)."""
+    """h_min, T_max and T_mean against speed, one curve per injection pressure (paper Fig. 8).
+
+    Without temperatures (isothermal physics) the last two panels show the power loss and the
+    injected flow.
+    """
     fig = Figure(figsize=(12, 3.6), layout="constrained")
     axes = fig.subplots(1, 3)
     spec = [("h_min", 1e6, "minimum film thickness [µm]"), ("T_max", 1.0, "maximum film temperature [°C]"),
             ("T_mean", 1.0, "mean film temperature [°C]")]
+    if "T_max" not in db or not np.isfinite(db["T_max"].values).any():
+        # isothermal run: no temperatures; show the power loss and the injected flow instead
+        spec[1:] = [("power_loss", 1.0, "power loss [W] (no temperature: isothermal)"),
+                    ("flow_injected", 6e4, "injected flow [L/min]")]
     for ax, (name, sc, label) in zip(axes, spec, strict=True):
         if name not in db or not np.isfinite(db[name].values).any():
             ax.text(0.5, 0.5, f"{name}: not computed\n(physics = {db.attrs.get('physics', '?')})",
