@@ -87,7 +87,7 @@ def performance_figure(db: xr.Dataset) -> Figure:
             ("T_mean", 1.0, "mean film temperature [°C]")]
     if "T_max" not in db or not np.isfinite(db["T_max"].values).any():
         # isothermal run: no temperatures; show the power loss and the injected flow instead
-        spec[1:] = [("power_loss", 1.0, "power loss [W] (no temperature: isothermal)"),
+        spec[1:] = [("power_loss", 1.0, "power loss [W]"),
                     ("flow_injected", 6e4, "injected flow [L/min]")]
     for ax, (name, sc, label) in zip(axes, spec, strict=True):
         if name not in db or not np.isfinite(db[name].values).any():
