@@ -57,6 +57,8 @@ class PadMesh:
     arc, offset : pad arc α0 [rad] and pivot offset γ [-].
     r_pivot : R_piv = R + C_b + Δs, distance of the pivot line from the bearing centre [m].
     half : True for the half model (symmetry plane z = 0).
+    pivot_width : width of the rigid pivot strip on the back [m] (0: line pivot); its nodes are
+        ``node_sets["pivot_strip"]``.
     """
 
     coords: np.ndarray
@@ -73,6 +75,7 @@ class PadMesh:
     offset: float
     r_pivot: float
     half: bool
+    pivot_width: float = 0.0
 
     @property
     def n_nodes(self) -> int:
@@ -177,7 +180,8 @@ def box_mesh(x_lines: np.ndarray, y_lines: np.ndarray,
 
 
 def build_pad_mesh(film_mesh: FilmMesh, *, pad_clearance: float, assembled_clearance: float,
-                   thickness: float, n_radial: int = 4, angles: str = "pad") -> PadMesh:
+                   thickness: float, n_radial: int = 4, angles: str = "pad",
+                   pivot_width: float = 0.0) -> PadMesh:
     """Hex20 mesh of one pad built on the node lines of ``film_mesh``.
 
     Parameters
@@ -193,6 +197,9 @@ def build_pad_mesh(film_mesh: FilmMesh, *, pad_clearance: float, assembled_clear
         radius at φ (ψ = atan2(ρ sin φ, ρ cos φ + d), ρ = −d cos φ + √(R_s² − d² sin² φ)), so the
         tilt's radial component is exactly −R_piv sin φ with the film's φ; the radial node lines
         still run along the pad's own radii about O_p.
+    pivot_width : 0 (default) for the line pivot; > 0 [m]: the back-face nodes within ±w/2 of the
+        pivot line (arc length on the back) keep frictionless contact with a rigid pivot rotating
+        with the pad (:mod:`tpjb.pad.elasticity`). The strip snaps to the node lines inside it.
     """
     if film_mesh.pivot_line < 0:
         raise ValueError("film_mesh.pivot_line: the pad mesh needs a film node line on the pivot "
@@ -256,12 +263,18 @@ def build_pad_mesh(film_mesh: FilmMesh, *, pad_clearance: float, assembled_clear
     }
     coords[node_sets["pivot"], 0] = r_piv
     coords[node_sets["pivot"], 1] = 0.0
+    if not pivot_width >= 0:
+        raise ValueError(f"pivot_width must be >= 0, got {pivot_width}")
+    back = node_sets["back"]
+    arc_back = np.abs(np.arctan2(coords[back, 1], coords[back, 0] + d)) * (Rs + float(thickness))
+    strip = back[arc_back <= 0.5 * float(pivot_width) * (1 + 1e-9) + 1e-15]
+    node_sets["pivot_strip"] = np.union1d(strip, node_sets["pivot"])
     for a in (coords, conn, grid, film_to_pad, *faces.values(), *node_sets.values()):
         a.setflags(write=False)
     return PadMesh(coords=coords, conn=conn, grid_index=grid, film_to_pad=film_to_pad, faces=faces,
                    node_sets=node_sets, radius=float(R), pad_radius=float(Rs), shift=float(d),
                    thickness=float(thickness), arc=float(arc), offset=float(offset),
-                   r_pivot=float(r_piv), half=bool(film_mesh.half))
+                   r_pivot=float(r_piv), half=bool(film_mesh.half), pivot_width=float(pivot_width))
 
 
 def nested_dissection(grid_index: np.ndarray) -> np.ndarray:

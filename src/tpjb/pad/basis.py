@@ -72,6 +72,7 @@ class PadBasis:
     tilt_eigenvalue [rad²/s²], tilt_shape_error [-]: checks of the first eigenpair (for a rigid
         basis, n_modes = 1, no eigensolve is done: the Rayleigh quotient of the tilt and NaN).
     angles : film-face node placement of the pad mesh ("pad" or "bearing").
+    pivot_width : width of the pivot contact strip [m] (0: line pivot).
     """
 
     radius: float
@@ -98,6 +99,7 @@ class PadBasis:
     tilt_eigenvalue: float
     tilt_shape_error: float
     angles: str = "pad"
+    pivot_width: float = 0.0
 
     @property
     def n_modes(self) -> int:
@@ -149,6 +151,7 @@ class PadBasis:
             "n_radial": int(self.n_radial),
             "half": int(self.half),
             "angles": self.angles,
+            "pivot_width_m": float(self.pivot_width),
             "note": "modal masses and stiffnesses are full-pad values (x2 for a half model); "
                     "phi_r is given on the film mesh's nodes",
         })
@@ -163,6 +166,7 @@ class PadBasis:
         kw = {name: float(ds[name].values) for name in _SCALARS}
         return cls(**kw, n_radial=int(ds.attrs["n_radial"]), half=bool(int(ds.attrs["half"])),
                    angles=str(ds.attrs.get("angles", "pad")),
+                   pivot_width=float(ds.attrs.get("pivot_width_m", 0.0)),
                    y_lines=ds["y_lines"].values.copy(), z_lines=ds["z_lines"].values.copy(),
                    mode_names=tuple(str(m) for m in ds["mode"].values),
                    frequencies_hz=ds["frequency"].values.copy(),
@@ -215,6 +219,7 @@ def build_pad_basis(*, radius: float, pad_clearance: float, assembled_clearance:
                     poisson_ratio: float, density: float, film_mesh: FilmMesh, n_radial: int = 4,
                     n_modes: int = 2, shift: float = DEFAULT_SHIFT, angles: str = "pad",
                     static_correction: bool = False, axial_modes: str = "symmetric",
+                    pivot_width: float = 0.0,
                     return_mesh: bool = False) -> PadBasis | tuple[PadBasis, PadMesh]:
     """Pseudo-modal basis of a tilting pad (tilt + n_modes − 1 bending modes).
 
@@ -238,6 +243,8 @@ def build_pad_basis(*, radius: float, pad_clearance: float, assembled_clearance:
     axial_modes : "symmetric" (default: on a full pad, skip the antisymmetric twisting modes so that
         it gives the half model's basis) or "all" (full pad only), see
         :func:`~tpjb.pad.modes.pseudo_modal_basis`.
+    pivot_width : 0 (default, the line pivot of PHYSICS.md §4.2) or the width [m] of a frictionless
+        rigid contact strip on the back (makes the bending modes mesh-convergent; docs/pads.md).
     return_mesh : also return the :class:`PadMesh` (for conduction/thermal models on the same mesh).
 
     Returns
@@ -248,7 +255,7 @@ def build_pad_basis(*, radius: float, pad_clearance: float, assembled_clearance:
     t0 = time.perf_counter()
     mesh = build_pad_mesh(film_mesh, pad_clearance=pad_clearance,
                           assembled_clearance=assembled_clearance, thickness=thickness,
-                          n_radial=n_radial, angles=angles)
+                          n_radial=n_radial, angles=angles, pivot_width=pivot_width)
     t1 = time.perf_counter()
     K, M = elasticity_matrices(mesh, youngs_modulus, poisson_ratio, density)
     t2 = time.perf_counter()
@@ -273,5 +280,5 @@ def build_pad_basis(*, radius: float, pad_clearance: float, assembled_clearance:
         frequencies_hz=modes.frequencies_hz, modal_mass=f * modes.modal_mass,
         modal_stiffness=f * modes.modal_stiffness, phi_r=modes.phi_r, r_pivot=mesh.r_pivot,
         pad_mass=pad_mass, tilt_eigenvalue=float(modes.eigenvalues[0]),
-        tilt_shape_error=modes.tilt_shape_error, angles=angles)
+        tilt_shape_error=modes.tilt_shape_error, angles=angles, pivot_width=float(pivot_width))
     return (basis, mesh) if return_mesh else basis

@@ -6,6 +6,14 @@ on the symmetry plane of a half model. For a full pad, which has no symmetry pla
 the single pivot-line node nearest the mid-plane (it removes the axial rigid translation and nothing
 else). The only zero-energy mode left is the rotation about the pivot line (the rigid tilt).
 
+Finite pivot width (own option, ``build_pad_mesh(pivot_width=w)``): a line constraint is a singular
+support in 3D elasticity (the compliance over it grows like ln(1/h) under refinement, so the bending
+frequencies never converge; docs/pads.md). With w > 0 the back-face nodes of the strip ±w/2 keep
+frictionless contact with a rigid pivot that rotates with the pad about the pivot line: their normal
+displacement u_x' follows the rigid rotation, u_x' = δ (e_z × (X − P))_x' = −δ y', one extra unknown δ;
+u_y' and u_z stay free (sliding), the pivot line itself keeps u_x' = u_y' = 0. This is a
+transformation u = T r (:class:`Reduction`); for w = 0 T is a plain selection of the free unknowns.
+
 Displacement unknowns are numbered node-major, dof = 3·node + component (x', y', z).
 """
 
@@ -44,8 +52,65 @@ def constrained_dofs(mesh: PadMesh) -> np.ndarray:
 
 
 def free_dofs(mesh: PadMesh) -> np.ndarray:
-    """Sorted indices of the unconstrained displacement unknowns."""
+    """Sorted indices of the unconstrained displacement unknowns (line pivot; with a pivot strip,
+    the unknowns that stay independent)."""
     return np.setdiff1d(np.arange(3 * mesh.n_nodes), constrained_dofs(mesh))
+
+
+class Reduction:
+    """Constraint transformation u = T r of the pad's displacement unknowns.
+
+    Attributes
+    ----------
+    T : (3 n_nodes, n_r) sparse map.
+    selected : full indices of the unknowns kept as they are (columns 0 … n_sel − 1 of T).
+    delta : index of the strip-rotation unknown δ [rad] in r (pivot strip), or None (line pivot).
+    perm : (n_r,) nested-dissection elimination order of r (δ last).
+    """
+
+    def __init__(self, mesh: PadMesh) -> None:
+        from tpjb.mesh.pad import nested_dissection
+        from tpjb.pad.linalg import dof_permutation
+
+        n = 3 * mesh.n_nodes
+        fixed = constrained_dofs(mesh)
+        strip = mesh.node_sets.get("pivot_strip", mesh.node_sets["pivot"])
+        slaved = np.setdiff1d(3 * strip, fixed)              # u_x' of the strip nodes
+        self.selected = np.setdiff1d(np.arange(n), np.union1d(fixed, slaved))
+        n_sel = len(self.selected)
+        rows, cols, vals = list(self.selected), list(range(n_sel)), [1.0] * n_sel
+        self.delta = None
+        if slaved.size:
+            t = mesh.tilt_field().ravel()
+            self.delta = n_sel
+            rows += list(slaved)
+            cols += [n_sel] * len(slaved)
+            vals += list(t[slaved])
+        self.n_r = n_sel + (1 if slaved.size else 0)
+        self.T = sp.csr_matrix((vals, (rows, cols)), shape=(n, self.n_r))
+        perm = dof_permutation(nested_dissection(mesh.grid_index), self.selected, 3)
+        self.perm = perm if self.delta is None else np.concatenate([perm, [self.delta]])
+        self._tilt = mesh.tilt_field().ravel()
+
+    def matrix(self, A: sp.spmatrix) -> sp.csr_matrix:
+        """Reduced matrix Tᵀ A T."""
+        A = sp.csr_matrix(A)
+        if self.delta is None:                     # plain selection: slicing is much cheaper
+            return A[self.selected][:, self.selected]
+        return sp.csr_matrix(self.T.T @ A @ self.T)
+
+    def vector(self, f: np.ndarray) -> np.ndarray:
+        """Reduced force Tᵀ f."""
+        return self.T.T @ np.asarray(f, dtype=float)
+
+    def expand(self, r: np.ndarray) -> np.ndarray:
+        """Full displacement(s) T r."""
+        return self.T @ r
+
+    def tilt(self) -> np.ndarray:
+        """The rigid tilt (1 rad) in reduced coordinates."""
+        r = self._tilt[self.selected].copy()
+        return r if self.delta is None else np.append(r, 1.0)
 
 
 def film_pressure_load(mesh: PadMesh, pressure_film: np.ndarray) -> np.ndarray:

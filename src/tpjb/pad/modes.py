@@ -28,9 +28,9 @@ import numpy as np
 import scipy.sparse as sp
 import scipy.sparse.linalg as sla
 
-from tpjb.mesh.pad import PadMesh, nested_dissection
-from tpjb.pad.elasticity import free_dofs
-from tpjb.pad.linalg import SparseFactor, dof_permutation
+from tpjb.mesh.pad import PadMesh
+from tpjb.pad.elasticity import Reduction
+from tpjb.pad.linalg import SparseFactor
 
 DEFAULT_SHIFT = -(2 * np.pi * 1000.0) ** 2
 """Default eigsh shift σ [rad²/s²]: −(2π·1 kHz)², well below the first bending mode (~10 kHz)."""
@@ -76,11 +76,9 @@ def film_radial(mesh: PadMesh, u: np.ndarray) -> np.ndarray:
 def _shift_invert(mesh: PadMesh, K: sp.spmatrix, M: sp.spmatrix, shift: float):
     if not shift < 0:
         raise ValueError(f"shift must be negative (K is singular), got {shift}")
-    free = free_dofs(mesh)
-    Kf = sp.csr_matrix(K)[free][:, free]
-    Mf = sp.csr_matrix(M)[free][:, free]
-    perm = dof_permutation(nested_dissection(mesh.grid_index), free, 3)
-    return free, Kf, Mf, SparseFactor((Kf - shift * Mf).tocsc(), perm)
+    red = Reduction(mesh)
+    Kr, Mr = red.matrix(K), red.matrix(M)
+    return red, Kr, Mr, SparseFactor((Kr - shift * Mr).tocsc(), red.perm)
 
 
 def eigenmodes(mesh: PadMesh, K: sp.spmatrix, M: sp.spmatrix, n_modes: int,
@@ -92,12 +90,10 @@ def eigenmodes(mesh: PadMesh, K: sp.spmatrix, M: sp.spmatrix, n_modes: int,
     """
     if n_modes < 1:
         raise ValueError(f"n_modes must be >= 1, got {n_modes}")
-    free, Kf, Mf, fac = _si if _si is not None else _shift_invert(mesh, K, M, shift)
-    w, v = sla.eigsh(Kf, k=n_modes, M=Mf, sigma=shift, which="LM", OPinv=fac.operator())
+    red, Kr, Mr, fac = _si if _si is not None else _shift_invert(mesh, K, M, shift)
+    w, v = sla.eigsh(Kr, k=n_modes, M=Mr, sigma=shift, which="LM", OPinv=fac.operator())
     order = np.argsort(w)
-    full = np.zeros((3 * mesh.n_nodes, n_modes))
-    full[free] = v[:, order]
-    return w[order], full
+    return w[order], red.expand(v[:, order])
 
 
 def representative_pressure(mesh: PadMesh) -> np.ndarray:
@@ -120,23 +116,21 @@ def static_response(mesh: PadMesh, K: sp.spmatrix, M: sp.spmatrix, force: np.nda
     u ← (K − σM)⁻¹ (f' − σ M u) (contraction |σ|/(λ₂ − σ) ≈ 10⁻² per step), and the tilt is removed
     from u (M-orthogonal projection).
     """
-    free, Kf, Mf, fac = _si if _si is not None else _shift_invert(mesh, K, M, shift)
-    t = mesh.tilt_field().ravel()[free]
-    Mt = Mf @ t
+    red, Kr, Mr, fac = _si if _si is not None else _shift_invert(mesh, K, M, shift)
+    t = red.tilt()
+    Mt = Mr @ t
     tMt = float(t @ Mt)
-    f = np.asarray(force, dtype=float)[free]
+    f = red.vector(force)
     f = f - Mt * (t @ f) / tMt
     u = np.zeros_like(f)
     for _ in range(max_iter):
-        u = fac.solve(f - shift * (Mf @ u))
+        u = fac.solve(f - shift * (Mr @ u))
         u -= t * (Mt @ u) / tMt
-        if np.linalg.norm(Kf @ u - f) <= rtol * np.linalg.norm(f):
+        if np.linalg.norm(Kr @ u - f) <= rtol * np.linalg.norm(f):
             break
     else:
         raise RuntimeError("static_response: the shift-invert iteration did not converge")
-    out = np.zeros(3 * mesh.n_nodes)
-    out[free] = u
-    return out
+    return red.expand(u)
 
 
 def mirror_dofs(mesh: PadMesh) -> tuple[np.ndarray, np.ndarray]:

@@ -24,9 +24,9 @@ import numpy as np
 import scipy.sparse as sp
 
 from tpjb.fem import hex20
-from tpjb.mesh.pad import PadMesh, nested_dissection
-from tpjb.pad.elasticity import constrained_dofs, elasticity_matrices
-from tpjb.pad.linalg import SparseFactor, dof_permutation
+from tpjb.mesh.pad import PadMesh
+from tpjb.pad.elasticity import Reduction, elasticity_matrices
+from tpjb.pad.linalg import SparseFactor
 from tpjb.pad.modes import film_radial
 
 
@@ -78,17 +78,24 @@ class PadThermalModel:
         self.T_ref = float(reference_temperature)
         K, M = elasticity_matrices(mesh, youngs_modulus, poisson_ratio, density)
         self.K, self.M = K, M
-        # temporary constraint against the tilt: u_x' at the back-face leading-edge node nearest
-        # the mid-plane (|y'| large there, and the tilt moves it along x')
-        g = mesh.grid_index
-        col = g[0, :, -1]
-        col = col[col >= 0]
-        extra = int(col[np.argmin(np.abs(mesh.coords[col, 2]))])
-        fixed = np.union1d(constrained_dofs(mesh), [3 * extra])
-        self.free = np.setdiff1d(np.arange(3 * mesh.n_nodes), fixed)
-        Kff = sp.csr_matrix(K)[self.free][:, self.free]
-        perm = dof_permutation(nested_dissection(mesh.grid_index), self.free, 3)
-        self._factor = SparseFactor(Kff.tocsc(), perm)
+        # temporary constraint against the tilt: the strip rotation δ for a pivot strip, else u_x'
+        # at the back-face leading-edge node nearest the mid-plane (|y'| large there, and the tilt
+        # moves it along x')
+        red = Reduction(mesh)
+        if red.delta is not None:
+            drop = red.delta
+        else:
+            g = mesh.grid_index
+            col = g[0, :, -1]
+            col = col[col >= 0]
+            extra = int(col[np.argmin(np.abs(mesh.coords[col, 2]))])
+            drop = int(np.searchsorted(red.selected, 3 * extra))
+        keep = np.setdiff1d(np.arange(red.n_r), [drop])
+        self._T = red.T[:, keep]
+        Krr = sp.csr_matrix(self._T.T @ K @ self._T)
+        order = red.perm[red.perm != drop]
+        perm = np.searchsorted(keep, order)
+        self._factor = SparseFactor(Krr.tocsc(), perm)
         lam, mu = hex20.lame(youngs_modulus, poisson_ratio)
         Ce = hex20.thermal_coupling(mesh.coords, mesh.conn)          # (n_el, 60, 20)
         dconn = hex20.dof_connectivity(mesh.conn)
@@ -109,8 +116,7 @@ class PadThermalModel:
         """Thermal distortion for a nodal temperature field (n_nodes,) or a uniform temperature."""
         T = np.broadcast_to(np.asarray(temperature, dtype=float), (self.mesh.n_nodes,))
         f = self.load(T)
-        u = np.zeros(3 * self.mesh.n_nodes)
-        u[self.free] = self._factor.solve(f[self.free])
+        u = self._T @ self._factor.solve(self._T.T @ f)
         c = float(self._Mt @ u) / self._tMt
         u -= c * self._t
         return ThermalDistortion(displacement=u.reshape(-1, 3), radial_film=film_radial(self.mesh, u),
