@@ -91,7 +91,8 @@ def eigenmodes(mesh: PadMesh, K: sp.spmatrix, M: sp.spmatrix, n_modes: int,
     if n_modes < 1:
         raise ValueError(f"n_modes must be >= 1, got {n_modes}")
     red, Kr, Mr, fac = _si if _si is not None else _shift_invert(mesh, K, M, shift)
-    w, v = sla.eigsh(Kr, k=n_modes, M=Mr, sigma=shift, which="LM", OPinv=fac.operator())
+    ncv = min(Kr.shape[0] - 1, max(2 * n_modes + 4, 3 * n_modes))   # fewer solves than the default
+    w, v = sla.eigsh(Kr, k=n_modes, M=Mr, sigma=shift, which="LM", OPinv=fac.operator(), ncv=ncv)
     order = np.argsort(w)
     return w[order], red.expand(v[:, order])
 
@@ -221,16 +222,17 @@ def pseudo_modal_basis(mesh: PadMesh, K: sp.spmatrix, M: sp.spmatrix, n_modes: i
         w = np.concatenate([w[:n_modes], lam])
     n_tot = len(cols)
     V = np.empty((3 * mesh.n_nodes, n_tot))
+    MV = np.empty_like(V)
     V[:, 0] = t
+    MV[:, 0] = Mt
     for k in range(1, n_tot):  # a handful of vectors: Gram–Schmidt in the M inner product
         x = cols[k].copy()
         for m in range(k):
-            Vm = V[:, m]
-            x -= Vm * (float(Vm @ (M @ x)) / float(Vm @ (M @ Vm)))
+            x -= V[:, m] * (float(MV[:, m] @ x) / float(MV[:, m] @ V[:, m]))
         r = film_radial(mesh, x)
         i = int(np.argmax(np.abs(r)))
         V[:, k] = x / r[i]
-    MV = M @ V
+        MV[:, k] = M @ V[:, k]
     KV = K @ V
     mm = V.T @ MV
     kk = V.T @ KV
