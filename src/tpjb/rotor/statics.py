@@ -1,10 +1,11 @@
 """Static bearing reactions under gravity, for statically indeterminate rotors.
 
-The bearings (supports with ``carries_load``) are taken as rigid pins in x and y at their nodes
-(their film deflections, tens of µm, are small against the shaft's bending influence only when
-supports are few and far apart; for the usual two-bearing rotor the split is statically
-determinate and exact anyway). The shaft is the Nelson FE model with the consistent gravity load
-``f = −g M e_y`` (:func:`tpjb.rotor.model.gravity_load`). The constrained problem
+The bearings (supports with ``carries_load``) are taken as rigid pins in x and y at their nodes.
+For two bearings the split is statically determinate and this is exact; for three or more the
+shaft's bending flexibility decides the split (computed here) and the bearings' own film
+compliance, neglected, would shift it slightly. The shaft is the Nelson FE model with the
+consistent gravity load ``f = −g M e_y`` (:func:`tpjb.rotor.model.gravity_load`). The
+constrained problem
 
     [[K, Bᵀ], [B, 0]] [q; λ] = [f; 0],   B q = (x, y at the bearings)
 
