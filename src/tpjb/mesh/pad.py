@@ -26,7 +26,8 @@ Element reference axes: ξ ↔ i (circumferential), η ↔ j (axial), ζ ↔ k (
 
 Faces (``PadMesh.faces``) are Q8 connectivities whose right-hand-rule normal points *out of* the pad;
 node sets (``PadMesh.node_sets``): ``film``, ``back``, ``leading``, ``trailing``, ``side``,
-``symmetry`` (empty for a full pad) and ``pivot``.
+``symmetry`` (empty for a full pad), ``pivot`` (the pivot line) and ``pivot_strip`` (the back-face
+nodes of the optional pivot contact strip; the pivot line for a line pivot).
 """
 
 from __future__ import annotations

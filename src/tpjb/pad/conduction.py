@@ -168,7 +168,7 @@ class PadConduction:
         for name, h in self.robin.items():
             faces = m.faces[name]
             heat[name] = float(hex20.face_scalar_load(m.coords, faces, h * (ambient[name] - T)).sum())
-        film_heat = np.where(self.owner == (self.dirichlet.index("film") if "film" in self.dirichlet
-                                            else -2), r, 0.0)[m.film_to_pad]
+        film_owner = self.dirichlet.index("film") if "film" in self.dirichlet else -2
+        film_heat = np.where(self.owner == film_owner, r, 0.0)[m.film_to_pad]
         return PadTemperature(temperature=T, temperature_film=T[m.film_to_pad].copy(),
                               heat_in=heat, film_nodal_heat=film_heat, factor=m.volume_factor)
