@@ -211,3 +211,18 @@ def test_cli_bad_input_exit_code(tmp_path, capsys):
     f.write_text(yaml.safe_dump(d))
     assert main(["rotor", "modes", str(f), "--speeds-rpm", "1000"]) == 2
     assert "disks[0].node" in capsys.readouterr().err
+
+
+def test_compressor_first_critical_below_operating_range():
+    """DESIGN §4: with bearing coefficients of the paper's bearing's order (tpjb isothermal solve at
+    9000 rpm: K ≈ diag(4.8, 7.3)·10⁷ N/m, C ≈ diag(7.0, 9.3)·10⁴ N s/m) the impeller-3 unbalance
+    response at node 28 peaks below 6942 rpm."""
+    from tpjb.rotor import ConstantBearing, Support, api617, unbalance_response
+
+    rf = load_rotor(ROOT / "config/rotors/compressor-391kg.yaml")
+    b = ConstantBearing(np.diag([4.8e7, 7.3e7]), np.diag([7.0e4, 9.3e4]))
+    sysm = RotorSystem(rf.rotor, [Support(8, b), Support(50, b)], cb_modes=40)
+    resp = unbalance_response(sysm, np.arange(1000.0, 12001.0, 100.0), rf.case("impeller3"), 28)
+    rep = api617(resp, rf.speed_range_rpm)
+    assert rep.critical_speeds_rpm[0] < rf.speed_range_rpm[0]
+    assert sysm.loads_n.sum() == pytest.approx(391.0 * GRAVITY, rel=1e-4)
