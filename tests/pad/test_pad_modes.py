@@ -176,3 +176,11 @@ def test_rigid_basis_needs_no_eigensolve(tmp_path):
     assert np.isnan(rigid.tilt_shape_error)
     rigid.to_netcdf(tmp_path / "rigid.nc")
     assert PadBasis.from_netcdf(tmp_path / "rigid.nc").equals(rigid)
+
+
+def test_asymmetric_full_mesh_keeps_all_modes_with_a_warning():
+    fm = film(n_c=10, n_a=15, half=False, holes=[(0.25 * R * GEOM["arc"], 0.0)])
+    assert not np.allclose(fm.z_lines, -fm.z_lines[::-1])
+    with pytest.warns(UserWarning, match="not symmetric"):
+        b = build_pad_basis(**GEOM, film_mesh=fm, n_radial=1, n_modes=2)
+    assert b.n_modes == 2

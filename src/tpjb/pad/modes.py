@@ -22,6 +22,7 @@ half the full pad's (:mod:`tpjb.pad.basis` reports full-pad values).
 
 from __future__ import annotations
 
+import warnings
 from dataclasses import dataclass
 
 import numpy as np
@@ -189,10 +190,19 @@ def pseudo_modal_basis(mesh: PadMesh, K: sp.spmatrix, M: sp.spmatrix, n_modes: i
                         modal_stiffness=np.array([k0]), phi_r=film_radial(mesh, V).T.copy(),
                         tilt_shape_error=float("nan"), offdiagonal=0.0)
     si = _shift_invert(mesh, K, M, shift)
-    if axial_modes == "all" or mesh.half:
+    mirror = None
+    if axial_modes == "symmetric" and not mesh.half:
+        try:
+            mirror = mirror_dofs(mesh)
+        except ValueError:
+            warnings.warn("axial_modes='symmetric': the full pad's z node lines are not symmetric "
+                          "about the mid-plane, so modes cannot be classified; keeping all modes "
+                          "(use an even number of axial elements for a symmetric mesh)",
+                          UserWarning, stacklevel=2)
+    if mirror is None:
         w, v = eigenmodes(mesh, K, M, n_modes, shift, _si=si)
     else:
-        perm, sign = mirror_dofs(mesh)
+        perm, sign = mirror
         k = 2 * n_modes + 2
         while True:
             w, v = eigenmodes(mesh, K, M, k, shift, _si=si)
