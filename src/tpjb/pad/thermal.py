@@ -24,6 +24,7 @@ import numpy as np
 import scipy.sparse as sp
 
 from tpjb.fem import hex20
+from tpjb.fem.assembly import Assembler
 from tpjb.mesh.pad import PadMesh
 from tpjb.pad.elasticity import Reduction, elasticity_matrices
 from tpjb.pad.linalg import SparseFactor
@@ -76,8 +77,11 @@ class PadThermalModel:
         self.mesh = mesh
         self.E, self.nu, self.alpha = float(youngs_modulus), float(poisson_ratio), float(expansion)
         self.T_ref = float(reference_temperature)
-        K, M = elasticity_matrices(mesh, youngs_modulus, poisson_ratio, density)
-        self.K, self.M = K, M
+        self._density = float(density)
+        asm = hex20.VectorAssembler(mesh.conn, mesh.n_nodes, 3)
+        K = asm.matrix(hex20.elastic_stiffness(mesh.coords, mesh.conn, youngs_modulus, poisson_ratio))
+        self.K = K
+        self._M = None
         # temporary constraint against the tilt: the strip rotation δ for a pivot strip, else u_x'
         # at the back-face leading-edge node nearest the mid-plane (|y'| large there, and the tilt
         # moves it along x')
@@ -105,8 +109,18 @@ class PadThermalModel:
                                 shape=(3 * mesh.n_nodes, mesh.n_nodes))   # f_th = C (T − T_ref)
         t = mesh.tilt_field().ravel()
         self._t = t
-        self._Mt = M @ t
+        # M t from the scalar (node) mass matrix: M = Ms ⊗ I₃, no 60 × 60 element masses needed
+        Ms = Assembler(mesh.conn, mesh.n_nodes).matrix(
+            hex20.scalar_mass(mesh.coords, mesh.conn, self._density))
+        self._Mt = (Ms @ t.reshape(-1, 3)).ravel()
         self._tMt = float(t @ self._Mt)
+
+    @property
+    def M(self) -> sp.csr_matrix:
+        """Consistent mass matrix (3 n_nodes)² [kg] (assembled on first use; diagnostics only)."""
+        if self._M is None:
+            self._M = elasticity_matrices(self.mesh, self.E, self.nu, self._density)[1]
+        return self._M
 
     def load(self, temperature: np.ndarray) -> np.ndarray:
         """Thermal load vector f_th (3 n_nodes,) [N] for nodal temperatures (n_nodes,)."""
