@@ -24,6 +24,8 @@ item 12).
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 import numpy as np
 import scipy.sparse as sp
 
@@ -148,7 +150,7 @@ def _geometry(coords: np.ndarray, conn: np.ndarray, n_gauss: int = 3):
 
 
 def volumes(coords: np.ndarray, conn: np.ndarray, density: np.ndarray | float = 1.0,
-            weight=None) -> np.ndarray:
+            weight: Callable[[np.ndarray], np.ndarray] | None = None) -> np.ndarray:
     """Per-element integral of ``density · weight(x)`` (default the volume [m³]).
 
     ``weight`` : optional callable mapping Gauss-point coordinates (n_el, nq, 3) to (n_el, nq).

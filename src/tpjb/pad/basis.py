@@ -20,6 +20,7 @@ from __future__ import annotations
 import logging
 import time
 from dataclasses import dataclass, fields
+from pathlib import Path
 
 import numpy as np
 import xarray as xr
@@ -157,7 +158,7 @@ class PadBasis:
         })
         return ds
 
-    def to_netcdf(self, path) -> None:
+    def to_netcdf(self, path: str | Path) -> None:
         """Write the basis to a NetCDF file."""
         self.to_dataset().to_netcdf(path)
 
@@ -175,7 +176,7 @@ class PadBasis:
                    phi_r=ds["phi_r"].values.copy())
 
     @classmethod
-    def from_netcdf(cls, path) -> PadBasis:
+    def from_netcdf(cls, path: str | Path) -> PadBasis:
         """Read a basis written by :meth:`to_netcdf`."""
         with xr.open_dataset(path) as ds:
             return cls.from_dataset(ds.load())

@@ -125,8 +125,9 @@ class PadConduction:
         perm = dof_permutation(nested_dissection(mesh.grid_index), self.free, 1)
         self._factor = SparseFactor(Kff.tocsc(), perm)
 
-    def solve(self, *, film, leading=None, back=None, ambient: dict[str, float] | None = None,
-              **face_values) -> PadTemperature:
+    def solve(self, *, film: np.ndarray | float, leading: np.ndarray | float | None = None,
+              back: np.ndarray | float | None = None, ambient: dict[str, float] | None = None,
+              **face_values: np.ndarray | float) -> PadTemperature:
         """Temperature field for the given boundary values.
 
         Parameters
