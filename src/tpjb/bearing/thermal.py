@@ -10,7 +10,8 @@ One outer iteration:
 3. the film energy equation of every pad (:class:`tpjb.film.energy.FilmEnergy`, one factorisation
    per pad) iterated with the groove mixing balance around the bearing
    (:func:`tpjb.film.mixing.iterate_mixing`, to 0.01 K);
-4. relaxation T ← T + ω (T_new − T) (ω = 0.5 default).
+4. relaxation T ← T + ω (T_new − T) (ω = 0.8 default: 7 outer iterations at 9000 rpm against 12
+   with 0.5 and 9 with 1.0 on the paper bearing).
 
 Converged when max |T_new − T| < ``tol_temperature`` (0.05 K) and the change of the coordinates
 between outer iterations is below ``tol_position`` × their natural scale (C_b for lengths, C_b/R_piv
@@ -124,7 +125,7 @@ def injection_temperature(model: BearingModel) -> float:
 def thermal_equilibrium(model: BearingModel, *, surface_speed: float, load: float, load_angle: float,
                         injection_pressure: float = 0.0, cavitation: str = "gumbel",
                         X0: np.ndarray | None = None, first_equilibrium: Equilibrium | None = None,
-                        relaxation: float = 0.5, tol_temperature: float = 0.05,
+                        relaxation: float = 0.8, tol_temperature: float = 0.05,
                         tol_position: float = 1e-5, max_iter: int = 60,
                         extra_thickness: np.ndarray | None = None,
                         energy_options: dict[str, Any] | None = None) -> ThermalState:
@@ -187,7 +188,8 @@ def thermal_equilibrium(model: BearingModel, *, surface_speed: float, load: floa
         st = eq.state
         mu_nodal = law(T)
         pads = [FilmEnergy(mesh, st.h[k], st.p[k], mu_nodal[k], surface_speed, oil, inj,
-                           p_injection=st.p_raw[k], **opts) for k in range(P)]
+                           p_injection=st.p_raw[k], T_guess=T[k] if it > 1 else None, **opts)
+                for k in range(P)]
         with warnings.catch_warnings():          # starvation is reported once, at the end
             warnings.simplefilter("ignore", StarvationWarning)
             mix = iterate_mixing(lambda k, Tle, pads=pads: pads[k].solve(Tle), P, Ts, Qg,

@@ -369,10 +369,15 @@ class FilmEnergy:
         low P_inj changes the injected flow by 1e-4 m³/s, and only the unclipped field satisfies the
         Reynolds mass balance Q_inj = Q_out.
     hole_subcells : composite-rule cells per direction in elements meeting a hole.
+    backflow_tolerance : leading-edge nodes whose reverse flow is weaker than this fraction of the
+        Couette flow Uh/2 still get T_inlet (default 0: strictly inflow nodes only). A small value
+        (0.05) pins the temperature at a stagnation point on the leading edge, where the
+        thickness-averaged equation has q → 0 and no well-defined temperature.
     discontinuity_capturing : C_dc ≥ 0 of the optional crosswind discontinuity-capturing diffusion
         (Codina 1993 type, κ_dc = ½ max(0, C_dc − 1/Pe) h̃ |R|/(ρc_p h |∇T|) across the streamlines);
         0 (default) keeps the linear SUPG scheme. With C_dc > 0 each :meth:`solve` is a Picard
-        iteration (``dc_iterations``, until max |ΔT| < ``dc_tolerance`` [K]), re-factorising.
+        iteration (``dc_iterations``, until max |ΔT| < ``dc_tolerance`` [K]), re-factorising,
+        started from ``T_guess`` (nodal, °C) if given, then from the previous solve's result.
     """
 
     def __init__(self, mesh: FilmMesh, h: np.ndarray, p: np.ndarray, mu: np.ndarray | float,
@@ -381,9 +386,9 @@ class FilmEnergy:
                  wall_htc: np.ndarray | float = 0.0, T_wall_c: np.ndarray | float = 0.0,
                  source: Callable[[np.ndarray, np.ndarray], np.ndarray] | None = None,
                  T_ambient_c: float | None = None, p_injection: np.ndarray | None = None,
-                 hole_subcells: int = 4,
+                 hole_subcells: int = 4, backflow_tolerance: float = 0.0,
                  discontinuity_capturing: float = 0.0, dc_iterations: int = 60,
-                 dc_tolerance: float = 1e-3) -> None:
+                 dc_tolerance: float = 1e-3, T_guess: np.ndarray | None = None) -> None:
         if stabilisation not in ("supg", "none"):
             raise ValueError(f"stabilisation must be 'supg' or 'none', got {stabilisation!r}")
         n = mesh.n_nodes
@@ -406,10 +411,12 @@ class FilmEnergy:
         self.T_wall = _as_nodal(T_wall_c, n, "T_wall_c")
         self.source = source
         self.T_ambient_c = T_ambient_c
+        self.backflow_tolerance = float(backflow_tolerance)
         self.c_dc = float(discontinuity_capturing)
         self.dc_iterations = int(dc_iterations)
         self.dc_tolerance = float(dc_tolerance)
         self.dc_info: dict[str, float] = {}
+        self._dc_last = None if T_guess is None else np.array(T_guess, dtype=float)
         if injection is not None and not np.atleast_2d(injection.centres).size:
             injection = None
             self.injection = None
@@ -542,7 +549,10 @@ class FilmEnergy:
         qn = np.column_stack([0.5 * self.U * self.h - c * gpn[:, 0], -c * gpn[:, 1]])
         self.q_nodal = qn
         scale = 1e-9 * max(0.5 * abs(self.U) * self.h.max(), np.abs(qn).max(), 1e-300)
-        lead = mesh.leading[qn[mesh.leading, 0] > scale]
+        # leading edge: inflow, and weak backflow below ``backflow_tolerance`` × Uh/2 (a stagnation
+        # point on the edge has q → 0 and an ill-posed, wiggling temperature when left free)
+        weak = self.backflow_tolerance * 0.5 * abs(self.U) * self.h[mesh.leading]
+        lead = mesh.leading[qn[mesh.leading, 0] > np.maximum(scale, 0.0) - weak]
         trail = mesh.trailing[qn[mesh.trailing, 0] < -scale]
         z = mesh.nodes[mesh.side, 1]
         nz = np.where(z > 0.5 * (z0 + z1), 1.0, -1.0)
@@ -574,9 +584,13 @@ class FilmEnergy:
         T[self.dirichlet_leading] = T_inlet_c
         T[self.dirichlet_other] = T_amb
         Td = T[self.dirichlet].copy()
-        T[self.free] = self._lu.solve(self.f[self.free] - self._Kfd @ Td)
+        if self.c_dc > 0.0 and self._dc_last is not None:
+            T[self.free] = self._dc_last[self.free]       # warm start of the Picard iteration
+        else:
+            T[self.free] = self._lu.solve(self.f[self.free] - self._Kfd @ Td)
         if self.c_dc > 0.0:
             T = self._dc_iterate(T, Td)
+            self._dc_last = T.copy()
         return self._post(T, float(T_inlet_c))
 
     # ------------------------------------------------------------------ discontinuity capturing
