@@ -278,7 +278,7 @@ def solve_point_dataset(bearing_file: str | Path, *, speed_rpm: float, p_inj_bar
         bearing = load_bearing(bearing_file, mesh=dict(mesh) if mesh else None)
         extra = {}
         if basis_file is not None and int(modes_per_pad) > 1:
-            extra["modes"] = pad_modes(bearing, basis_file, modes_per_pad)
+            extra["basis"] = pad_basis(basis_file)
         log.info("solving %s at %g rpm, %g bar, %g N (%s)", bearing_file, speed_rpm, p_inj_bar, load_n,
                  physics)
         res = solver(bearing, speed_rpm=float(speed_rpm), load_n=float(load_n),
@@ -543,12 +543,11 @@ def modal_dataset(bearing: Any, modes_per_pad: int) -> xr.Dataset:
     return ds
 
 
-def pad_modes(bearing: Any, basis_file: str | Path, modes_per_pad: int) -> Any:
-    """Pad coordinates for ``solve_point(..., modes=...)`` from a basis file of :func:`modal_dataset`."""
-    from tpjb.bearing.flexible import pad_modes_from_basis
+def pad_basis(basis_file: str | Path) -> Any:
+    """The ``tpjb.pad.PadBasis`` of a :func:`modal_dataset` file, for ``solve_point(..., basis=...)``."""
     from tpjb.pad import PadBasis
 
-    return pad_modes_from_basis(bearing, PadBasis.from_netcdf(basis_file), int(modes_per_pad))
+    return PadBasis.from_netcdf(basis_file)
 
 
 # ----------------------------------------------------------------------------------------------
