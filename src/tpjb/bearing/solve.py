@@ -194,9 +194,20 @@ def solve_point(bearing: Bearing, *, speed_rpm: float, load_n: float, load_angle
         raise ConfigError("physics", physics, f"must be one of {list(PHYSICS_MODELS)}")
     if cavitation not in CAVITATION_MODELS:
         raise ConfigError("cavitation", cavitation, f"must be one of {list(CAVITATION_MODELS)}")
-    if physics != "isothermal":
-        raise ConfigError("physics", physics, "thermal physics is not available in this build yet; "
-                          "use 'isothermal'")
+    if physics == "thd":
+        from tpjb.bearing.thermal import solve_point_thd
+
+        if modes_per_pad != 1:
+            raise ConfigError("modes_per_pad", modes_per_pad, "thd physics has rigid pads; use 1 "
+                              "(or physics 'ethd' for flexible, conducting pads)")
+        return solve_point_thd(bearing, speed_rpm=speed_rpm, load_n=load_n,
+                               load_angle_deg=load_angle_deg, p_inj_bar=p_inj_bar, cavitation=cavitation)
+    if physics == "ethd":
+        from tpjb.bearing.ethd import solve_point_ethd
+
+        return solve_point_ethd(bearing, speed_rpm=speed_rpm, load_n=load_n,
+                                load_angle_deg=load_angle_deg, p_inj_bar=p_inj_bar,
+                                cavitation=cavitation, modes_per_pad=modes_per_pad, basis=basis)
     if isinstance(modes_per_pad, bool) or not isinstance(modes_per_pad, int) or not 1 <= modes_per_pad <= 12:
         raise ConfigError("modes_per_pad", modes_per_pad, "must be an integer in [1, 12]")
     if modes_per_pad > 1 and bearing.pads.type != "tilting":

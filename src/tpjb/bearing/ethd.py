@@ -1,0 +1,51 @@
+"""ETHD: the THD loop of :mod:`tpjb.bearing.thermal` with flexible pads (pseudo-modal basis), 3-D
+heat conduction in the pads and thermal growth of pads and shaft (paper §2.5 and §3 steps 2–4).
+
+At every outer iteration the film temperature, after the energy equation and the groove mixing,
+drives the pad conduction (film temperature on the face, mixing temperature at the leading edge,
+supply temperature on the back), whose thermal distortion (tilt removed) and the shaft growth
+ΔR = α R (T_shaft − T_ref), T_shaft = mean film temperature, change h for the next equilibrium — so
+viscosity, elastic deformation, thermal growth and the equilibrium converge together.
+
+The pad model (mesh, conduction and elasticity factorisations) is built once per bearing and cached.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+from tpjb.bearing.flexible import pad_basis_for, pad_modes_from_basis
+from tpjb.bearing.thermal import solve_point_thd
+from tpjb.bearing.thermoelastic import BearingThermalGrowth
+from tpjb.config.bearing import Bearing
+from tpjb.config.errors import ConfigError
+
+_GROWTH: dict[Bearing, BearingThermalGrowth] = {}
+
+
+def thermal_growth_model(bearing: Bearing) -> BearingThermalGrowth:
+    """Cached conduction + distortion model of the bearing's pad."""
+    if bearing not in _GROWTH:
+        _GROWTH[bearing] = BearingThermalGrowth(bearing)
+        if len(_GROWTH) > 4:
+            _GROWTH.pop(next(iter(_GROWTH)))
+    return _GROWTH[bearing]
+
+
+def solve_point_ethd(bearing: Bearing, *, speed_rpm: float, load_n: float, load_angle_deg: float = 270.0,
+                     p_inj_bar: float = 0.0, cavitation: str = "gumbel", modes_per_pad: int = 2,
+                     basis: Any = None, **options: Any):
+    """``solve_point`` for ``physics="ethd"`` (see the module docstring); ``modes_per_pad`` counts
+    the tilt (the paper uses 2: tilt and first bending mode)."""
+    if bearing.pads.type != "tilting":
+        raise ConfigError("physics", "ethd", "needs tilting pads (the pad model is pivoted)")
+    from tpjb.bearing.solve import mirrored
+
+    solved = mirrored(bearing) if bearing.rotation == "cw" else bearing
+    modes = None
+    if modes_per_pad > 1 or basis is not None:
+        modes = pad_modes_from_basis(solved, basis or pad_basis_for(solved, modes_per_pad), modes_per_pad)
+    growth = thermal_growth_model(solved)
+    return solve_point_thd(bearing, speed_rpm=speed_rpm, load_n=load_n, load_angle_deg=load_angle_deg,
+                           p_inj_bar=p_inj_bar, cavitation=cavitation, modes=modes,
+                           thermal_growth=growth, physics="ethd", **options)
