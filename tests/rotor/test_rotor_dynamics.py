@@ -233,3 +233,33 @@ def test_campbell_tracking_and_critical_speed():
 
     assert brentq(g, crit[0][1] * 0.9, crit[0][1] * 1.1) == pytest.approx(crit[0][1], rel=2e-3)
     assert crossing(np.array([0, 1, 2.0]), np.array([1, 0.5, -0.5])) == pytest.approx(1.5)
+
+
+def test_massless_pads_use_the_generalised_eigenproblem():
+    """Zero pad inertia makes M singular: the generalised path must agree with a tiny inertia, and
+    each mode's eigenvalue must satisfy the condensed (reduced) impedance at s = λ exactly."""
+    th = np.radians([60, 132, 204, 276, 348])
+    kr = np.array([2e7, 1e7, 2e7, 9e7, 3e7])
+    layers = tuple(ShaftLayer(i + 1, 0.1, 0.1, 0.0, E, G, RHO) for i in range(12))
+    rot = Rotor(layers=layers, disks=(Disk(7, 60.0, 1.2, 0.6),))
+    out = []
+    for inertia in (0.0, 1e-12):
+        c = tilting_pad_set(th, kr, kr * 2e-4, 1e6, 50.0, tilt_inertia=inertia)
+        sysm = RotorSystem(rot, [Support(2, FullSetBearing((c,))), Support(12, FullSetBearing((c,)))])
+        sm = sysm.matrices(6000.0)
+        out.append(damped_modes(sm, 4))
+    assert out[0].eigenvalues == pytest.approx(out[1].eigenvalues, rel=1e-6)
+    lam = out[0].eigenvalues[0]
+    c = tilting_pad_set(th, kr, kr * 2e-4, 1e6, 50.0, tilt_inertia=0.0)
+    red = sysm.matrices(6000.0, coefficients=[c, c])
+    Zr = c.reduced_impedance(lam)
+    # journal-only system with the condensed impedance at λ: singular at λ
+    from tpjb.rotor import two_by_two
+    sm2 = sysm.matrices(6000.0, coefficients=[two_by_two(np.zeros((2, 2)), np.zeros((2, 2)))] * 2)
+    Z = sm2.impedance(lam)
+    for node in (2, 12):
+        i = rot.dof(node, "x")
+        Z[i:i + 2, i:i + 2] += Zr
+    s = np.linalg.svd(Z, compute_uv=False)
+    assert s[-1] / s[0] < 1e-10
+    assert red.M.shape[0] == rot.n_dofs + 10
