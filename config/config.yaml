@@ -13,7 +13,7 @@ solver:
   # The paper's runs are ETHD; until tpjb.bearing.solve_point accepts thermal physics the default run is
   # isothermal at mu(60 degC) = 0.014 Pa s, a representative film temperature. Switch to thd/ethd here.
   physics: isothermal            # isothermal | thd | ethd
-  modes_per_pad: 1               # pad coordinates per pad (1 = rigid tilt only; more needs tpjb.pad modes)
+  modes_per_pad: 2               # pad coordinates per pad: tilt + 1 bending mode (basis from modal_basis); 1 = rigid
   cavitation: gumbel             # the paper's choice; reynolds = Swift-Stieber complementarity
   viscosity_pa_s: 0.014          # constant viscosity (isothermal only); null = mu at the supply temperature
   mesh: null                     # override of the bearing file's mesh block, e.g. {circumferential: 24, axial: 8}

@@ -22,6 +22,9 @@ set-resources:
   ethd_point:                  # ETHD at the paper mesh; raise with the mesh (config resources.*)
     mem_mb: 2000
     runtime: 30
+  modal_basis:                 # Hex20 pad eigenproblem: 1.1 GB peak at the paper mesh
+    mem_mb: 3000
+    runtime: 20
   surrogate:
     mem_mb: 2000
     runtime: 20
