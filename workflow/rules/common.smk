@@ -1,6 +1,5 @@
 # Helpers shared by the rules: the list of operating points, paths, and parameter bundles.
 # Nothing here imports tpjb or any heavy library, so that a dry run stays fast.
-import json
 import math
 from pathlib import Path
 
