@@ -10,8 +10,8 @@ One outer iteration:
 3. the film energy equation of every pad (:class:`tpjb.film.energy.FilmEnergy`, one factorisation
    per pad) iterated with the groove mixing balance around the bearing
    (:func:`tpjb.film.mixing.iterate_mixing`, to 0.01 K);
-4. relaxation T ← T + ω (T_new − T) (ω = 0.8 default: 7 outer iterations at 9000 rpm against 12
-   with 0.5 and 9 with 1.0 on the paper bearing).
+4. relaxation T ← T + ω (T_new − T) (ω = 0.8 to start: 7 outer iterations at 9000 rpm against
+   12 with 0.5 and 9 with 1.0 on the paper bearing), halved whenever the update grows by half.
 
 Converged when max |T_new − T| < ``tol_temperature`` (0.05 K) and the change of the coordinates
 between outer iterations is below ``tol_position`` × their natural scale (C_b for lengths, C_b/R_piv
@@ -32,6 +32,7 @@ import logging
 import math
 import time
 import warnings
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -125,10 +126,13 @@ def injection_temperature(model: BearingModel) -> float:
 def thermal_equilibrium(model: BearingModel, *, surface_speed: float, load: float, load_angle: float,
                         injection_pressure: float = 0.0, cavitation: str = "gumbel",
                         X0: np.ndarray | None = None, first_equilibrium: Equilibrium | None = None,
-                        relaxation: float = 0.8, tol_temperature: float = 0.05,
+                        relaxation: float = 0.8, min_relaxation: float = 0.2,
+                        tol_temperature: float = 0.05,
                         tol_position: float = 1e-5, max_iter: int = 60,
                         extra_thickness: np.ndarray | None = None,
-                        energy_options: dict[str, Any] | None = None) -> ThermalState:
+                        energy_options: dict[str, Any] | None = None,
+                        growth: Callable[[np.ndarray, np.ndarray, float], np.ndarray] | None = None,
+                        ) -> ThermalState:
     """THD equilibrium of one operating point (module docstring).
 
     Parameters
@@ -140,10 +144,22 @@ def thermal_equilibrium(model: BearingModel, *, surface_speed: float, load: floa
     X0 : start coordinates (default: the equilibrium at μ(T_s), tilts bracketed).
     first_equilibrium : an already solved equilibrium at μ(T_s) to start from (e.g. the lead's
         two-level solve); skips step 2 of the first iteration.
-    relaxation : ω of the temperature update. tol_temperature : [K]. tol_position : relative.
+    relaxation : initial ω of the temperature update; halved (down to ``min_relaxation``)
+        whenever max |T_new − T| grows by more than half from one outer iteration to the next.
+    tol_temperature : [K]. tol_position : relative.
     max_iter : outer iterations.
     extra_thickness : (P, n) fixed thermal distortion/growth added to h [m] (ETHD hook).
-    energy_options : keywords for :class:`FilmEnergy` (e.g. ``discontinuity_capturing``).
+    energy_options : keywords for :class:`FilmEnergy` (e.g. ``discontinuity_capturing``,
+        ``backflow_tolerance``). The loop passes each pad's previous inflow nodes as
+        ``leading_hint``, so a ``backflow_tolerance`` acts with hysteresis. With injection the loaded
+        pad can have a stagnation point on its leading edge that switches between inflow and
+        outflow from one outer iteration to the next: at 9000 rpm, 40 bar the default (strict
+        inflow) does not converge in 60 iterations, ``backflow_tolerance = 0.1`` converges in 40
+        (but then fails at 4500 rpm, 20 bar and costs up to 4 % in the pad energy balance).
+    growth : ETHD hook, ``growth(T, T_mix, T_shaft) -> extra_thickness`` (P, n) [m], called after
+        every temperature update (nodal film temperatures, groove temperatures [°C] and the
+        area-mean film temperature); its result replaces ``extra_thickness`` for the next equilibrium
+        (pad conduction and thermal distortion, shaft growth: :mod:`tpjb.bearing.thermoelastic`).
     """
     b = model.bearing
     P, mesh, rs = model.n_pads, model.mesh, model.reynolds
@@ -161,6 +177,7 @@ def thermal_equilibrium(model: BearingModel, *, surface_speed: float, load: floa
     lam = b.thermal.hot_oil_carry_over
     scale_x = model.coordinate_scales()
     opts = dict(energy_options or {})
+    hints: list[np.ndarray | None] = [None] * P
 
     T = np.full((P, mesh.n_nodes), Ts)
     T_mix = np.full(P, Ts)
@@ -171,7 +188,8 @@ def thermal_equilibrium(model: BearingModel, *, surface_speed: float, load: floa
     energies: list[EnergySolution] = []
     mix: MixingResult | None = None
     mu_g = law(rs.at_gauss(T))
-    it = 0
+    it, k_w, n_w = 0, 0, 0
+    omega = float(relaxation)
     for it in range(1, max_iter + 1):
         mu_g = law(rs.at_gauss(T))
         cond = FilmConditions(surface_speed=surface_speed, viscosity=mu_g, injection=inj_state,
@@ -188,8 +206,9 @@ def thermal_equilibrium(model: BearingModel, *, surface_speed: float, load: floa
         st = eq.state
         mu_nodal = law(T)
         pads = [FilmEnergy(mesh, st.h[k], st.p[k], mu_nodal[k], surface_speed, oil, inj,
-                           p_injection=st.p_raw[k], T_guess=T[k] if it > 1 else None, **opts)
-                for k in range(P)]
+                           p_injection=st.p_raw[k], T_guess=T[k] if it > 1 else None,
+                           leading_hint=hints[k], **opts) for k in range(P)]
+        hints = [fe.dirichlet_leading for fe in pads]
         with warnings.catch_warnings():          # starvation is reported once, at the end
             warnings.simplefilter("ignore", StarvationWarning)
             mix = iterate_mixing(lambda k, Tle, pads=pads: pads[k].solve(Tle), P, Ts, Qg,
@@ -197,9 +216,15 @@ def thermal_equilibrium(model: BearingModel, *, surface_speed: float, load: floa
         energies = mix.solutions
         T_new = np.stack([s.T_c for s in energies])
         dT = float(np.max(np.abs(T_new - T)))
-        T = T + relaxation * (T_new - T)
+        k_w, n_w = np.unravel_index(int(np.argmax(np.abs(T_new - T))), T.shape)
+        # adaptive relaxation: halve ω when the update grows by half (the loop oscillates)
+        if history and dT > 1.5 * history[-1]["dT_k"]:
+            omega = max(0.5 * omega, min_relaxation)
+        T = T + omega * (T_new - T)
         T_mix = mix.T_mix_c.copy()
-        history.append({"dT_k": dT, "dX": dX, "T_max_c": float(T_new.max()),
+        if growth is not None:
+            extra_thickness = growth(T, T_mix, float(np.mean([e.T_mean_c for e in energies])))
+        history.append({"dT_k": dT, "dX": dX, "T_max_c": float(T_new.max()), "omega": omega,
                         "newton": float(eq.iterations), "mixing": float(mix.iterations)})
         log.info("THD iteration %d: max|dT| = %.3g K, dX = %.3g, T_max = %.2f C", it, dT, dX,
                  T_new.max())
@@ -212,6 +237,10 @@ def thermal_equilibrium(model: BearingModel, *, surface_speed: float, load: floa
             break
     if mix is None or eq is None:
         raise RuntimeError(message)
+    if not converged and history and message.startswith("THD loop did not converge"):
+        y, z = mesh.nodes[n_w]
+        message += (f" (last max |dT| = {history[-1]['dT_k']:.3g} K at pad {k_w + 1}, "
+                    f"y = {y * 1e3:.2f} mm, z = {z * 1e3:.2f} mm; relaxation {omega:.2g})")
     if not mix.converged:
         message += "; groove mixing not converged"
     starved = [k + 1 for k, g in enumerate(mix.grooves) if g.starved]
@@ -223,12 +252,16 @@ def thermal_equilibrium(model: BearingModel, *, surface_speed: float, load: floa
 
 
 def solve_point_thd(bearing, *, speed_rpm: float, load_n: float, load_angle_deg: float = 270.0,
-                    p_inj_bar: float = 0.0, cavitation: str = "gumbel", **options: Any):
+                    p_inj_bar: float = 0.0, cavitation: str = "gumbel", modes=None,
+                    thermal_growth=None, physics: str = "thd", **options: Any):
     """``solve_point`` for ``physics="thd"``: a :class:`tpjb.bearing.solve.BearingResult` with the
     temperature outputs filled in (``T_max_c``, ``T_mean_c``, ``thermal``, ``fields["temperature"]``).
 
     The first equilibrium is the lead's two-level isothermal solve at μ(T_s); the loop then runs on
-    the bearing's own mesh. ``options`` go to :func:`thermal_equilibrium`.
+    the bearing's own mesh. ``options`` go to :func:`thermal_equilibrium`. ETHD
+    (:func:`tpjb.bearing.ethd.solve_point_ethd`) passes flexible pad ``modes`` and a
+    ``thermal_growth`` model (:class:`tpjb.bearing.thermoelastic.BearingThermalGrowth`), whose
+    conduction/distortion is re-evaluated at every temperature update.
     """
     from tpjb.bearing import solve as S  # the isothermal driver (lead); private helpers used
 
@@ -236,9 +269,17 @@ def solve_point_thd(bearing, *, speed_rpm: float, load_n: float, load_angle_deg:
     solved, sign, load_angle = bearing, 1.0, op.load_angle
     if bearing.rotation == "cw":
         solved, sign, load_angle = S.mirrored(bearing), -1.0, -op.load_angle
-    model = S.bearing_model(solved, "fine")
+    model = S.bearing_model(solved, "fine", modes)
     S.bearing_model(solved, "coarse")
     t0 = time.perf_counter()
+    last_growth: list[Any] = []
+    if thermal_growth is not None:
+        def growth(T: np.ndarray, T_mix: np.ndarray, T_shaft: float) -> np.ndarray:
+            g = thermal_growth.growth(T, T_mix, T_shaft)
+            last_growth[:] = [g]
+            return g.extra_thickness
+
+        options["growth"] = growth
     law = viscosity_law(bearing.oil.viscosity_points)
     Ts = bearing.oil.supply_temperature_c
     inj = None
@@ -248,14 +289,14 @@ def solve_point_thd(bearing, *, speed_rpm: float, load_n: float, load_angle_deg:
     U = op.speed * bearing.journal_radius
     cond0 = FilmConditions(surface_speed=U, viscosity=float(law(Ts)), injection=inj,
                            cavitation=cavitation)
-    eq0 = S._two_level_equilibrium(solved, cond0, op.load, load_angle, None)
+    eq0 = S._two_level_equilibrium(solved, cond0, op.load, load_angle, modes)
     th = thermal_equilibrium(model, surface_speed=U, load=op.load, load_angle=load_angle,
                              injection_pressure=op.injection_pressure, cavitation=cavitation,
                              X0=eq0.X if eq0.converged else None, **options)
     eq = th.equilibrium
     if eq.K_film is None:      # coefficients at the final state (viscosity frozen)
         eq.K_film, eq.C_film = model.film_coefficients(eq.state)
-    result = S._result(solved, model, eq, op, "thd", cavitation, sign)
+    result = S._result(solved, model, eq, op, physics, cavitation, sign)
     result.bearing = bearing
     result.converged = bool(th.converged and eq.converged)
     result.message = th.message if not th.converged else eq.message
@@ -263,6 +304,16 @@ def solve_point_thd(bearing, *, speed_rpm: float, load_n: float, load_angle_deg:
     result.T_max_c = th.T_max_c
     result.T_mean_c = th.T_mean_c
     result.thermal = th.summary()
+    if last_growth:
+        g = last_growth[0]
+        result.thermal.update({
+            "shaft_growth_m": g.shaft_growth,
+            "pad_solid_max_temperature_c": [float(t) for t in g.pad_max_temperature_c],
+            "heat_into_pads_w": [float(q) for q in g.heat_into_pads_w],
+            "pad_thermal_radial_m": [[float(g.pad_radial[k].min()), float(g.pad_radial[k].max())]
+                                     for k in range(g.pad_radial.shape[0])],
+        })
+        result.fields["thermal_distortion"] = g.pad_radial.copy()
     result.fields["temperature"] = th.T.copy()
     result.wall_time = time.perf_counter() - t0
     return result

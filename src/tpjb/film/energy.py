@@ -373,6 +373,10 @@ class FilmEnergy:
         Couette flow Uh/2 still get T_inlet (default 0: strictly inflow nodes only). A small value
         (0.05) pins the temperature at a stagnation point on the leading edge, where the
         thickness-averaged equation has q → 0 and no well-defined temperature.
+    leading_hint : node indices prescribed on the leading edge in a previous solve; when given,
+        ``backflow_tolerance`` applies only to them (hysteresis: a node that was inflow stays
+        prescribed while its reverse flow is weak), so the inflow set does not flip between
+        iterations of an outer loop.
     discontinuity_capturing : C_dc ≥ 0 of the optional crosswind discontinuity-capturing diffusion
         (Codina 1993 type, κ_dc = ½ max(0, C_dc − 1/Pe) h̃ |R|/(ρc_p h |∇T|) across the streamlines);
         0 (default) keeps the linear SUPG scheme. With C_dc > 0 each :meth:`solve` is a Picard
@@ -387,6 +391,7 @@ class FilmEnergy:
                  source: Callable[[np.ndarray, np.ndarray], np.ndarray] | None = None,
                  T_ambient_c: float | None = None, p_injection: np.ndarray | None = None,
                  hole_subcells: int = 4, backflow_tolerance: float = 0.0,
+                 leading_hint: np.ndarray | None = None,
                  discontinuity_capturing: float = 0.0, dc_iterations: int = 60,
                  dc_tolerance: float = 1e-3, T_guess: np.ndarray | None = None) -> None:
         if stabilisation not in ("supg", "none"):
@@ -412,6 +417,7 @@ class FilmEnergy:
         self.source = source
         self.T_ambient_c = T_ambient_c
         self.backflow_tolerance = float(backflow_tolerance)
+        self.leading_hint = None if leading_hint is None else np.asarray(leading_hint)
         self.c_dc = float(discontinuity_capturing)
         self.dc_iterations = int(dc_iterations)
         self.dc_tolerance = float(dc_tolerance)
@@ -552,7 +558,11 @@ class FilmEnergy:
         # leading edge: inflow, and weak backflow below ``backflow_tolerance`` × Uh/2 (a stagnation
         # point on the edge has q → 0 and an ill-posed, wiggling temperature when left free)
         weak = self.backflow_tolerance * 0.5 * abs(self.U) * self.h[mesh.leading]
-        lead = mesh.leading[qn[mesh.leading, 0] > np.maximum(scale, 0.0) - weak]
+        qle = qn[mesh.leading, 0]
+        keep = qle > scale - weak
+        if self.leading_hint is not None:
+            keep = (qle > scale) | (keep & np.isin(mesh.leading, self.leading_hint))
+        lead = mesh.leading[keep]
         trail = mesh.trailing[qn[mesh.trailing, 0] < -scale]
         z = mesh.nodes[mesh.side, 1]
         nz = np.where(z > 0.5 * (z0 + z1), 1.0, -1.0)
