@@ -1,7 +1,8 @@
 """Isothermal benchmark: the paper's bearing (paper-size mesh), rigid pads, 1918 N.
 
 Median wall time of equilibrium + full dynamic coefficients over 5 runs at 4500 and 9000 rpm,
-0 and 40 bar, one core (OPENBLAS_NUM_THREADS=1 is set before numpy loads). The model build
+0 and 40 bar, one core (OPENBLAS_NUM_THREADS=1 is set before numpy loads). The CPU time of the process is printed
+beside the wall time: on a shared machine it is the better measure of the code's own cost. The model build
 (mesh, quadrature, hole integrals) is done once per bearing and reported separately.
 
     python benchmarks/bench_isothermal.py
@@ -30,16 +31,19 @@ def main() -> None:
     build = time.perf_counter() - t
     print(f"mesh: {fine.mesh.n_elements} Q8 elements x {bearing.pads.count} pads, "
           f"{fine.reynolds.band.n} unknowns; model build {build:.3f} s (once per bearing)")
-    print(f"{'rpm':>6} {'bar':>5} {'median s':>9} {'min s':>7} {'iter':>5} {'ecc':>7} {'h_min um':>9} "
-          f"{'Kyy MN/m':>9} {'Cyy kNs/m':>10}")
+    print(f"{'rpm':>6} {'bar':>5} {'median s':>9} {'min s':>7} {'cpu s':>7} {'iter':>5} {'ecc':>7} "
+          f"{'h_min um':>9} {'Kyy MN/m':>9} {'Cyy kNs/m':>10}")
     for rpm in (4500, 9000):
         for p in (0.0, 40.0):
-            times = []
+            times, cpu = [], []
             for _ in range(5):
+                c0 = time.process_time()
                 r = solve_point(bearing, speed_rpm=rpm, load_n=1918, p_inj_bar=p, viscosity_pa_s=0.014)
+                cpu.append(time.process_time() - c0)
                 times.append(r.wall_time)
             K, C = r.reduced()
-            print(f"{rpm:6d} {p:5.0f} {statistics.median(times):9.3f} {min(times):7.3f} {r.iterations:5d} "
+            print(f"{rpm:6d} {p:5.0f} {statistics.median(times):9.3f} {min(times):7.3f} "
+                  f"{statistics.median(cpu):7.3f} {r.iterations:5d} "
                   f"{r.eccentricity_ratio:7.4f} {r.h_min * 1e6:9.2f} {K[1, 1] / 1e6:9.2f} "
                   f"{C[1, 1] / 1e3:10.2f}" + ("" if r.converged else "  NOT CONVERGED"))
 

@@ -179,6 +179,7 @@ def solve_equilibrium(model: BearingModel, cond: FilmConditions, *, load: float,
     message = "maximum number of Newton iterations reached"
     converged = False
     rescans = 0
+    small = 0
     it = 0
     for it in range(1, max_iter + 1):
         if rnorm < tol:
@@ -217,7 +218,10 @@ def solve_equilibrium(model: BearingModel, cond: FilmConditions, *, load: float,
                         accepted = True
                         break
             lam *= 0.5
-        if not accepted:
+        # two tiny accepted steps in a row: a tilt root is drifting towards a fold — re-bracket
+        small = small + 1 if (accepted and lam < 0.07) else 0
+        if not accepted or (small >= 2 and has_tilt and rescans < max_rescans):
+            small = 0
             if has_tilt and rescans < max_rescans:
                 rescans += 1
                 X, unloaded = start_tilts(model, X, cond)
