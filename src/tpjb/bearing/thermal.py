@@ -154,8 +154,8 @@ def thermal_equilibrium(model: BearingModel, *, surface_speed: float, load: floa
         ``leading_hint``, so a ``backflow_tolerance`` acts with hysteresis. With injection the loaded
         pad can have a stagnation point on its leading edge that switches between inflow and
         outflow from one outer iteration to the next: at 9000 rpm, 40 bar the default (strict
-        inflow) does not converge in 60 iterations, ``backflow_tolerance = 0.1`` converges in 40
-        (but then fails at 4500 rpm, 20 bar and costs up to 4 % in the pad energy balance).
+        inflow) does not converge in 60 iterations, ``backflow_tolerance = 0.1`` converges in 53
+        (but then 4500 rpm, 20 bar does not, and the pad energy balance degrades to 2–3 %).
     growth : ETHD hook, ``growth(T, T_mix, T_shaft) -> extra_thickness`` (P, n) [m], called after
         every temperature update (nodal film temperatures, groove temperatures [°C] and the
         area-mean film temperature); its result replaces ``extra_thickness`` for the next equilibrium
@@ -205,9 +205,10 @@ def thermal_equilibrium(model: BearingModel, *, surface_speed: float, load: floa
         X = eq.X.copy()
         st = eq.state
         mu_nodal = law(T)
+        opts_it = opts if it > 1 else {**opts, "backflow_tolerance": 0.0}   # strict at first
         pads = [FilmEnergy(mesh, st.h[k], st.p[k], mu_nodal[k], surface_speed, oil, inj,
                            p_injection=st.p_raw[k], T_guess=T[k] if it > 1 else None,
-                           leading_hint=hints[k], **opts) for k in range(P)]
+                           leading_hint=hints[k], **opts_it) for k in range(P)]
         hints = [fe.dirichlet_leading for fe in pads]
         with warnings.catch_warnings():          # starvation is reported once, at the end
             warnings.simplefilter("ignore", StarvationWarning)
