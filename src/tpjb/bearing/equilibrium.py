@@ -142,12 +142,14 @@ def start_tilts(model: BearingModel, X: np.ndarray, cond: FilmConditions, n_scan
 
 def solve_equilibrium(model: BearingModel, cond: FilmConditions, *, load: float, load_angle: float,
                       X0: np.ndarray | None = None, scan_tilts: bool = True, tol: float = 1e-9,
-                      max_iter: int = 40, max_rescans: int = 2) -> Equilibrium:
+                      max_iter: int = 40, max_rescans: int = 2, coefficients: bool = True) -> Equilibrium:
     """Newton–Raphson on X with backtracking; never raises on non-convergence (flag + message).
 
     Unloaded pads (no stable root of the pivot moment, see :func:`start_tilts`) keep their tilt
     frozen and are named in the message; their residual is not part of the convergence test.
     When the line search stalls the tilts are re-bracketed at the current journal position.
+    ``coefficients=False`` skips the damping matrix at the end (inner solves of the THD loop); the
+    stiffness is always computed (it checks the tilt stability).
     """
     Cb = model.bearing.assembled_clearance
     F_ext = load_vector(model, load, load_angle)
@@ -238,7 +240,10 @@ def solve_equilibrium(model: BearingModel, cond: FilmConditions, *, load: float,
     else:
         if rnorm < tol:
             converged, message = True, "converged"
-    K, C = model.film_coefficients(state)
+    if coefficients:
+        K, C = model.film_coefficients(state)
+    else:
+        K, C = model.film_stiffness(state), None
     if converged and has_tilt:
         kdd = np.diag(K)[tilt_idx]
         if np.any(kdd[~unloaded] < 0.0):

@@ -196,7 +196,7 @@ def thermal_equilibrium(model: BearingModel, *, surface_speed: float, load: floa
                               cavitation=cavitation, extra_thickness=extra_thickness)
         if not (it == 1 and first_equilibrium is not None):
             eq = solve_equilibrium(model, cond, load=load, load_angle=load_angle, X0=X,
-                                   scan_tilts=X is None)
+                                   scan_tilts=X is None, coefficients=False)
         assert eq is not None
         if not eq.converged:
             message = f"equilibrium failed at outer iteration {it}: {eq.message}"
@@ -295,7 +295,7 @@ def solve_point_thd(bearing, *, speed_rpm: float, load_n: float, load_angle_deg:
                              injection_pressure=op.injection_pressure, cavitation=cavitation,
                              X0=eq0.X if eq0.converged else None, **options)
     eq = th.equilibrium
-    if eq.K_film is None:      # coefficients at the final state (viscosity frozen)
+    if eq.C_film is None:      # coefficients at the final state (viscosity frozen)
         eq.K_film, eq.C_film = model.film_coefficients(eq.state)
     result = S._result(solved, model, eq, op, physics, cavitation, sign)
     result.bearing = bearing

@@ -94,6 +94,20 @@ def band_matvec(ab: np.ndarray, x: np.ndarray) -> np.ndarray:
     return y
 
 
+_CONTROLLER = None
+
+
+def single_thread_blas():
+    """Context that runs BLAS/LAPACK on one thread: band factorisations of this size never gain from
+    threads, and on a shared machine threaded ``pbtrf`` was observed 10–40× slower."""
+    global _CONTROLLER
+    if _CONTROLLER is None:
+        from threadpoolctl import ThreadpoolController
+
+        _CONTROLLER = ThreadpoolController()
+    return _CONTROLLER.limit(limits=1, user_api="blas")
+
+
 class BandedCholesky:
     """Cholesky factor of a symmetric positive definite band matrix, reusable for many solves.
 
@@ -107,19 +121,21 @@ class BandedCholesky:
             raise ValueError(f"{n} unknowns do not split into {blocks} equal blocks")
         self._m = n // blocks
         self._c = []
-        for k in range(blocks):
-            c, info = lapack.dpbtrf(ab[:, k * self._m:(k + 1) * self._m])
-            if info != 0:
-                raise FloatingPointError(f"operator is not positive definite (block {k}, pivot {info})")
-            self._c.append(c)
+        with single_thread_blas():
+            for k in range(blocks):
+                c, info = lapack.dpbtrf(ab[:, k * self._m:(k + 1) * self._m])
+                if info != 0:
+                    raise FloatingPointError(f"operator is not positive definite (block {k}, pivot {info})")
+                self._c.append(c)
 
     def solve(self, b: np.ndarray) -> np.ndarray:
         """Solve A x = b for b (n,) or (n, k)."""
         out = np.empty_like(b, dtype=float)
         m = self._m
-        for k, c in enumerate(self._c):
-            x, info = lapack.dpbtrs(c, b[k * m:(k + 1) * m])
-            if info != 0:
-                raise FloatingPointError(f"band solve failed (info {info})")
-            out[k * m:(k + 1) * m] = x
+        with single_thread_blas():
+            for k, c in enumerate(self._c):
+                x, info = lapack.dpbtrs(c, b[k * m:(k + 1) * m])
+                if info != 0:
+                    raise FloatingPointError(f"band solve failed (info {info})")
+                out[k * m:(k + 1) * m] = x
         return out
