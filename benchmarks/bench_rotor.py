@@ -7,8 +7,9 @@ each bearing's static load, interpolated in speed (:class:`tpjb.rotor.FullSetBea
 output is cached per point in ``results/rotor_points/`` (git-ignored), keyed by the bearing file,
 load, speed and injection pressure.
 
-Timed: 50 speeds × (assembly + damped eigenproblem + filtering + tracking), once with the shaft
-reduced by Craig–Bampton (40 fixed-interface modes) and once with all 220 shaft DOFs. Target
+Timed: 50 speeds × (assembly + damped eigenproblem + filtering + tracking): with the shaft
+reduced by Craig–Bampton (40 fixed-interface modes); with all 220 shaft DOFs and ARPACK
+shift-invert (the eigenvalues of smallest |λ|); with all DOFs and the dense LAPACK solver. Target
 ≤ 5 s. BLAS is limited to one thread (small dense problems; threads only thrash on a shared
 machine).
 
@@ -109,10 +110,12 @@ def bench(rf, synthetic: bool) -> None:
     t_pre = time.perf_counter() - t0
     speeds = np.linspace(0.0, 12000.0, 50)
     results = {}
-    for label, cb in (("craig-bampton 40", 40), ("full 220 shaft DOFs", None)):
+    for label, cb, method in (("craig-bampton 40, dense eig", 40, "dense"),
+                              ("full 220 shaft DOFs, ARPACK shift-invert", None, "arpack"),
+                              ("full 220 shaft DOFs", None, "dense")):
         t0 = time.perf_counter()
         system = RotorSystem(rf.rotor, sups, zeta=rf.damping_ratio, cb_modes=cb)
-        cm = campbell(system, speeds, n_modes=8)
+        cm = campbell(system, speeds, n_modes=8, method=method)
         results[label] = (time.perf_counter() - t0, cm, system)
     full = results["full 220 shaft DOFs"]
     n_dof = full[2].matrices(9000.0).M.shape[0]
@@ -122,8 +125,9 @@ def bench(rf, synthetic: bool) -> None:
     print(f"global DOFs with pad DOFs: {n_dof}")
     for label, (dt, _cm, _) in results.items():
         print(f"Campbell, 50 speeds 0-12000 rpm, {label}: {dt:.2f} s  (target <= 5 s)")
-    dev = np.nanmax(np.abs(results["craig-bampton 40"][1].frequencies_hz / full[1].frequencies_hz - 1))
-    print(f"max relative frequency difference CB40 vs full over the diagram: {dev:.1e}")
+    for label in ("craig-bampton 40, dense eig", "full 220 shaft DOFs, ARPACK shift-invert"):
+        dev = np.nanmax(np.abs(results[label][1].frequencies_hz / full[1].frequencies_hz - 1))
+        print(f"max relative frequency difference, {label} vs full dense: {dev:.1e}")
     campbell_summary(full[1])
 
 

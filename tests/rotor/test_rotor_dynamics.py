@@ -263,3 +263,18 @@ def test_massless_pads_use_the_generalised_eigenproblem():
     s = np.linalg.svd(Z, compute_uv=False)
     assert s[-1] / s[0] < 1e-10
     assert red.M.shape[0] == rot.n_dofs + 10
+
+
+def test_arpack_shift_invert_matches_dense():
+    layers = tuple(ShaftLayer(i + 1, 0.05, 0.1, 0.0, E, G, RHO) for i in range(40))
+    rot = Rotor(layers=layers, disks=(Disk(21, 60.0, 1.2, 0.6),))
+    pads = FullSetBearing((_pad_bearing(),))
+    sysm = RotorSystem(rot, [Support(4, pads), Support(38, pads)])
+    for rpm in (0.0, 9000.0):
+        sm = sysm.matrices(rpm)
+        dense = damped_modes(sm, 8)
+        arp = damped_modes(sm, 8, method="arpack")
+        assert arp.eigenvalues == pytest.approx(dense.eigenvalues, rel=1e-9)
+        assert arp.whirl == dense.whirl or rpm == 0.0
+    with pytest.raises(ValueError, match="method"):
+        damped_modes(sm, 8, method="qr")

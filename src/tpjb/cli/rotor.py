@@ -81,6 +81,9 @@ def add_parser(subparsers: Any) -> None:
                             "and interpolate the full coefficient sets in between")
         q.add_argument("--cb-modes", type=int, default=None,
                        help="Craig-Bampton reduction of the shaft to N fixed-interface modes")
+        q.add_argument("--eig", choices=["dense", "arpack"], default="dense",
+                       help="eigensolver: all eigenvalues (LAPACK) or the smallest |λ| by ARPACK "
+                            "shift-invert (faster for big models)")
         q.add_argument("--out", default=None, help="JSON output file (default: stdout)")
         q.add_argument("--plot", default=None, metavar="FILE", help="write a figure (png, pdf, svg)")
 
@@ -177,7 +180,8 @@ def run_modes(args: argparse.Namespace) -> int:
     rf, system = _system(args)
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
-        cm = campbell(system, speeds, args.p_inj_bar, args.n_modes, reduced=args.reduced)
+        cm = campbell(system, speeds, args.p_inj_bar, args.n_modes, reduced=args.reduced,
+                      method=args.eig)
     per = cm.per_speed
     least = [float(np.min(md.log_decrements[: args.n_modes])) for md in per]
     onset = crossing(np.array(speeds), np.array(least)) if len(speeds) > 1 else (

@@ -79,8 +79,35 @@ def eigen(sm: SystemMatrices) -> tuple[np.ndarray, np.ndarray]:
     return lam, Z[:n]
 
 
+def eigen_nearest(sm: SystemMatrices, k: int) -> tuple[np.ndarray, np.ndarray]:
+    """The ``k`` eigenvalues of smallest modulus |λ| and their displacement eigenvectors (ARPACK).
+
+    Shift-invert at σ = 0 of the pencil ``A z = λ B z``: ``(A⁻¹B) z = z/λ``, applied with one LU
+    factorisation of K per speed (``A⁻¹B v = [−K⁻¹(M v₂ + (C + ΩG) v₁); v₁]``), so it works for a
+    singular M. Needs a non-singular K (the rotor on its bearings).
+    """
+    from scipy.sparse.linalg import LinearOperator, eigs
+
+    n = sm.M.shape[0]
+    Ct = sm.C + sm.omega * sm.G
+    lu = sla.lu_factor(sm.K, check_finite=False)
+
+    def op(v: np.ndarray) -> np.ndarray:
+        v = np.asarray(v).ravel()
+        v1, v2 = v[:n], v[n:]
+        z1 = -sla.lu_solve(lu, sm.M @ v2 + Ct @ v1, check_finite=False)
+        return np.concatenate([z1, v1])
+
+    k = min(int(k), 2 * n - 2)
+    mu, Z = eigs(LinearOperator((2 * n, 2 * n), matvec=op, dtype=float), k=k, which="LM",
+                 v0=np.ones(2 * n), tol=1e-13)
+    ok = np.abs(mu) > 0
+    return 1.0 / mu[ok], Z[:n, ok]
+
+
 def damped_modes(sm: SystemMatrices, n_modes: int | None = 8, min_rotor_fraction: float = 0.5,
-                 min_frequency_hz: float = 1e-3, max_frequency_hz: float | None = None) -> Modes:
+                 min_frequency_hz: float = 1e-3, max_frequency_hz: float | None = None,
+                 method: str = "dense") -> Modes:
     """Rotor modes of the assembled system at its speed (see module docstring).
 
     Parameters
@@ -89,8 +116,23 @@ def damped_modes(sm: SystemMatrices, n_modes: int | None = 8, min_rotor_fraction
     n_modes : keep at most this many (lowest damped frequency first); None: all
     min_rotor_fraction : drop modes with less of their kinetic-energy norm in the rotor
     min_frequency_hz, max_frequency_hz : band of damped frequencies kept [Hz]
+    method : ``"dense"`` (all eigenvalues, LAPACK) or ``"arpack"`` (:func:`eigen_nearest`: the
+        eigenvalues of smallest |λ|, as many as needed for ``n_modes`` rotor modes; fast for big
+        models; a very heavily damped mode whose |λ| exceeds that of the n-th mode kept can be
+        missed where the dense method would list it by its lower damped frequency)
     """
-    lam, V = eigen(sm)
+    if method == "arpack" and n_modes is not None:
+        k = 2 * n_modes + 12
+        while True:
+            lam, V = eigen_nearest(sm, k)
+            found = np.count_nonzero(lam.imag > 2 * np.pi * min_frequency_hz)
+            if found >= n_modes + 4 or k >= 2 * sm.M.shape[0] - 2:
+                break
+            k *= 2
+    elif method in ("dense", "arpack"):
+        lam, V = eigen(sm)
+    else:
+        raise ValueError(f"method must be 'dense' or 'arpack', got {method!r}")
     keep = lam.imag > 2 * np.pi * min_frequency_hz
     if max_frequency_hz is not None:
         keep &= lam.imag <= 2 * np.pi * max_frequency_hz
@@ -185,15 +227,16 @@ def track(modes: Sequence[Modes], n_modes: int, frequency_weight: float = 1.0) -
 
 def campbell(system: RotorSystem, speeds_rpm: Sequence[float], p_inj_bar: float = 0.0,
              n_modes: int = 8, *, reduced: bool = False, spare: int = 4,
-             extra: Sequence[tuple[int, BearingCoefficients]] = ()) -> Campbell:
+             extra: Sequence[tuple[int, BearingCoefficients]] = (), method: str = "dense") -> Campbell:
     """Campbell diagram: damped modes at each speed with the bearings evaluated there.
 
     ``spare`` extra candidate modes per speed let the tracker follow modes that change order.
+    ``method`` as in :func:`damped_modes`.
     With ``reduced=True`` the bearings are condensed synchronously (ω = Ω); PHYSICS.md §6.3
     warns this is approximate for non-synchronous modes.
     """
     modes = [damped_modes(system.matrices(sp, p_inj_bar, reduced=reduced, extra=extra),
-                          n_modes + spare) for sp in speeds_rpm]
+                          n_modes + spare, method=method) for sp in speeds_rpm]
     return track(modes, n_modes)
 
 
@@ -307,4 +350,4 @@ def level_one(system: RotorSystem, speed_rpm: float, node: int, q_n_m: Sequence[
 
 
 __all__ = ["Modes", "Campbell", "StabilityMap", "LevelOneMap", "eigen", "damped_modes", "track",
-           "campbell", "stability_map", "level_one", "cross_coupling", "crossing", "RPM"]
+           "campbell", "stability_map", "level_one", "cross_coupling", "crossing", "RPM", "eigen_nearest"]
