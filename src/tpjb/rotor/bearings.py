@@ -132,6 +132,8 @@ class SolvedBearing:
     bearing : the object returned by ``tpjb.config.load_bearing``
     physics, viscosity_pa_s, modes_per_pad, cavitation : passed to ``solve_point``
     load_angle_deg : direction of the static load (270 = −y)
+    pad_modes : precomputed pad modal basis for flexible pads (``solve_point(..., modes=)``);
+        None: rigid tilting pads
     """
 
     bearing: Any
@@ -142,6 +144,7 @@ class SolvedBearing:
     load_angle_deg: float = 270.0
     min_speed_rpm: float = 500.0
     table_rpm: tuple[float, ...] | None = None
+    pad_modes: Any = None
     _cache: dict = field(default_factory=dict, repr=False)
 
     def result(self, speed_rpm: float, load_n: float, p_inj_bar: float) -> Any:
@@ -157,7 +160,8 @@ class SolvedBearing:
             res = solve_point(self.bearing, speed_rpm=float(speed_rpm), load_n=abs(float(load_n)),
                               load_angle_deg=angle, p_inj_bar=float(p_inj_bar),
                               physics=self.physics, viscosity_pa_s=self.viscosity_pa_s,
-                              modes_per_pad=self.modes_per_pad, cavitation=self.cavitation)
+                              modes_per_pad=self.modes_per_pad, cavitation=self.cavitation,
+                              **({} if self.pad_modes is None else {"modes": self.pad_modes}))
             if not getattr(res, "converged", False):
                 raise RuntimeError(f"bearing did not converge at {speed_rpm} rpm, {load_n} N, "
                                    f"{p_inj_bar} bar")
