@@ -152,7 +152,7 @@ class RotorSystem:
         n_pad = sum(c.n_pad_dofs for c in coefs)
         n = nr + n_pad
         M, C, G, K = (np.zeros((n, n)) for _ in range(4))
-        M[:nr, :nr], C[:nr, :nr], G[:nr, :nr], K[:nr, :nr] = self._Mr, self._Cr0(), self._Gr, self._Kr
+        M[:nr, :nr], C[:nr, :nr], G[:nr, :nr], K[:nr, :nr] = self._Mr, self._Dr, self._Gr, self._Kr
         labels: list[str] = []
         col = nr
         for nd, name, c in zip(nodes, names, coefs, strict=True):
@@ -169,9 +169,6 @@ class RotorSystem:
             M += P.T @ c.M @ P
         return SystemMatrices(M=M, C=C, G=G, K=K, n_rotor=nr, T=self._T, dofs=tuple(labels),
                               speed_rpm=float(speed_rpm))
-
-    def _Cr0(self) -> np.ndarray:
-        return self._Dr
 
 
 def _reduce(c: BearingCoefficients, omega: float) -> BearingCoefficients:
