@@ -1,0 +1,243 @@
+"""Validation: peak pad temperature of the Fillon, Bligoud & Frêne (1992) 4-pad LBP tilting-pad bearing.
+
+Source: Fillon, M., Bligoud, J.-C. & Frêne, J. (1992), Experimental study of tilting-pad journal
+bearings — comparison with theoretical thermoelastohydrodynamic results, ASME J. Tribol. 114(3),
+579–588; geometry and lubricant as tabulated by Kim, Palazzolo & Gadangi (1994, Tribol. Trans. 37(4),
+Table 3) and Gadangi & Palazzolo (1995, ASME J. Tribol. 117(2), Table 1); temperatures digitised
+(±1 °C) from Kim, Palazzolo & Gadangi (1994) Fig. 20, all as read by ROSS
+(petrobras/ross ``ross/tests/test_fluid_film_literature.py``). Dataset and provenance:
+``data/literature/fillon1992_tpjb_peak_pad_temperature.{csv,yaml}``; bearing file
+``config/bearings/fillon-1992.yaml`` (every assumption commented there).
+
+Case: D = 100 mm, L = 70 mm, 4 pads of 75°, load between pads (10 kN along −y), offset 0.5,
+preload 0.47, ISO VG32 supplied at 40 °C, 1000–4000 rpm. The dataset's tolerance (issue 4): the peak
+pad temperature within ±4 °C of the authors' TEHD prediction and monotone in speed; the measured peak
+is reported too (ROSS's bar: ±8 °C).
+
+Which physics. Fillon's code is thermo-elasto-hydrodynamic, so the comparison is made with
+``physics="ethd"`` (flexible pads, 2 modes; 3-D pad conduction; thermal growth of pads and shaft) on the
+coarse test mesh; ``physics="thd"`` (rigid adiabatic pads) is checked alongside.
+
+Which temperature. The measurement is the pad temperature read by thermocouples in the pad just
+below its surface, i.e. the pad solid at the film face. tpjb's ETHD pad conduction imposes the film
+temperature on the pad's film face (paper §2.4), so the pad solid's maximum
+(``thermal["pad_solid_max_temperature_c"]``) lies on that face and equals the film's nodal maximum
+(``thermal["T_pad_max_c"]``) — checked below; a thermocouple a little under the surface would read
+slightly less. For THD (no pad model) the pad-surface temperature is the film temperature at the
+wall, ``T_pad_max_c`` (the film temperature does not vary across the film in this model).
+
+What the model gives (coarse mesh, see ``docs/validation.md`` for the numbers): a peak temperature of
+56–60 °C nearly independent of speed, against Fillon's TEHD 43.7 → 72.9 °C. The gap is physical, not
+numerical (mesh effect ≤ 1.5 °C, checked here): the film energy equation is adiabatic (the paper's
+assumption, PHYSICS.md §3.2) — no heat is conducted across the film into the pads and the journal.
+For an adiabatic film the temperature rise scales like μUL/(ρc_p h²) and h grows with speed, so the
+peak barely moves with speed. At 1000 rpm the film is thin (17 µm) and the cross-film Péclet number
+low: Fillon's TEHD (3-D energy equation, heat flux into pads and shaft) loses most of the heat by
+conduction and predicts only 3.7 K above supply, tpjb over-predicts by ~13 °C. At 4000 rpm the real
+bearing heats its journal and carries hot oil over the grooves; tpjb's groove mixing with the flooded
+10 gpm supply keeps every leading edge within 3 K of the supply and the shaft temperature does not
+feed back into the film, so tpjb under-predicts by ~13 °C. Full hot-oil carry-over (λ = 1, ROSS's
+setting) shifts the whole curve up by ~13 °C but does not restore the slope. The ±4 °C assertion is
+therefore an expected failure (``xfail(strict=False)``); the model is not tuned to meet it.
+"""
+
+from __future__ import annotations
+
+import math
+import warnings
+from dataclasses import replace
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from tpjb.bearing.solve import solve_point
+from tpjb.config import load_bearing
+from tpjb.film.mixing import StarvationWarning
+from tpjb.validation import read_table
+
+ROOT = Path(__file__).resolve().parents[2]
+BEARING = ROOT / "config/bearings/fillon-1992.yaml"
+TABLE = read_table("fillon1992_tpjb_peak_pad_temperature")
+SPEEDS = [row["speed_rpm"] for row in TABLE]
+LOAD_N = 10_000.0
+MESH_COARSE = {"circumferential": 20, "axial": 6, "radial": 2}
+MESH_MEDIUM = {"circumferential": 30, "axial": 9, "radial": 3}
+TOL_TEHD = 4.0          # [K] dataset tolerance vs Fillon's TEHD
+MESH_TOL = 1.5          # [K] coarse-mesh error of the peak temperature allowed (measured ≤ 1.1 K)
+LOADED_PADS = (2, 3)    # pads 3 and 4 (225° and 315°) flank the load direction (−y)
+
+GAP_REASON = (
+    "adiabatic film energy equation (paper's assumption): no conduction across the film into pads and "
+    "journal, so the peak pad temperature is nearly speed-independent (~56-60 C) where Fillon's TEHD, "
+    "with heat transfer to pads and shaft, rises 43.7 -> 72.9 C; tpjb over-predicts at 1000 rpm and "
+    "under-predicts at 4000 rpm by ~13 C (module docstring). Not tuned."
+)
+
+
+def _solve(bearing, rpm: float, physics: str):
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", StarvationWarning)
+        return solve_point(bearing, speed_rpm=rpm, load_n=LOAD_N, physics=physics,
+                           modes_per_pad=2 if physics == "ethd" else 1)
+
+
+def peak_pad_temperature(result) -> float:
+    """Peak pad temperature [°C]: pad solid maximum (ETHD) or film maximum at the pad face (THD)."""
+    th = result.thermal
+    return float(max(th.get("pad_solid_max_temperature_c") or th["T_pad_max_c"]))
+
+
+def sweep(physics: str, mesh: dict | None = MESH_COARSE, bearing=None) -> list:
+    """Solve the dataset's speeds in order; returns the results."""
+    b = bearing if bearing is not None else load_bearing(BEARING, mesh=mesh)
+    return [_solve(b, rpm, physics) for rpm in SPEEDS]
+
+
+def error_table(results: dict[str, list]) -> str:
+    """Markdown table: speed, measured, Fillon TEHD, tpjb per physics and its errors [°C]."""
+    names = list(results)
+    head = "| rpm | measured | Fillon TEHD | " + " | ".join(
+        f"tpjb {n.upper()} | {n.upper()} − TEHD | {n.upper()} − measured" for n in names) + " |"
+    lines = [head, "|" + "---|" * (3 + 3 * len(names))]
+    for i, row in enumerate(TABLE):
+        meas, tehd = row["Tpad_max_measured_C"], row["Tpad_max_TEHD_Fillon1992_C"]
+        cells = [f"{row['speed_rpm']:.0f}", f"{meas:.1f}", f"{tehd:.1f}"]
+        for n in names:
+            r = results[n][i]
+            T = peak_pad_temperature(r)
+            flag = "" if r.converged else " (not converged)"
+            cells += [f"{T:.1f}{flag}", f"{T - tehd:+.1f}", f"{T - meas:+.1f}"]
+        lines.append("| " + " | ".join(cells) + " |")
+    return "\n".join(lines)
+
+
+@pytest.fixture(scope="module")
+def coarse():
+    return {"ethd": sweep("ethd"), "thd": sweep("thd")}
+
+
+@pytest.mark.parametrize("physics", ["ethd", "thd"])
+def test_sweep_converges(coarse, physics):
+    for rpm, r in zip(SPEEDS, coarse[physics], strict=True):
+        assert r.converged, (physics, rpm, r.message)
+        assert math.isfinite(peak_pad_temperature(r))
+
+
+def test_pad_solid_maximum_is_the_film_face_maximum(coarse):
+    """ETHD: the pad conduction's film-face condition puts the solid maximum on the face."""
+    for r in coarse["ethd"]:
+        th = r.thermal
+        np.testing.assert_allclose(th["pad_solid_max_temperature_c"], th["T_pad_max_c"], atol=0.05)
+
+
+@pytest.mark.parametrize("physics", ["ethd", "thd"])
+def test_peak_is_on_the_loaded_pads_and_above_supply(coarse, physics):
+    Ts = load_bearing(BEARING).oil.supply_temperature_c
+    for r in coarse[physics]:
+        pad_max = np.asarray(r.thermal["T_pad_max_c"])
+        assert int(np.argmax(pad_max)) in LOADED_PADS
+        assert peak_pad_temperature(r) > Ts + 5.0
+        # unloaded upper pads stay cooler than the loaded ones
+        assert max(pad_max[[0, 1]]) < min(pad_max[list(LOADED_PADS)])
+
+
+@pytest.mark.parametrize("physics", ["ethd", "thd"])
+def test_eccentricity_plausible_at_4000_rpm(coarse, physics):
+    """ROSS's sanity bound (not literature): ε = e/C_b in 0.4–0.8 at 4000 rpm."""
+    assert 0.4 < coarse[physics][-1].eccentricity_ratio < 0.8
+
+
+@pytest.mark.parametrize("physics", ["ethd", "thd"])
+def test_peak_temperature_rises_from_1000_to_4000_rpm(coarse, physics):
+    T = [peak_pad_temperature(r) for r in coarse[physics]]
+    assert T[-1] > T[0]
+
+
+def test_thd_peak_temperature_monotone_in_speed(coarse):
+    T = [peak_pad_temperature(r) for r in coarse["thd"]]
+    assert np.all(np.diff(T) > 0.0), T
+
+
+ETHD_MONOTONE_REASON = (
+    "ETHD peak on the coarse mesh falls ~0.7 C from 1000 to 2000 rpm: the adiabatic film's peak is "
+    "speed-independent to ~1 C, and the 1000 rpm point runs thinner (e/C_b = 0.89) under pad flexibility "
+    "and thermal growth; see " + GAP_REASON
+)
+
+
+@pytest.mark.xfail(strict=False, reason=ETHD_MONOTONE_REASON)
+def test_ethd_peak_temperature_monotone_in_speed(coarse):
+    T = [peak_pad_temperature(r) for r in coarse["ethd"]]
+    assert np.all(np.diff(T) > 0.0), T
+
+
+@pytest.mark.xfail(strict=False, reason=GAP_REASON)
+@pytest.mark.parametrize("physics", ["ethd", "thd"])
+def test_within_4C_of_fillon_tehd(coarse, physics):
+    print("\n" + error_table({physics: coarse[physics]}))
+    for row, r in zip(TABLE, coarse[physics], strict=True):
+        err = peak_pad_temperature(r) - row["Tpad_max_TEHD_Fillon1992_C"]
+        assert abs(err) <= TOL_TEHD, (physics, row["speed_rpm"], err)
+
+
+def test_mesh_sensitivity_justifies_coarse_mesh():
+    """THD peak pad temperature at 2000 and 4000 rpm, 20 × 6 against 30 × 9 elements: ≤ MESH_TOL.
+
+    Measured (also against the 40 × 12 paper mesh): ≤ 1.1 K at every speed — well inside the ±4 °C of
+    the comparison and far below the 13 °C model gap, so the coarse mesh decides nothing here.
+    (1000 rpm is left out: on 30 × 9 the THD loop oscillates there, see docs/validation.md.)
+    """
+    b_c = load_bearing(BEARING, mesh=MESH_COARSE)
+    b_m = load_bearing(BEARING, mesh=MESH_MEDIUM)
+    for rpm in (2000.0, 4000.0):
+        rc, rm = _solve(b_c, rpm, "thd"), _solve(b_m, rpm, "thd")
+        assert rc.converged and rm.converged, (rpm, rc.message, rm.message)
+        assert abs(peak_pad_temperature(rc) - peak_pad_temperature(rm)) < MESH_TOL
+
+
+def test_hot_oil_carry_over_raises_peak_temperature():
+    """Physics: carrying hot oil over the groove (λ = 1) heats every leading edge and the peak."""
+    b = load_bearing(BEARING, mesh=MESH_COARSE)
+    b_co = replace(b, thermal=replace(b.thermal, mixing="carry_over", hot_oil_carry_over=1.0))
+    r, r_co = _solve(b, 4000.0, "thd"), _solve(b_co, 4000.0, "thd")
+    assert r.converged and r_co.converged, (r.message, r_co.message)
+    assert np.all(np.asarray(r_co.thermal["T_leading_edge_c"]) > np.asarray(r.thermal["T_leading_edge_c"]))
+    assert peak_pad_temperature(r_co) > peak_pad_temperature(r) + 2.0
+
+
+@pytest.fixture(scope="module")
+def paper_mesh_ethd():
+    return sweep("ethd", mesh=None)
+
+
+@pytest.mark.slow
+def test_paper_mesh_ethd_agrees_with_coarse_mesh(coarse, paper_mesh_ethd):
+    for rpm, rc, rf in zip(SPEEDS, coarse["ethd"], paper_mesh_ethd, strict=True):
+        assert rf.converged, (rpm, rf.message)
+        assert abs(peak_pad_temperature(rc) - peak_pad_temperature(rf)) < MESH_TOL, rpm
+
+
+@pytest.mark.slow
+@pytest.mark.xfail(strict=False, reason=GAP_REASON)
+def test_paper_mesh_ethd_within_4C_of_fillon_tehd(paper_mesh_ethd):
+    print("\n" + error_table({"ethd": paper_mesh_ethd}))
+    for row, r in zip(TABLE, paper_mesh_ethd, strict=True):
+        assert abs(peak_pad_temperature(r) - row["Tpad_max_TEHD_Fillon1992_C"]) <= TOL_TEHD
+
+
+if __name__ == "__main__":      # the table of docs/validation.md
+    import sys
+
+    mesh = None if "--paper-mesh" in sys.argv else MESH_COARSE
+    res = {"ethd": sweep("ethd", mesh), "thd": sweep("thd", mesh)}
+    print(f"mesh: {'bearing file (40 x 12 x 4)' if mesh is None else MESH_COARSE}")
+    print(error_table(res))
+    b = load_bearing(BEARING, mesh=mesh)
+    b_co = replace(b, thermal=replace(b.thermal, mixing="carry_over", hot_oil_carry_over=1.0))
+    print("\nsensitivity: THD with hot-oil carry-over lambda = 1 (ROSS's setting)")
+    print(error_table({"thd": sweep("thd", bearing=b_co)}))
+    for n, rs in res.items():
+        print(n, "e/C_b:", [round(r.eccentricity_ratio, 3) for r in rs],
+              "h_min um:", [round(r.h_min * 1e6, 1) for r in rs],
+              "T_le C:", [[round(t, 1) for t in r.thermal["T_leading_edge_c"]] for r in rs])
