@@ -28,7 +28,9 @@ import time  # noqa: E402
 import warnings  # noqa: E402
 from pathlib import Path  # noqa: E402
 
-from tpjb.bearing.solve import solve_point  # noqa: E402
+from tpjb.bearing.ethd import thermal_growth_model  # noqa: E402
+from tpjb.bearing.flexible import pad_basis_for, pad_modes_from_basis  # noqa: E402
+from tpjb.bearing.solve import bearing_model, solve_point  # noqa: E402
 from tpjb.config import load_bearing  # noqa: E402
 from tpjb.film.mixing import StarvationWarning  # noqa: E402
 
@@ -71,12 +73,18 @@ def main() -> None:
           f"{bearing.pads.count} pads, W = {LOAD_N:g} N; median of {args.repeats} solve(s); one core")
     rows = []
     for physics in args.physics.split(","):
-        # start-up: the first solve builds (and caches) the models; its own wall time is subtracted
+        # start-up, once per bearing and physics: film models; for ETHD the pad modal basis and the
+        # pad conduction/distortion factorisations (all cached, so the solves below only reuse them)
         t0, c0 = time.perf_counter(), _cpu()
-        r = _solve(bearing, physics, speeds[0], pressures[0])
-        startup, startup_cpu = time.perf_counter() - t0 - r.wall_time, _cpu() - c0 - r.wall_time
-        print(f"\n{physics}: start-up {startup:.2f} s wall (~{max(startup_cpu, 0):.2f} s CPU), once per "
-              f"bearing; target {TARGET_S.get(physics, float('nan')):g} s per point")
+        modes = None
+        if physics == "ethd":
+            modes = pad_modes_from_basis(bearing, pad_basis_for(bearing, 2), 2)
+            thermal_growth_model(bearing)
+        bearing_model(bearing, "fine", modes)
+        bearing_model(bearing, "coarse")
+        startup, startup_cpu = time.perf_counter() - t0, _cpu() - c0
+        print(f"\n{physics}: start-up {startup:.2f} s wall, {startup_cpu:.2f} s CPU (once per bearing); "
+              f"target {TARGET_S.get(physics, float('nan')):g} s per point")
         print(f"{'rpm':>6} {'bar':>4} {'wall s':>7} {'cpu s':>7} {'iter':>4} {'T_max C':>8} "
               f"{'T_mean C':>8} {'h_min um':>8} {'Kyy MN/m':>8} {'Cyy kNs/m':>9}  status")
         for rpm in speeds:
