@@ -6,6 +6,10 @@ description: >
 type: object
 additionalProperties: false
 properties:
+  results_dir:
+    description: where every output, log and benchmark goes (keep it under results/, which git ignores)
+    type: string
+    default: results
   bearings:
     description: one coefficient database per entry; the key is the {bearing} wildcard
     type: object

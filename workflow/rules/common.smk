@@ -4,7 +4,7 @@ import math
 from pathlib import Path
 
 BASEDIR = Path(workflow.basedir)
-RESULTS = "results"
+RESULTS = config["results_dir"].rstrip("/")
 LOGS = f"{RESULTS}/logs"
 BENCH = f"{RESULTS}/benchmarks"
 

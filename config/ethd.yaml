@@ -1,0 +1,27 @@
+# The paper's physics (ETHD: THD loop with flexible, conducting pads) on a coarser mesh and grid, so
+# that it runs in about half an hour on 2 cores (a point takes 5-140 s here). Run it with
+#   snakemake --cores 2 --workflow-profile workflow/profiles/default --configfile config/ethd.yaml
+# Its outputs go to results/ethd_case/ and leave the default (isothermal) run in results/ alone.
+results_dir: results/ethd_case
+bearings:
+  bearing2:
+    file: config/bearings/cerda-varela-santos-2012.yaml
+    load_n: null                 # from the rotor statics (about 1917 N)
+    load_angle_deg: 270
+    rotor_nodes: [8, 50]
+solver:
+  physics: ethd
+  modes_per_pad: 2               # tilt + 1 bending mode per pad
+  cavitation: gumbel
+  mesh: {circumferential: 24, axial: 8, radial: 2, half_symmetry: true}
+grid:
+  speeds_rpm: {start: 3000, stop: 12000, step: 1500}
+  p_inj_bar: [0, 20, 40]
+design:
+  n_points: 8
+  n_holdout: 4
+rotor:
+  file: config/rotors/compressor-391kg.yaml
+  coefficients: database
+figures:
+  field_speeds_rpm: [4500, 9000]
