@@ -44,6 +44,7 @@ BAD = [
     ("pads.colour", "blue", "pads.colour", "unknown key"),
     ("journal_radius_mm", _DELETE, "journal_radius_mm", "missing"),
     ("journal_radius_mm", "fifty", "journal_radius_mm", "number"),
+    ("journal_radius_mm", "-5e1", "journal_radius_mm", "(0, inf]"),
     ("assembled_clearance_um", -102, "assembled_clearance_um", "(0, inf]"),
     ("assembled_clearance_um", 0, "assembled_clearance_um", "(0, inf]"),
     ("pads.pad_radius_mm", 50.7, "pads.pad_radius_mm", "C_p"),
@@ -91,6 +92,15 @@ def test_bad_operating_point_is_named(kw, field):
     with pytest.raises(ConfigError) as info:
         solve_point(b, **args)
     assert info.value.field == field
+
+
+def test_yaml_exponent_without_sign_is_a_number(paper_dict):
+    """PyYAML reads 2e11 as a string (YAML 1.1); the loader still takes it as the number."""
+    d = copy.deepcopy(paper_dict)
+    d["oil"]["supply_flow_m3_s"] = "3.75e-4"
+    d["pad_material"]["youngs_modulus_gpa"] = "2e2"
+    b = bearing_from_dict(d)
+    assert b.pad_material.youngs_modulus == 2e11 and b.oil.supply_flow == 3.75e-4
 
 
 def test_missing_file_and_bad_mesh_override(tmp_path):

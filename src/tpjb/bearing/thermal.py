@@ -291,16 +291,34 @@ def solve_point_thd(bearing, *, speed_rpm: float, load_n: float, load_angle_deg:
     cond0 = FilmConditions(surface_speed=U, viscosity=float(law(Ts)), injection=inj,
                            cavitation=cavitation)
     eq0 = S._two_level_equilibrium(solved, cond0, op.load, load_angle, modes)
+    energy_opts = dict(options.get("energy_options") or {})
+    may_retry = inj is not None and op.injection_pressure > 0 and "backflow_tolerance" not in energy_opts
+    first = dict(options)
+    if may_retry:     # converging points settle in 7-20 iterations; do not spend 60 on a flicker
+        first["max_iter"] = min(int(options.get("max_iter", 60)), 30)
     th = thermal_equilibrium(model, surface_speed=U, load=op.load, load_angle=load_angle,
                              injection_pressure=op.injection_pressure, cavitation=cavitation,
-                             X0=eq0.X if eq0.converged else None, **options)
+                             X0=eq0.X if eq0.converged else None, **first)
+    if not th.converged and may_retry and eq0.converged:
+        # a stagnation point on a leading edge (injection pushes oil back to the groove) can make the
+        # free leading-edge temperature flicker between iterations; retry once with weak backflow
+        # (below the Couette flow Uh/2) held at the groove temperature, with hysteresis
+        retry = {**options, "energy_options": {**energy_opts, "backflow_tolerance": 1.0}}
+        th2 = thermal_equilibrium(model, surface_speed=U, load=op.load, load_angle=load_angle,
+                                  injection_pressure=op.injection_pressure, cavitation=cavitation,
+                                  X0=eq0.X, **retry)
+        if th2.converged:
+            th2.message = ("converged with leading-edge backflow weaker than Uh/2 held at the groove "
+                           f"temperature (the free-edge loop did not settle: {th.message})")
+            th2.iterations += th.iterations
+            th = th2
     eq = th.equilibrium
     if eq.C_film is None:      # coefficients at the final state (viscosity frozen)
         eq.K_film, eq.C_film = model.film_coefficients(eq.state)
     result = S._result(solved, model, eq, op, physics, cavitation, sign)
     result.bearing = bearing
     result.converged = bool(th.converged and eq.converged)
-    result.message = th.message if not th.converged else eq.message
+    result.message = th.message if (not th.converged or th.message != "converged") else eq.message
     result.iterations = th.iterations
     result.T_max_c = th.T_max_c
     result.T_mean_c = th.T_mean_c

@@ -12,6 +12,8 @@ from tpjb.config.bearing import (
     load_bearing,
 )
 from tpjb.config.errors import ConfigError
+from tpjb.config.rotor import load_rotor
 
 __all__ = ["Bearing", "ConfigError", "Injection", "MeshSpec", "Oil", "PadMaterial", "Pads", "Thermal",
-           "bearing_from_dict", "load_bearing"]
+           "bearing_from_dict", "load_bearing",
+           "load_rotor"]

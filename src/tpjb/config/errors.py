@@ -52,7 +52,16 @@ def number(data: Mapping[str, Any], key: str, prefix: str, *, lo: float | None =
 
 def check_number(value: Any, field: str, *, lo: float | None = None, hi: float | None = None,
                  lo_open: bool = False, hi_open: bool = False) -> float:
-    """Validate one finite number against an interval; return it as float."""
+    """Validate one finite number against an interval; return it as float.
+
+    A string that spells a number is accepted: YAML 1.1 (PyYAML) reads ``2e11`` or ``1.0e5``
+    (no sign in the exponent) as a string.
+    """
+    if isinstance(value, str):
+        try:
+            value = float(value)
+        except ValueError:
+            raise ConfigError(field, value, "must be a number") from None
     if isinstance(value, bool) or not isinstance(value, (int, float)):
         raise ConfigError(field, value, "must be a number")
     x = float(value)

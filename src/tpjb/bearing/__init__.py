@@ -1,0 +1,19 @@
+"""The assembled tilting-/fixed-pad bearing.
+
+=========================  ====================================================================
+module                     owns
+=========================  ====================================================================
+``geometry``               film thickness of the rigid pads, sensitivities, pad inertia
+``model``                  the discrete bearing: coordinates, forces, film coefficients
+``equilibrium``            Newton–Raphson static equilibrium with tilt bracketing
+``flexible``               the Hex20 pseudo-modal basis as pad coordinates
+``thermal``                THD outer loop (energy equation, mixing, viscosity)
+``thermoelastic``          pad conduction, thermal distortion and shaft growth for ETHD
+``ethd``                   the ETHD driver
+``solve``                  ``solve_point``: one operating point, user units in, results out
+=========================  ====================================================================
+"""
+
+from tpjb.bearing.solve import BearingResult, OperatingPoint, solve_point
+
+__all__ = ["BearingResult", "OperatingPoint", "solve_point"]
