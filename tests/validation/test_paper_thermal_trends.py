@@ -89,6 +89,14 @@ def test_grid_converges(grid):
 
 
 @pytest.mark.parametrize("rpm", SPEEDS)
+def test_flow_through_the_holes(grid, rpm):
+    """Holes open at 0 bar drain the film (net Q_inj < 0); 20 and 40 bar inject, more at 40."""
+    q = {p: grid[(rpm, p)].flow_injected for p in PRESSURES}
+    assert q[0.0] < 0.0 < q[20.0] < q[40.0], q
+    assert grid[(rpm, "passive")].flow_injected == 0.0
+
+
+@pytest.mark.parametrize("rpm", SPEEDS)
 def test_injection_lowers_mean_film_temperature(grid, rpm):
     T0, Tpassive = grid[(rpm, 0.0)].T_mean_c, grid[(rpm, "passive")].T_mean_c
     for p in (20.0, 40.0):
