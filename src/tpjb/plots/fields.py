@@ -62,8 +62,9 @@ def plot_field(ax: Axes, ds: xr.Dataset, name: str, *, levels: Any = 20, cmap: s
         v = values[k]
         ok = np.isfinite(t) & np.isfinite(zz) & np.isfinite(v)
         t, zz, v = t[ok], zz[ok], v[ok]
-        if np.all(zz >= -1e-12):  # half model: mirror
-            t, zz, v = np.concatenate([t, t]), np.concatenate([zz, -zz]), np.concatenate([v, v])
+        if np.all(zz >= -1e-12):  # half model: mirror (the symmetry-plane nodes only once)
+            m = zz > 1e-12
+            t, zz, v = np.concatenate([t, t[m]]), np.concatenate([zz, -zz[m]]), np.concatenate([v, v[m]])
         if t.size < 3:
             continue
         try:
