@@ -136,6 +136,19 @@ class PadThermalModel:
         return ThermalDistortion(displacement=u.reshape(-1, 3), radial_film=film_radial(self.mesh, u),
                                  tilt_removed=c)
 
+    def radial_film_many(self, temperatures: np.ndarray) -> np.ndarray:
+        """Film-face radial distortion (k, n_film) for k nodal temperature fields (k, n_nodes).
+
+        One factorised solve with k right-hand sides (the pads of a bearing), about as costly as a
+        single one: the triangular factors are traversed once.
+        """
+        dT = np.atleast_2d(np.asarray(temperatures, dtype=float)) - self.T_ref
+        f = self._C @ dT.T                                            # (3 n_nodes, k)
+        u = self._T @ self._factor.solve(np.asarray(self._T.T @ f))
+        c = (self._Mt @ u) / self._tMt                                # (k,)
+        u -= self._t[:, None] * c[None, :]
+        return film_radial(self.mesh, u).T
+
 
 @dataclass(frozen=True)
 class PadThermalState:
@@ -195,17 +208,16 @@ class PadThermoElastic:
         n_pads = Tf.shape[0]
         Tl = np.broadcast_to(np.asarray(leading_temperature, dtype=float), (n_pads,))
         dirichlet = self.conduction.dirichlet
-        temps, radial = [], []
-        for k in range(n_pads):  # a handful of pads; each solve reuses the factorisations
+        temps = []
+        for k in range(n_pads):  # a handful of pads; each solve reuses the factorisation
             kw = {}
             if "leading" in dirichlet:
                 kw["leading"] = Tl[k]
             if "back" in dirichlet:
                 kw["back"] = supply_temperature
-            t = self.conduction.solve(film=Tf[k], ambient=ambient, **kw)
-            temps.append(t)
-            radial.append(self.distortion.solve(t.temperature).radial_film)
-        return PadThermalState(radial_film=np.array(radial),
+            temps.append(self.conduction.solve(film=Tf[k], ambient=ambient, **kw))
+        radial = self.distortion.radial_film_many(np.stack([t.temperature for t in temps]))
+        return PadThermalState(radial_film=radial,
                                heat_from_film=np.array([t.heat_from_film_full for t in temps]),
                                pad_max_temperature=np.array([t.temperature.max() for t in temps]),
                                temperatures=temps)
