@@ -31,7 +31,16 @@ md = ["# Validation against the literature", ""]
 for path in snakemake.input.datasets:
     name = Path(path).stem
     rows, status = [], "comparison not computed (no tpjb.validation function for this dataset yet)"
-    if tv is not None and "two_axial_groove" in name and hasattr(tv, "two_axial_groove_table"):
+    if tv is not None and hasattr(tv, "compare"):  # generic hook: rows as in tpjb.plots.validation
+        try:
+            rows = [dict(r) for r in tv.compare(name, data_dir=Path(path).parent)]
+            status = f"{sum(bool(r.get('passes')) for r in rows)}/{len(rows)} values within tolerance"
+        except NotImplementedError:
+            rows = []
+        except Exception as exc:  # noqa: BLE001 - reported, the other datasets still run
+            status = f"comparison failed: {type(exc).__name__}: {exc}"
+            log.exception("dataset %s", name)
+    if not rows and tv is not None and "two_axial_groove" in name and hasattr(tv, "two_axial_groove_table"):
         try:
             tol = TOLERANCES["someya" if "someya" in name else "lund"]
             rows = [dict(r) for r in vplots.two_axial_groove_rows(
