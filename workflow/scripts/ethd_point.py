@@ -9,6 +9,7 @@ for var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
     os.environ.setdefault(var, str(snakemake.threads))
 logging.basicConfig(filename=snakemake.log[0], level=logging.INFO, force=True,
                     format="%(asctime)s %(levelname)s %(name)s: %(message)s")
+logging.captureWarnings(True)  # warnings (extrapolation, starvation...) into the rule log
 
 from tpjb import database  # noqa: E402
 

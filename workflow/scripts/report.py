@@ -10,6 +10,7 @@ snakemake = globals()["snakemake"]  # injected by the script: directive
 
 logging.basicConfig(filename=snakemake.log[0], level=logging.INFO, force=True,
                     format="%(asctime)s %(levelname)s %(name)s: %(message)s")
+logging.captureWarnings(True)  # warnings (extrapolation, starvation...) into the rule log
 
 from tpjb import __version__, database  # noqa: E402
 
@@ -111,6 +112,11 @@ if inp.rotor:
             s = "; ".join(parts)
         else:
             s = f"critical speeds {a.get('critical_speeds_rpm')}"
+        logf = res / "logs" / "rotor" / (Path(f).stem + ".log")
+        n_extra = logf.read_text().count("ExtrapolationWarning") if logf.exists() else 0
+        if n_extra:
+            s += (f" — **{n_extra} speed(s) outside the bearing table: coefficients held at the nearest "
+                  "converged speed** (see the rule log)")
         fig = Path(f).with_suffix("." + cfg["figures"]["format"])
         L.append(f"| [{rel(f)}]({rel(f)}) ([figure]({rel(fig)})) | {s} |")
     L.append("")

@@ -7,6 +7,7 @@ snakemake = globals()["snakemake"]  # injected by the script: directive
 
 logging.basicConfig(filename=snakemake.log[0], level=logging.INFO, force=True,
                     format="%(asctime)s %(levelname)s %(name)s: %(message)s")
+logging.captureWarnings(True)  # warnings (extrapolation, starvation...) into the rule log
 
 from tpjb import export, rotor  # noqa: E402
 from tpjb.plots.rotor import campbell_figure  # noqa: E402
