@@ -1,9 +1,10 @@
 """Isothermal benchmark: the paper's bearing (paper-size mesh), rigid pads, 1918 N.
 
 Median wall time of equilibrium + full dynamic coefficients over 5 runs at 4500 and 9000 rpm,
-0 and 40 bar, one core (OPENBLAS_NUM_THREADS=1 is set before numpy loads). The CPU time of the process is printed
-beside the wall time: on a shared machine it is the better measure of the code's own cost. The model build
-(mesh, quadrature, hole integrals) is done once per bearing and reported separately.
+0 and 40 bar, one core (OPENBLAS_NUM_THREADS=1 is set before numpy loads). The CPU time of the
+process is printed beside the wall time: on a shared machine it is the better measure of the code's
+own cost. The model build (mesh, quadrature, hole integrals) is done once per bearing and reported
+separately.
 
     python benchmarks/bench_isothermal.py
 """
