@@ -29,16 +29,17 @@ wall, ``T_pad_max_c`` (the film temperature does not vary across the film in thi
 What the model gives (coarse mesh, see ``docs/validation.md`` for the numbers): a peak temperature of
 56–60 °C nearly independent of speed, against Fillon's TEHD 43.7 → 72.9 °C. The gap is physical, not
 numerical (mesh effect ≤ 1.5 °C, checked here): the film energy equation is adiabatic (the paper's
-assumption, PHYSICS.md §3.2) — no heat is conducted across the film into the pads and the journal.
-For an adiabatic film the temperature rise scales like μUL/(ρc_p h²) and h grows with speed, so the
-peak barely moves with speed. At 1000 rpm the film is thin (17 µm) and the cross-film Péclet number
-low: Fillon's TEHD (3-D energy equation, heat flux into pads and shaft) loses most of the heat by
-conduction and predicts only 3.7 K above supply, tpjb over-predicts by ~13 °C. At 4000 rpm the real
-bearing heats its journal and carries hot oil over the grooves; tpjb's groove mixing with the flooded
-10 gpm supply keeps every leading edge within 3 K of the supply and the shaft temperature does not
-feed back into the film, so tpjb under-predicts by ~13 °C. Full hot-oil carry-over (λ = 1, ROSS's
-setting) shifts the whole curve up by ~13 °C but does not restore the slope. The ±4 °C assertion is
-therefore an expected failure (``xfail(strict=False)``); the model is not tuned to meet it.
+assumption, PHYSICS.md §3.2) — no heat is conducted across the film into the pads and the journal. For
+an adiabatic film the temperature rise scales like μUL/(ρc_p h²) and h grows with speed, so the peak
+barely moves with speed. At 1000 rpm the film is thin (17 µm) and the cross-film Péclet number low: a
+TEHD model that, unlike tpjb's, conducts heat from the film into pads and shaft loses most of the heat
+by conduction and predicts only 3.7 K above supply, tpjb over-predicts by ~13 °C (cross-film conduction
+over convection, G = 2 k_c L/(ρc_p U h̄²) with h̄ = 2 h_min, is 1.96 at 1000 rpm and 0.11 at 4000 rpm).
+At 4000 rpm the real bearing heats its journal and carries hot oil over the grooves; tpjb's groove
+mixing with the flooded 10 gpm supply keeps every leading edge within 3 K of the supply and the shaft
+temperature does not feed back into the film, so tpjb under-predicts by ~13 °C. Full hot-oil carry-over
+(λ = 1, ROSS's setting) shifts the whole curve up by ~13 °C but does not restore the slope. The ±4 °C
+assertion is therefore an expected failure (``xfail(strict=False)``); the model is not tuned to meet it.
 """
 
 from __future__ import annotations
