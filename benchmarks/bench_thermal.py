@@ -12,7 +12,7 @@ One core: ``OPENBLAS_NUM_THREADS=1`` is set before numpy is imported.
 Targets (issue 4): THD ≤ 2 s and ETHD ≤ 5 s per point on one core.
 
     python benchmarks/bench_thermal.py                       # the issue's 8 points, 3 repeats
-    python benchmarks/bench_thermal.py --pressures 0,20,40 --repeats 1   # docs/validation.md table
+    python benchmarks/bench_thermal.py --pressures 0,20,40 --repeats 1   # also the 20 bar rows
     python benchmarks/bench_thermal.py --mesh 20,6,2 --repeats 1         # coarse test mesh
 """
 
