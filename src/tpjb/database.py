@@ -236,7 +236,10 @@ def point_dataset(result: Mapping[str, Any] | None, *, speed_rpm: float, p_inj_b
     if error is not None:
         ds.attrs["error"] = str(error)
     elif not converged:
-        ds.attrs["error"] = "solver did not converge"
+        why = (result or {}).get("message") if isinstance(result, Mapping) else None
+        ds.attrs["error"] = f"solver did not converge: {why}" if why else "solver did not converge"
+    if isinstance(result, Mapping) and result.get("message"):
+        ds.attrs["solver_message"] = str(result["message"])
     return ds
 
 
