@@ -80,13 +80,17 @@ class Assembler:
 
     def vector(self, fe: np.ndarray) -> np.ndarray:
         """Assembled vector(s) from element vectors ``fe`` (n_el, n_en[, k]) → (n_dofs[, k])."""
-        fe = np.asarray(fe)
-        if fe.ndim == 2:
-            return np.bincount(self._vec_index, weights=fe.ravel()[self._vec_keep],
-                               minlength=self.n_dofs)
-        k = fe.shape[2]
-        flat = fe.reshape(-1, k)[self._vec_keep]
-        out = np.empty((self.n_dofs, k))
-        for j in range(k):  # a few right-hand sides; elements are vectorised
-            out[:, j] = np.bincount(self._vec_index, weights=flat[:, j], minlength=self.n_dofs)
-        return out
+        return scatter_vector(fe, self._vec_index, self._vec_keep, self.n_dofs)
+
+
+def scatter_vector(fe: np.ndarray, index: np.ndarray, keep: np.ndarray, n: int) -> np.ndarray:
+    """Sum element vectors ``fe`` (n_el, n_en[, k]) into (n[, k]) at the kept entries' ``index``."""
+    fe = np.asarray(fe)
+    if fe.ndim == 2:
+        return np.bincount(index, weights=fe.ravel()[keep], minlength=n)
+    k = fe.shape[2]
+    flat = fe.reshape(-1, k)[keep]
+    out = np.empty((n, k))
+    for j in range(k):  # a few right-hand sides; the elements are vectorised
+        out[:, j] = np.bincount(index, weights=flat[:, j], minlength=n)
+    return out

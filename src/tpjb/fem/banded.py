@@ -13,6 +13,8 @@ import numpy as np
 import scipy.sparse as sp
 from scipy.linalg import lapack
 
+from tpjb.fem.assembly import scatter_vector
+
 
 class BandedAssembler:
     """Scatter element matrices into upper band storage with a fixed slot map.
@@ -49,15 +51,7 @@ class BandedAssembler:
 
     def vector(self, fe: np.ndarray) -> np.ndarray:
         """Assembled vector(s) from element vectors (n_el, n_en[, k]) → (n[, k])."""
-        fe = np.asarray(fe)
-        if fe.ndim == 2:
-            return np.bincount(self._vec_index, weights=fe.ravel()[self._vec_keep], minlength=self.n)
-        k = fe.shape[2]
-        flat = fe.reshape(-1, k)[self._vec_keep]
-        out = np.empty((self.n, k))
-        for c in range(k):  # a few right-hand sides; elements are vectorised
-            out[:, c] = np.bincount(self._vec_index, weights=flat[:, c], minlength=self.n)
-        return out
+        return scatter_vector(fe, self._vec_index, self._vec_keep, self.n)
 
     def band_of(self, A: sp.spmatrix) -> np.ndarray:
         """Upper band of a sparse symmetric matrix on the same unknowns (entries must fit the band)."""
