@@ -33,11 +33,12 @@ def _mesh(nc, na=1, half=True):
                            n_axial=na, half=half, pivot_line=False)
 
 
+@pytest.mark.parametrize("inflow", ["weak", "strong"])
 @pytest.mark.parametrize("half", [True, False])
-def test_constant_viscosity_linear_rise(half):
+def test_constant_viscosity_linear_rise(half, inflow):
     m = _mesh(10, 2, half)
     h0, mu, T0 = 1e-4, 0.02, 50.0
-    s = solve_energy(m, np.full(m.n_nodes, h0), np.zeros(m.n_nodes), mu, U, OIL, T0)
+    s = solve_energy(m, np.full(m.n_nodes, h0), np.zeros(m.n_nodes), mu, U, OIL, T0, inflow=inflow)
     T_exact = T0 + 2 * mu * U * m.nodes[:, 0] / (OIL.rho_cp * h0**2)
     rise = T_exact.max() - T0
     assert rise > 5.0
@@ -51,7 +52,9 @@ def test_constant_viscosity_linear_rise(half):
     assert s.dissipation == pytest.approx(P, rel=1e-12)
     assert s.shaft_power == pytest.approx(P, rel=1e-12)
     assert s.convected_heat() == pytest.approx(P, rel=1e-6)
-    assert set(s.dirichlet) == set(m.leading)
+    # strong: T imposed at the inflow nodes; weak: no nodal constraint, the upwind flux reproduces
+    # T0 on the leading edge (checked by the closed form above)
+    assert set(s.dirichlet) == (set(m.leading) if inflow == "strong" else set())
 
 
 def _picard(m, h0, T0, n_iter=60):

@@ -137,8 +137,11 @@ def test_galerkin_breaks_maximum_principle_supg_does_not():
     T_low = 50.0                                 # min(T_inlet = 55, T_inj = 50)
     _, _, _, g = _solve(40e5, stabilisation="none")
     _, _, _, s = _solve(40e5)
-    assert g.T_c.min() < T_low - 20.0            # measured 20.0 °C (30 K undershoot)
-    assert abs(g.energy_residual()) > 0.02       # measured 6.4 %
+    assert g.T_c.min() < T_low - 10.0            # measured 35.4 °C (14.6 K undershoot)
+    # with the weak inflow condition Galerkin is conservative too (0.17 %): it wiggles, it does not
+    # leak; with strong (Dirichlet) inflow its reactions break the balance by 6.4 %
+    _, _, _, gs = _solve(40e5, stabilisation="none", inflow="strong")
+    assert abs(gs.energy_residual()) > 0.02
     assert s.T_c.min() > T_low - 8.0             # measured 42.8 °C, at the hole's lateral rim
     assert abs(s.energy_residual()) < 0.01
     _, _, _, d = _solve(40e5, discontinuity_capturing=0.7)

@@ -84,31 +84,36 @@ def _l2_error(m, T_h, exact):
     return np.sqrt(np.sum(err**2 * detJ * wts) / np.sum(detJ * wts))
 
 
-def _mms_rate(k_factor):
+def _mms_rate(k_factor, inflow="weak"):
     oil = OilThermal(863.5, 1900.0, 0.13 * k_factor)
     case = _MMS(oil)
     ns, errs = [8, 16, 32], []
     for n in ns:
         m = _mesh(n, n // 2)
         y, z = m.nodes.T
-        fe = FilmEnergy(m, case.h(y), case.p(y, z), MU, U, oil, source=case.source)
-        assert set(fe.dirichlet) == set(m.leading)      # inflow only on the leading edge
+        fe = FilmEnergy(m, case.h(y), case.p(y, z), MU, U, oil, source=case.source, inflow=inflow)
+        if inflow == "strong":
+            assert set(fe.dirichlet) == set(m.leading)      # inflow only on the leading edge
         errs.append(_l2_error(m, fe.solve(case.T0).T_c, case.T))
     return -np.polyfit(np.log(ns), np.log(errs), 1)[0], errs
 
 
-def test_mms_rate_film_peclet():
-    slope, errs = _mms_rate(1.0)
-    assert errs[-1] < 5e-4                 # K, against a 10 K amplitude
+@pytest.mark.parametrize("inflow", ["weak", "strong"])
+def test_mms_rate_film_peclet(inflow):
+    slope, errs = _mms_rate(1.0, inflow)
+    assert errs[-1] < 5e-4                 # K, against a 10 K amplitude (measured 2.9e-4 both)
     assert slope > 2.5                     # SUPG theory: k + 1/2 = 2.5; measured ~2.75
 
 
 def test_mms_rate_diffusive():
-    slope, _ = _mms_rate(1e6)
+    # strong inflow only: with k_c × 1e6 the manufactured field carries a diffusive flux across the
+    # leading edge, which the weak (upwind-flux, Danckwerts-type) condition rightly does not
+    # reproduce; at the film's Péclet number (above) that flux is negligible and both agree
+    slope, _ = _mms_rate(1e6, "strong")
     assert slope > 2.9                     # Galerkin-like regime: k + 1 = 3; measured ~2.97
 
 
-def _skew(stabilisation, dc=0.0, kk=1.0, nc=40, na=12):
+def _skew(stabilisation, dc=0.0, kk=1.0, nc=40, na=12, inflow="weak"):
     oil = OilThermal(863.5, 1900.0, 0.13)
     h0, mu = 1e-4, 0.014
     c = h0**3 / (12 * mu)
@@ -121,12 +126,12 @@ def _skew(stabilisation, dc=0.0, kk=1.0, nc=40, na=12):
 
     fe = FilmEnergy(m, np.full(m.n_nodes, h0), P0 * (z / LH) ** 2, mu, U, oil,
                     stabilisation=stabilisation, source=cancel_phi, T_ambient_c=80.0,
-                    discontinuity_capturing=dc, dc_iterations=80)
+                    discontinuity_capturing=dc, dc_iterations=80, inflow=inflow)
     return m, fe, fe.solve(50.0)
 
 
 def test_side_inflow_gets_ambient_temperature():
-    m, fe, s = _skew("supg")
+    m, fe, s = _skew("supg", inflow="strong")
     assert set(fe.dirichlet_leading) == set(m.leading)
     side_in = np.setdiff1d(m.side, m.leading)
     assert set(fe.dirichlet_other) == set(side_in)
@@ -134,6 +139,13 @@ def test_side_inflow_gets_ambient_temperature():
     assert s.side.inflow > 0 and s.trailing.outflow > 0
     assert s.leading.T_in_c == pytest.approx(50.0)
     assert s.side.T_in_c == pytest.approx(80.0, abs=0.2)  # the shared corner node is at 50
+    # weak inflow: the entering enthalpy is exactly ρc_p Q_in T_amb; the nodal field follows the
+    # inflow data to within the layer the 50 → 80 °C jump at the corner leaves (measured 1.5 K)
+    m, fe, s = _skew("supg")
+    assert fe.dirichlet.size == 0
+    assert s.side.T_in_c == pytest.approx(80.0, rel=1e-12)
+    assert s.leading.T_in_c == pytest.approx(50.0, rel=1e-12)
+    np.testing.assert_allclose(s.T_c[side_in], 80.0, atol=2.0)
 
 
 def _oscillation(m, T, skip_cols=2):
@@ -153,8 +165,8 @@ def test_galerkin_wiggles_supg_does_not():
     assert vg[1] > 8.0 and vg[2] > 0.5
     # SUPG: localised at the layer, clearly smaller (measured 6.3 K max, mean 0.26 K)
     assert s_max[1] < 0.8 * vg[1] and s_max[2] < 0.4 * vg[2]
-    # with discontinuity capturing: overshoot above 80 °C gone (0.04 K), 0.87 K undershoot in the
+    # with discontinuity capturing: overshoot above 80 °C down to 0.12 K, 0.67 K undershoot in the
     # corner element only (the inflow data jump inside one element), nothing elsewhere
-    assert d.T_c.max() < 80.0 + 0.1
+    assert d.T_c.max() < 80.0 + 0.2
     assert vd[1] < 1.0 and vd[2] < 0.05
     assert fd.dc_info["last_change_k"] < 1e-3

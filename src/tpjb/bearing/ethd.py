@@ -7,6 +7,11 @@ supply temperature on the back), whose thermal distortion (tilt removed) and the
 ΔR = α R (T_shaft − T_ref), T_shaft = mean film temperature, change h for the next equilibrium — so
 viscosity, elastic deformation, thermal growth and the equilibrium converge together.
 
+With ``thermal.film_walls: conductive`` the film also loses heat across its thickness to the pads and
+the journal (:class:`tpjb.bearing.thermoelastic.ConductiveWalls`): the pads' film faces become
+coupled Robin faces, the journal temperature follows from its heat balance, and the energy balance
+closes over film, pads and journal (``docs/theory/energy.md`` §7).
+
 The pad model (mesh, conduction and elasticity factorisations) is built once per bearing and cached.
 """
 
@@ -16,7 +21,7 @@ from typing import Any
 
 from tpjb.bearing.flexible import pad_basis_for, pad_modes_from_basis
 from tpjb.bearing.thermal import solve_point_thd
-from tpjb.bearing.thermoelastic import BearingThermalGrowth
+from tpjb.bearing.thermoelastic import BearingThermalGrowth, ConductiveWalls
 from tpjb.config.bearing import Bearing
 from tpjb.config.errors import ConfigError
 
@@ -45,7 +50,11 @@ def solve_point_ethd(bearing: Bearing, *, speed_rpm: float, load_n: float, load_
     modes = None
     if modes_per_pad > 1 or basis is not None:
         modes = pad_modes_from_basis(solved, basis or pad_basis_for(solved, modes_per_pad), modes_per_pad)
-    growth = thermal_growth_model(solved)
+    growth: Any = thermal_growth_model(solved)
+    if solved.thermal.film_walls == "conductive":
+        from tpjb.bearing.model import film_mesh_for
+
+        growth = ConductiveWalls(growth, solved.pads.count, film_mesh_for(solved).n_nodes)
     return solve_point_thd(bearing, speed_rpm=speed_rpm, load_n=load_n, load_angle_deg=load_angle_deg,
                            p_inj_bar=p_inj_bar, cavitation=cavitation, modes=modes,
                            thermal_growth=growth, physics="ethd", **options)

@@ -13,9 +13,9 @@ One outer iteration:
 4. relaxation T ← T + ω (T_new − T) (ω = 0.8 to start: 7 outer iterations at 9000 rpm against
    12 with 0.5 and 9 with 1.0 on the paper bearing), halved whenever the update grows by half.
 
-Converged when max |T_new − T| < ``tol_temperature`` (0.05 K) and the change of the coordinates
-between outer iterations is below ``tol_position`` × their natural scale (C_b for lengths, C_b/R_piv
-for tilts). A point that does not converge is returned with ``converged = False`` and the reason.
+Converged when the RMS of T_new − T over all film nodes is below ``tol_temperature`` (0.05 K), its
+largest nodal value below ``tol_temperature_max`` (1 K) and the change of the coordinates between
+outer iterations below ``tol_position`` × their natural scale (C_b for lengths, C_b/R_piv for tilts). A point that does not converge is returned with ``converged = False`` and the reason.
 
 ``thd`` physics: rigid, adiabatic, non-conducting pads and no thermal growth (the film's energy
 equation is adiabatic, as the paper's). The shaft temperature (for the ETHD growth) is the
@@ -74,6 +74,7 @@ class ThermalState:
     iterations: int
     message: str
     history: list[dict[str, float]] = field(default_factory=list)
+    walls: dict[str, Any] = field(default_factory=dict)
 
     @property
     def T_max_c(self) -> float:
@@ -107,6 +108,7 @@ class ThermalState:
             "mixing_sweeps": self.mixing.iterations,
             "converged": self.converged,
             "message": self.message,
+            **self.walls,
         }
 
 
@@ -127,11 +129,13 @@ def thermal_equilibrium(model: BearingModel, *, surface_speed: float, load: floa
                         injection_pressure: float = 0.0, cavitation: str = "gumbel",
                         X0: np.ndarray | None = None, first_equilibrium: Equilibrium | None = None,
                         relaxation: float = 0.8, min_relaxation: float = 0.2,
-                        tol_temperature: float = 0.05,
+                        tol_temperature: float = 0.05, tol_temperature_max: float = 1.0,
                         tol_position: float = 1e-5, max_iter: int = 60,
                         extra_thickness: np.ndarray | None = None,
                         energy_options: dict[str, Any] | None = None,
                         growth: Callable[[np.ndarray, np.ndarray, float], np.ndarray] | None = None,
+                        walls: Any = None,
+                        pseudo_time_transits: float | None = 2.0, pseudo_time_after: int = 6,
                         ) -> ThermalState:
     """THD equilibrium of one operating point (module docstring).
 
@@ -146,7 +150,13 @@ def thermal_equilibrium(model: BearingModel, *, surface_speed: float, load: floa
         two-level solve); skips step 2 of the first iteration.
     relaxation : initial ω of the temperature update; halved (down to ``min_relaxation``)
         whenever max |T_new − T| grows by more than half from one outer iteration to the next.
-    tol_temperature : [K]. tol_position : relative.
+    tol_temperature : [K], bound on the RMS (over all film nodes) of the temperature update.
+    tol_temperature_max : [K], bound on its largest nodal value (and on the wall-state update).
+        Two bounds because a node next to a stagnation point where injected oil meets the
+        leading-edge inflow can wobble by a few tenths of a kelvin from one iteration to the next
+        while everything else — positions, h_min, T_max, the coefficients — is settled; the
+        largest change left is reported in ``message`` and in ``history``.
+    tol_position : relative.
     max_iter : outer iterations.
     extra_thickness : (P, n) fixed thermal distortion/growth added to h [m] (ETHD hook).
     energy_options : keywords for :class:`FilmEnergy` (e.g. ``discontinuity_capturing``,
@@ -160,6 +170,20 @@ def thermal_equilibrium(model: BearingModel, *, surface_speed: float, load: floa
         every temperature update (nodal film temperatures, groove temperatures [°C] and the
         area-mean film temperature); its result replaces ``extra_thickness`` for the next equilibrium
         (pad conduction and thermal distortion, shaft growth: :mod:`tpjb.bearing.thermoelastic`).
+    pseudo_time_transits : pseudo-time continuation: from the second outer iteration each energy
+        solve is one implicit-Euler step of the transient equation, Δt = this many transit times
+        R α0/U, from the current temperature (the storage term vanishes at convergence, so the
+        steady solution is unchanged). It damps the slow, weakly convected zones — the stagnation
+        region where injected oil meets the leading-edge inflow, whose temperature feeds back on
+        the flow through μ(T) — while well-convected zones settle within a step; None = steady
+        solves (plain relaxation). On the paper bearing at 9000 rpm, 40 bar (ETHD) 2 transits
+        converge in 22 iterations where steady solves keep a 2 K limit cycle.
+    pseudo_time_after : outer iterations solved steady before the pseudo-time steps start.
+    walls : conductive-wall state (:class:`tpjb.bearing.thermoelastic.ConductiveWalls`) or None for
+        the adiabatic film: its ``energy_options(k)`` enter every energy solve, ``update`` solves the
+        film-coupled pad conduction after every temperature update, and its journal temperature is
+        the shaft temperature passed to ``growth``; convergence then also needs the pad-face and
+        journal temperatures to settle (``tol_temperature``).
     """
     b = model.bearing
     P, mesh, rs = model.n_pads, model.mesh, model.reynolds
@@ -190,6 +214,8 @@ def thermal_equilibrium(model: BearingModel, *, surface_speed: float, load: floa
     mu_g = law(rs.at_gauss(T))
     it, k_w, n_w = 0, 0, 0
     omega = float(relaxation)
+    dt_pseudo = (None if not pseudo_time_transits
+                 else float(pseudo_time_transits) * mesh.arc_length / abs(surface_speed))
     for it in range(1, max_iter + 1):
         mu_g = law(rs.at_gauss(T))
         cond = FilmConditions(surface_speed=surface_speed, viscosity=mu_g, injection=inj_state,
@@ -205,10 +231,17 @@ def thermal_equilibrium(model: BearingModel, *, surface_speed: float, load: floa
         X = eq.X.copy()
         st = eq.state
         mu_nodal = law(T)
+
+        def _pseudo_time(k: int) -> dict:
+            if dt_pseudo is None or it <= pseudo_time_after:
+                return {}
+            return {"time_step": dt_pseudo, "T_previous_c": T[k]}
         opts_it = opts if it > 1 else {**opts, "backflow_tolerance": 0.0}   # strict at first
         pads = [FilmEnergy(mesh, st.h[k], st.p[k], mu_nodal[k], surface_speed, oil, inj,
                            p_injection=st.p_raw[k], T_guess=T[k] if it > 1 else None,
-                           leading_hint=hints[k], **opts_it) for k in range(P)]
+                           leading_hint=hints[k], **opts_it, **_pseudo_time(k),
+                           **(walls.energy_options(k) if walls is not None else {}))
+                for k in range(P)]
         hints = [fe.dirichlet_leading for fe in pads]
         with warnings.catch_warnings():          # starvation is reported once, at the end
             warnings.simplefilter("ignore", StarvationWarning)
@@ -217,20 +250,37 @@ def thermal_equilibrium(model: BearingModel, *, surface_speed: float, load: floa
         energies = mix.solutions
         T_new = np.stack([s.T_c for s in energies])
         dT = float(np.max(np.abs(T_new - T)))
+        dT_rms = float(np.sqrt(np.mean((T_new - T) ** 2)))
         k_w, n_w = np.unravel_index(int(np.argmax(np.abs(T_new - T))), T.shape)
+        T_mix = mix.T_mix_c.copy()
+        if walls is not None:                    # G of the wall state from the new film state
+            x_walls = walls.state()
+            dW = walls.update(T_new, T_mix, pads)
+            g_walls = walls.state()
+        else:
+            dW = 0.0
         # adaptive relaxation: halve ω when the update grows by half (the loop oscillates)
         if history and dT > 1.5 * history[-1]["dT_k"]:
             omega = max(0.5 * omega, min_relaxation)
         T = T + omega * (T_new - T)
-        T_mix = mix.T_mix_c.copy()
+        if walls is not None:
+            walls.set_state(x_walls + omega * (g_walls - x_walls))
         if growth is not None:
-            extra_thickness = growth(T, T_mix, float(np.mean([e.T_mean_c for e in energies])))
+            T_shaft = (walls.T_journal if walls is not None
+                       else float(np.mean([e.T_mean_c for e in energies])))
+            extra_thickness = growth(T, T_mix, T_shaft)
         history.append({"dT_k": dT, "dX": dX, "T_max_c": float(T_new.max()), "omega": omega,
-                        "newton": float(eq.iterations), "mixing": float(mix.iterations)})
-        log.info("THD iteration %d: max|dT| = %.3g K, dX = %.3g, T_max = %.2f C", it, dT, dX,
-                 T_new.max())
-        if dT < tol_temperature and dX < tol_position:
+                        "newton": float(eq.iterations), "mixing": float(mix.iterations),
+                        "dT_walls_k": dW, "dT_rms_k": dT_rms})
+        log.info("THD iteration %d: max|dT| = %.3g K (rms %.3g K), dX = %.3g, T_max = %.2f C", it, dT,
+                 dT_rms, dX, T_new.max())
+        if (dT_rms < tol_temperature and dT < tol_temperature_max and dX < tol_position
+                and dW < tol_temperature_max):
             converged, message = True, "converged"
+            if dT >= tol_temperature:
+                y, z = mesh.nodes[n_w]
+                message = (f"converged (RMS temperature change {dT_rms:.2g} K; the largest, "
+                           f"{dT:.2g} K, at pad {k_w + 1}, y = {y * 1e3:.2f} mm, z = {z * 1e3:.2f} mm)")
             T = T_new
             break
         if not np.all(np.isfinite(T)):
@@ -248,8 +298,22 @@ def thermal_equilibrium(model: BearingModel, *, surface_speed: float, load: floa
     if starved:
         warnings.warn(f"groove(s) feeding pad(s) {starved} starved: the pads draw more oil than "
                       "the upstream pad and the supply provide", StarvationWarning, stacklevel=2)
+    wall_info: dict[str, Any] = {"film_walls": "adiabatic"}
+    if walls is not None:
+        last = walls.last
+        wall_info = {
+            "film_walls": "conductive",
+            "T_shaft_c": float(walls.T_journal),
+            "heat_film_to_pads_w": [float(e.heat_to_pad) for e in energies],
+            "heat_film_to_journal_w": [float(e.heat_to_journal) for e in energies],
+            "heat_into_pads_w": [float(q) for q in last.heat_from_film] if last else [],
+            "heat_out_pad_backs_w": [float(q) for q in last.heat_out_back] if last else [],
+            "heat_out_pad_leading_faces_w": [float(q) for q in last.heat_out_leading] if last else [],
+            "pad_face_max_c": [float(t) for t in walls.T_face.max(axis=1)],
+        }
     return ThermalState(equilibrium=eq, T=T, T_mix=T_mix, energies=energies, mixing=mix, mu_g=mu_g,
-                        converged=converged, iterations=it, message=message, history=history)
+                        converged=converged, iterations=it, message=message, history=history,
+                        walls=wall_info)
 
 
 def solve_point_thd(bearing, *, speed_rpm: float, load_n: float, load_angle_deg: float = 270.0,
@@ -274,6 +338,9 @@ def solve_point_thd(bearing, *, speed_rpm: float, load_n: float, load_angle_deg:
     S.bearing_model(solved, "coarse")
     t0 = time.perf_counter()
     last_growth: list[Any] = []
+    walls = getattr(thermal_growth, "energy_options", None) and thermal_growth
+    if walls:
+        options["walls"] = walls
     if thermal_growth is not None:
         def growth(T: np.ndarray, T_mix: np.ndarray, T_shaft: float) -> np.ndarray:
             g = thermal_growth.growth(T, T_mix, T_shaft)
@@ -292,24 +359,35 @@ def solve_point_thd(bearing, *, speed_rpm: float, load_n: float, load_angle_deg:
                            cavitation=cavitation)
     eq0 = S._two_level_equilibrium(solved, cond0, op.load, load_angle, modes)
     energy_opts = dict(options.get("energy_options") or {})
-    may_retry = inj is not None and op.injection_pressure > 0 and "backflow_tolerance" not in energy_opts
+    strong = energy_opts.get("inflow", "weak") == "strong"
+    may_retry = (inj is not None and op.injection_pressure > 0
+                 and not (strong and "backflow_tolerance" in energy_opts)
+                 and "pseudo_time_transits" not in options)
     first = dict(options)
-    if may_retry:     # converging points settle in 7-20 iterations; do not spend 60 on a flicker
+    if may_retry:     # converging points settle in 7-25 iterations; do not spend 60 on a wobble
         first["max_iter"] = min(int(options.get("max_iter", 60)), 30)
     th = thermal_equilibrium(model, surface_speed=U, load=op.load, load_angle=load_angle,
                              injection_pressure=op.injection_pressure, cavitation=cavitation,
                              X0=eq0.X if eq0.converged else None, **first)
     if not th.converged and may_retry and eq0.converged:
-        # a stagnation point on a leading edge (injection pushes oil back to the groove) can make the
-        # free leading-edge temperature flicker between iterations; retry once with weak backflow
-        # (below the Couette flow Uh/2) held at the groove temperature, with hysteresis
-        retry = {**options, "energy_options": {**energy_opts, "backflow_tolerance": 1.0}}
+        # where injected oil meets the leading-edge inflow the slow, hot stagnation zone can keep
+        # the loop from settling; retry once from the start with pseudo-time steps of one transit
+        # from the first iteration and half the relaxation (strong inflow: also hold weak leading-
+        # edge backflow at the groove temperature, with hysteresis)
+        retry = {**options, "pseudo_time_transits": 1.0, "pseudo_time_after": 1,
+                 "relaxation": 0.5}
+        how = "pseudo-time steps of one transit from the first iteration, relaxation 0.5"
+        if strong:
+            retry["energy_options"] = {**energy_opts, "backflow_tolerance": 1.0}
+            how += ", leading-edge backflow weaker than Uh/2 held at the groove temperature"
+        if walls:
+            walls.reset()
         th2 = thermal_equilibrium(model, surface_speed=U, load=op.load, load_angle=load_angle,
                                   injection_pressure=op.injection_pressure, cavitation=cavitation,
                                   X0=eq0.X, **retry)
         if th2.converged:
-            th2.message = ("converged with leading-edge backflow weaker than Uh/2 held at the groove "
-                           f"temperature (the free-edge loop did not settle: {th.message})")
+            th2.message = (f"{th2.message} on a second attempt with {how} (the first did not "
+                           f"settle: {th.message})")
             th2.iterations += th.iterations
             th = th2
     eq = th.equilibrium

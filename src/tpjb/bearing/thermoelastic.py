@@ -54,6 +54,7 @@ class BearingThermalGrowth:
         self.robin = dict(robin or {})
         self.pads = PadThermoElastic(self.mesh, mat.conductivity, mat.youngs_modulus, mat.poisson_ratio,
                                      mat.expansion, self.T_ref, robin=self.robin)
+        self.coupled = None      # FilmCoupledConduction, built on first use by ConductiveWalls
 
     def growth(self, T_film: np.ndarray, T_mix: np.ndarray, T_shaft: float) -> ThermalGrowth:
         """Thermal film-thickness change for film temperatures (P, n) and mixing temperatures (P,) [°C]."""
@@ -65,3 +66,88 @@ class BearingThermalGrowth:
                              shaft_growth=dR, shaft_temperature_c=float(T_shaft),
                              pad_max_temperature_c=st.pad_max_temperature,
                              heat_into_pads_w=st.heat_from_film)
+
+
+class ConductiveWalls:
+    """Two-way heat exchange of the film with pads and journal (``thermal.film_walls: conductive``;
+    quadratic cross-film profile, :mod:`tpjb.pad.coupling`, ``docs/theory/energy.md`` §7).
+
+    State carried between outer iterations of :func:`tpjb.bearing.thermal.thermal_equilibrium`:
+    the pad temperatures (warm start of the coupled conduction solve), the pad-face temperatures
+    T_p the film sees and the journal temperature T_j, from which the film's cross-film losses are
+    computed at the next energy solve. The journal is in thermal equilibrium (no net heat):
+
+        Σ_pads ∫ α (T̄ − (2/3) T_j − (1/3) T_p) dA = 0,   α = 6 k_c/h,
+
+    which replaces the paper's "shaft temperature = mean film temperature" (it is that mean, weighted
+    by 1/h and corrected for the pad-face temperature). Thermal distortion of the pads uses the
+    coupled pad temperatures, the shaft growth T_j.
+    """
+
+    NUSSELT = 6.0      # α = 6 k_c/h on each wall: the quadratic profile's mean-to-wall relation
+
+    def __init__(self, growth_model: BearingThermalGrowth, n_pads: int, n_film_nodes: int) -> None:
+        from tpjb.pad.coupling import FilmCoupledConduction
+
+        b = growth_model.bearing
+        self.model = growth_model
+        if growth_model.coupled is None:
+            alpha_ref = (2.0 / 3.0) * self.NUSSELT * b.oil.conductivity / b.assembled_clearance
+            growth_model.coupled = FilmCoupledConduction(growth_model.mesh,
+                                                         b.pad_material.conductivity, alpha_ref)
+        self.conduction = growth_model.coupled
+        self.n_pads, self.n_film = n_pads, n_film_nodes
+        self.reset()
+
+    def reset(self) -> None:
+        """Start state: pads, faces and journal at the supply temperature."""
+        Ts = float(self.model.bearing.oil.supply_temperature_c)
+        self.T_pad = np.full((self.n_pads, self.model.mesh.n_nodes), Ts)
+        self.T_face = np.full((self.n_pads, self.n_film), Ts)
+        self.T_journal = Ts
+        self.last = None
+
+    def energy_options(self, k: int) -> dict:
+        """Keywords of :class:`tpjb.film.energy.FilmEnergy` for pad ``k``."""
+        return dict(pad_nusselt=self.NUSSELT, journal_nusselt=self.NUSSELT,
+                    T_pad_c=self.T_face[k], T_journal_c=self.T_journal)
+
+    def update(self, T_film: np.ndarray, T_mix: np.ndarray, energies: list) -> float:
+        """Solve the coupled pad conduction for the film temperatures (P, n) and groove temperatures
+        (P,), with the coupling matrices of the pads' :class:`FilmEnergy`; update T_p and T_j.
+        Returns the largest change of T_p or T_j [K]."""
+        Ts = float(self.model.bearing.oil.supply_temperature_c)
+        M = [e.pad_coupling_matrix() for e in energies]
+        res = self.conduction.solve(M, T_film, self.T_journal, T_mix, Ts, T_start=self.T_pad)
+        w = [e.journal_weights() for e in energies]
+        num = sum(float(wk @ (T_film[k] - res.face_temperature[k] / 3.0)) for k, wk in enumerate(w))
+        den = sum(float(wk.sum()) for wk in w)
+        T_j = 1.5 * num / den if den > 0 else self.T_journal
+        change = max(float(np.max(np.abs(res.face_temperature - self.T_face))),
+                     abs(T_j - self.T_journal))
+        self.T_pad, self.T_face, self.T_journal = res.temperature, res.face_temperature, T_j
+        self.last = res
+        return change
+
+    def state(self) -> np.ndarray:
+        """The lagged wall state as one vector: pad temperatures (P·n_nodes) and T_j [°C]."""
+        return np.concatenate([self.T_pad.ravel(), [self.T_journal]])
+
+    def set_state(self, v: np.ndarray) -> None:
+        """Set the wall state from a vector of :meth:`state`'s layout."""
+        v = np.asarray(v, dtype=float)
+        self.T_pad = v[:-1].reshape(self.n_pads, -1).copy()
+        self.T_face = self.T_pad[:, self.model.mesh.film_to_pad]
+        self.T_journal = float(v[-1])
+
+    def growth(self, T_film: np.ndarray, T_mix: np.ndarray, T_shaft: float) -> ThermalGrowth:
+        """Thermal film-thickness change from the coupled pad temperatures and T_j (the arguments
+        are those of :meth:`BearingThermalGrowth.growth`; ``T_shaft`` is ignored for T_j)."""
+        b = self.model.bearing
+        radial = self.model.pads.distortion.radial_film_many(self.T_pad)
+        dR = shaft_thermal_growth(b.journal_radius, b.thermal.shaft_expansion, self.T_journal,
+                                  self.model.T_ref)
+        heat = self.last.heat_from_film if self.last is not None else np.zeros(self.n_pads)
+        return ThermalGrowth(extra_thickness=radial - dR, pad_radial=radial, shaft_growth=dR,
+                             shaft_temperature_c=float(self.T_journal),
+                             pad_max_temperature_c=self.T_pad.max(axis=1), heat_into_pads_w=heat)

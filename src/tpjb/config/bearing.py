@@ -98,6 +98,7 @@ class Thermal:
     shaft_expansion: float = 1.2e-5                # α_shaft [1/K]
     mixing: str = "supply"                         # "supply" | "carry_over"
     hot_oil_carry_over: float = 0.8                # λ for mixing = carry_over
+    film_walls: str = "adiabatic"                  # ETHD: "adiabatic" (paper) | "conductive"
 
 
 @dataclass(frozen=True)
@@ -348,14 +349,17 @@ def _parse_mesh(d: Any, p: str, injection: Injection | None) -> MeshSpec:
 
 def _parse_thermal(d: Any) -> Thermal:
     p = "thermal"
-    check_keys(d, p, [], ["reference_temperature_c", "shaft_expansion_1_k", "mixing", "hot_oil_carry_over"])
+    check_keys(d, p, [], ["reference_temperature_c", "shaft_expansion_1_k", "mixing", "hot_oil_carry_over",
+                          "film_walls"])
     tref = d.get("reference_temperature_c")
     if tref is not None:
         tref = check_number(tref, f"{p}.reference_temperature_c", lo=-273.15, lo_open=True)
     return Thermal(reference_temperature_c=tref,
                    shaft_expansion=number(d, "shaft_expansion_1_k", p, lo=0.0, default=1.2e-5),
                    mixing=choice(d, "mixing", p, ["supply", "carry_over"], default="supply"),
-                   hot_oil_carry_over=number(d, "hot_oil_carry_over", p, lo=0.0, hi=1.0, default=0.8))
+                   hot_oil_carry_over=number(d, "hot_oil_carry_over", p, lo=0.0, hi=1.0, default=0.8),
+                   film_walls=choice(d, "film_walls", p, ["adiabatic", "conductive"],
+                                     default="adiabatic"))
 
 
 def _check_mesh_symmetry(b: Bearing) -> None:

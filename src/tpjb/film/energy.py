@@ -3,7 +3,7 @@
 Implements PHYSICS.md §3.2–3.3 (the reconstruction of the paper's garbled eq. 3; derivation and the
 differences from the printed equation in ``docs/theory/energy.md``). Steady form, temperatures in °C:
 
-    ρc_p q·∇T − ∇·(k_c h ∇T) + σ (T − T_inj) + α_w (T − T_w)
+    ρc_p q·∇T − ∇·(k_c h ∇T) + σ (T − T_inj) + α_w (T − T_w) + α_p (T − T_p) + α_j (T − T_j)
         = μU²/h + h³/(12μ)|∇p|² + (4/3)(μ/h) w² + λ_pw p w + s,          σ = χ (ρc_p w⁺ + 2k_c/h)
 
 with q = (Uh/2 − h³/(12μ) ∂p/∂ȳ, −h³/(12μ) ∂p/∂z̄) the flow per unit width [m²/s],
@@ -11,7 +11,10 @@ w = (P_inj − p) ΣF_i/(4 μ_inj l0) the injection velocity into the film [m/s]
 PHYSICS.md §2.1), w⁺ = max(w, 0) (oil draining into a hole, w < 0, leaves at the film temperature and
 needs no term), χ the hole indicator, λ_pw the paper's pressure-work switch (default 0: no double
 counting, PHYSICS.md §3.1 item 5), α_w an optional film-to-pad heat-transfer coefficient (default 0:
-the adiabatic film of the paper) and s an optional extra source (manufactured solutions).
+the adiabatic film of the paper), α_p = Nu_p k_c/h and α_j = Nu_j k_c/h the cross-film conduction to
+the pad face (nodal temperature T_p) and to the journal (temperature T_j) of the conductive-wall
+model (``docs/theory/energy.md`` §7; default Nu = 0, adiabatic) and s an optional extra source
+(manufactured solutions).
 The transient term ρc_p h ∂T/∂t is part of the derivation but not of the code.
 
 Boundary conditions: T = T_inlet on the *inflow* nodes of the leading edge (q·n < 0), T = T_ambient
@@ -43,6 +46,7 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import numpy as np
+import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
 from tpjb.fem import q8
@@ -151,7 +155,9 @@ class EnergySolution:
     flow_work : ∫ p w dA [W] (the injection's flow work; ∫Φ = P_shaft + ∫ p w for the Reynolds
         condition, PHYSICS.md §8.1(j)).
     heat_to_holes : ∫ χ (2k_c/h)(T − T_inj) dA [W], conduction into the orifice oil.
-    heat_to_pad : ∫ α_w (T − T_w) dA [W] (0 for the adiabatic film).
+    heat_to_pad : ∫ α_w (T − T_w) + α_p (T − T_p) dA [W] (0 for the adiabatic film).
+    heat_to_journal : ∫ α_j (T − T_j) dA [W] (0 for the adiabatic film).
+    heat_stored : ∫ ρc_p h (T − T_prev)/Δt dA [W] of a time step (0 when steady).
     extra_source : ∫ s dA [W].
     T_max_c, T_mean_c : nodal maximum and area mean [°C].
     area_factor : the mesh's area factor already applied.
@@ -175,6 +181,8 @@ class EnergySolution:
     heat_to_holes: float
     heat_to_pad: float
     extra_source: float
+    heat_to_journal: float
+    heat_stored: float
     T_max_c: float
     T_mean_c: float
     area_factor: float
@@ -199,9 +207,11 @@ class EnergySolution:
         return edges - (self.injected_flow - self.drained_flow)
 
     def energy_residual(self, T_ref_c: float | None = None) -> float:
-        """Relative global balance (sources − sinks)/∫Φ: Φ + pressure work + s = convected + holes + pad."""
+        """Relative global balance (sources − sinks)/∫Φ:
+        Φ + pressure work + s = convected + holes + pad + journal + stored."""
         src = self.dissipation + self.pressure_work + self.extra_source
-        sink = self.convected_heat(T_ref_c) + self.heat_to_holes + self.heat_to_pad
+        sink = (self.convected_heat(T_ref_c) + self.heat_to_holes + self.heat_to_pad
+                + self.heat_to_journal + self.heat_stored)
         return (src - sink) / self.dissipation
 
 
@@ -323,6 +333,26 @@ def _edge_geometry(mesh: FilmMesh) -> dict[str, list[dict[str, np.ndarray]]]:
     return out
 
 
+def couette_poiseuille_forward(U: float, G: np.ndarray) -> np.ndarray:
+    """∫₀¹ max(u, 0) dξ of the film velocity u(ξ) = (1 − ξ)(U + G ξ) [m/s], ξ = x̄/h from the journal
+    (U: journal speed; G = −h²/(2μ) ∂p/∂ȳ: the Poiseuille part). Its integral over the whole
+    profile is U/2 + G/6 = q_ȳ/h; where U + Gξ changes sign inside (0, 1) the profile carries flow
+    both ways and the forward part is integrated up to the root ξ0 = −U/G."""
+    G = np.asarray(G, dtype=float)
+
+    def F(a, b):                                   # ∫_a^b (1 − ξ)(U + Gξ) dξ
+        def prim(x):
+            return U * x + 0.5 * (G - U) * x**2 - G * x**3 / 3.0
+        return prim(b) - prim(a)
+
+    with np.errstate(divide="ignore", invalid="ignore"):
+        x0 = np.where(G != 0.0, -U / np.where(G != 0.0, G, 1.0), -1.0)
+    inside = (x0 > 0.0) & (x0 < 1.0)
+    x0c = np.clip(x0, 0.0, 1.0)
+    split = np.maximum(F(0.0, x0c), 0.0) + np.maximum(F(x0c, 1.0), 0.0)
+    return np.where(inside, split, np.maximum(F(0.0, 1.0), 0.0))
+
+
 def _xi_coth(pe: np.ndarray) -> np.ndarray:
     """coth(Pe) − 1/Pe, stable for small and large Pe."""
     out = np.empty_like(pe)
@@ -360,6 +390,10 @@ class FilmEnergy:
     pressure_work : λ_pw, factor of the paper's pressure-work source p w (default 0).
     wall_htc : α_w [W/(m² K)] film-to-pad heat-transfer coefficient, scalar or nodal (default 0).
     T_wall_c : pad-surface temperature [°C] for ``wall_htc``, scalar or nodal.
+    pad_nusselt, journal_nusselt : Nu_p, Nu_j ≥ 0 of the cross-film conduction to the pad face and
+        the journal, α = Nu k_c/h at every quadrature point (default 0: adiabatic walls).
+    T_pad_c : pad-face temperature [°C] for ``pad_nusselt``, scalar or nodal (film-node order).
+    T_journal_c : journal surface temperature [°C] for ``journal_nusselt``.
     source : optional extra source s(y, z) [W/m²] evaluated at quadrature points.
     T_ambient_c : temperature of oil entering across the trailing or side edges [°C]
         (default: the leading-edge temperature of each solve).
@@ -382,20 +416,38 @@ class FilmEnergy:
         0 (default) keeps the linear SUPG scheme. With C_dc > 0 each :meth:`solve` is a Picard
         iteration (``dc_iterations``, until max |ΔT| < ``dc_tolerance`` [K]), re-factorising,
         started from ``T_guess`` (nodal, °C) if given, then from the previous solve's result.
+    time_step : Δt [s] of one implicit-Euler step of the transient equation (the ρc_p h ∂T/∂t term
+        of the derivation) from ``T_previous_c`` (nodal, °C); None (default) = steady. The outer
+        THD loop uses it as pseudo-time continuation (:func:`tpjb.bearing.thermal.thermal_equilibrium`).
+    inflow : ``"weak"`` (default): the inflow temperature enters as the upwind enthalpy flux
+        ∫ ρc_p max(−q·n, 0) (T − T_in) N_a ds on every edge, which fades continuously as q·n → 0,
+        so a stagnation point on an edge needs no inflow/outflow decision and the discrete balance
+        holds without Dirichlet reactions; ``"strong"``: T = T_in imposed at the nodes with
+        q·n < 0 (the classical choice; ``backflow_tolerance`` and ``leading_hint`` apply to it only).
     """
 
     def __init__(self, mesh: FilmMesh, h: np.ndarray, p: np.ndarray, mu: np.ndarray | float,
                  U: float, oil: OilThermal, injection: Injection | None = None, *,
                  stabilisation: Stabilisation = "supg", pressure_work: float = 0.0,
                  wall_htc: np.ndarray | float = 0.0, T_wall_c: np.ndarray | float = 0.0,
+                 pad_nusselt: float = 0.0, T_pad_c: np.ndarray | float = 0.0,
+                 journal_nusselt: float = 0.0, T_journal_c: float = 0.0,
                  source: Callable[[np.ndarray, np.ndarray], np.ndarray] | None = None,
                  T_ambient_c: float | None = None, p_injection: np.ndarray | None = None,
                  hole_subcells: int = 4, backflow_tolerance: float = 0.0,
                  leading_hint: np.ndarray | None = None,
                  discontinuity_capturing: float = 0.0, dc_iterations: int = 60,
-                 dc_tolerance: float = 1e-3, T_guess: np.ndarray | None = None) -> None:
+                 dc_tolerance: float = 1e-3, T_guess: np.ndarray | None = None,
+                 inflow: str = "weak", time_step: float | None = None,
+                 T_previous_c: np.ndarray | float = 0.0) -> None:
         if stabilisation not in ("supg", "none"):
             raise ValueError(f"stabilisation must be 'supg' or 'none', got {stabilisation!r}")
+        if inflow not in ("weak", "strong"):
+            raise ValueError(f"inflow must be 'weak' or 'strong', got {inflow!r}")
+        self.inflow = inflow
+        if time_step is not None and not time_step > 0:
+            raise ValueError(f"time_step must be > 0 or None, got {time_step}")
+        self.time_step = time_step
         n = mesh.n_nodes
         self.mesh = mesh
         self.h = _as_nodal(h, n, "h")
@@ -414,6 +466,13 @@ class FilmEnergy:
         self.pressure_work = float(pressure_work)
         self.alpha_w = _as_nodal(wall_htc, n, "wall_htc")
         self.T_wall = _as_nodal(T_wall_c, n, "T_wall_c")
+        if not (pad_nusselt >= 0.0 and journal_nusselt >= 0.0):
+            raise ValueError(f"Nusselt numbers must be >= 0, got pad {pad_nusselt}, journal "
+                             f"{journal_nusselt}")
+        self.nu_pad, self.nu_journal = float(pad_nusselt), float(journal_nusselt)
+        self.T_pad = _as_nodal(T_pad_c, n, "T_pad_c")
+        self.T_journal = float(T_journal_c)
+        self.T_previous = _as_nodal(T_previous_c, n, "T_previous_c")
         self.source = source
         self.T_ambient_c = T_ambient_c
         self.backflow_tolerance = float(backflow_tolerance)
@@ -443,11 +502,21 @@ class FilmEnergy:
         self.K = self.asm.matrix(Ke).tocsr()
         self.f = self.asm.vector(fe)
         self._boundary_setup(geo)
+        self._b_inflow = {"leading": np.zeros(n), "other": np.zeros(n)}
+        if self.inflow == "weak":
+            B = self._weak_inflow()
+            self.K = (self.K + B).tocsr()
+            none = np.zeros(0, dtype=np.int64)
+            self.dirichlet_leading = self.dirichlet_other = self.dirichlet = none
         free = np.ones(n, dtype=bool)
         free[self.dirichlet] = False
         self.free = np.nonzero(free)[0]
         self._Kfd = self.K[self.free][:, self.dirichlet]
         self._lu = spla.splu(self.K[self.free][:, self.free].tocsc())
+        if self.inflow == "weak":      # T = x_f + T_in x_lead + T_amb x_other: mixing needs no solve
+            self._x = {key: self._lu.solve(v) for key, v in
+                       (("f", self.f), ("leading", self._b_inflow["leading"]),
+                        ("other", self._b_inflow["other"]))}
 
     # ------------------------------------------------------------------ fields at quadrature points
     def _gauss_fields(self, base: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
@@ -473,8 +542,16 @@ class FilmEnergy:
         wplus = np.maximum(w, 0.0)
         k = oil.conductivity
         sigma_inj = chi * (oil.rho_cp * wplus + 2.0 * k / hq)
-        alpha = self.alpha_w[conn] @ N.T
-        Tw = self.T_wall[conn] @ N.T
+        alpha_w = self.alpha_w[conn] @ N.T
+        alpha_p = self.nu_pad * k / hq
+        alpha_j = self.nu_journal * k / hq
+        alpha_t = oil.rho_cp * hq / self.time_step if self.time_step else np.zeros_like(hq)
+        T_prev = self.T_previous[conn] @ N.T
+        alpha = alpha_w + alpha_p + alpha_j + alpha_t
+        Tp = self.T_pad[conn] @ N.T
+        alphaT = (alpha_w * (self.T_wall[conn] @ N.T) + alpha_p * Tp + alpha_j * self.T_journal
+                  + alpha_t * T_prev)
+        Tw = alphaT / np.where(alpha > 0.0, alpha, 1.0)        # effective wall temperature
         phi_shear = muq * self.U**2 / hq
         phi_pois = c * np.einsum("eqd,eqd->eq", gp, gp)
         phi_jet = (4.0 / 3.0) * muq / hq * w**2
@@ -482,7 +559,9 @@ class FilmEnergy:
         return dict(elems=base["elems"], N=N, dN=dN, wdet=base["wdet"], lap=base["lap"],
                     Jinv=base["Jinv"], xq=xq, h=hq, gh=gh,
                     p=pq, gp=gp, mu=muq, q=q, w=w, chi=chi, T_inj=np.asarray(T_inj),
-                    sigma_inj=sigma_inj, alpha=alpha, Tw=Tw, phi_shear=phi_shear, phi_pois=phi_pois,
+                    sigma_inj=sigma_inj, alpha=alpha, Tw=Tw, alpha_j=alpha_j, alpha_p=alpha_p,
+                    alpha_t=alpha_t, T_prev=T_prev,
+                    phi_shear=phi_shear, phi_pois=phi_pois,
                     phi_jet=phi_jet, s=s)
 
     def _element_system(self, g: dict[str, np.ndarray]) -> tuple[np.ndarray, np.ndarray]:
@@ -543,8 +622,16 @@ class FilmEnergy:
                 c = hq**3 / (12.0 * np.exp(self.log_mu[conn] @ N.T))
                 qa = (0.5 * self.U * hq if ax == 0 else 0.0) - c * gpn
                 qn = e["sign"] * qa
-                self._edges[name].append((conn, N, np.maximum(qn, 0.0) * e["dl"],
-                                          np.maximum(-qn, 0.0) * e["dl"]))
+                if self.inflow == "weak" and ax == 0:
+                    # two streams: the part of the velocity profile entering carries T_in even
+                    # where the net flow leaves (Couette inflow under a Poiseuille backflow)
+                    fwd = couette_poiseuille_forward(self.U, -6.0 * c * gpn / hq)
+                    q_in = hq * (fwd if e["sign"] < 0 else fwd - qa / hq)
+                    q_out = q_in + qn
+                else:
+                    q_in, q_out = np.maximum(-qn, 0.0), np.maximum(qn, 0.0)
+                self._edges[name].append((conn, N, np.maximum(q_out, 0.0) * e["dl"],
+                                          np.maximum(q_in, 0.0) * e["dl"]))
         # nodal q·n from element gradients at the element's own nodes (averaged over elements)
         gp = np.einsum("eqad,ea->eqd", geo["node_dN"], self.p[mesh.conn])
         cnt = geo["node_count"]
@@ -572,18 +659,56 @@ class FilmEnergy:
         self.dirichlet_other = other
         self.dirichlet = np.concatenate([self.dirichlet_leading, other]).astype(np.int64)
 
-    def _edge_flow(self, name: str, T: np.ndarray) -> BoundaryFlow:
+    def _weak_inflow(self):
+        """Boundary matrix ∫ ρc_p q⁻ N_a N_b ds (q⁻ = max(−q·n, 0)) of all edges; fills the inflow
+        load vectors ∫ ρc_p q⁻ N_a ds of the leading edge and of the other edges."""
+        rc, n = self.oil.rho_cp, self.mesh.n_nodes
+        rows, cols, vals = [], [], []
+        for name, lst in self._edges.items():
+            key = "leading" if name == "leading" else "other"
+            for conn, N, _qp, qm in lst:
+                Be = rc * np.einsum("eq,qa,qb->eab", qm, N, N)
+                rows.append(np.repeat(conn, 8, axis=1).ravel())
+                cols.append(np.tile(conn, (1, 8)).ravel())
+                vals.append(Be.ravel())
+                self._b_inflow[key] += np.bincount(conn.ravel(), weights=(rc * qm @ N).ravel(),
+                                                   minlength=n)
+        if not rows:
+            return sp.csr_matrix((n, n))
+        return sp.csr_matrix((np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))),
+                             shape=(n, n))
+
+    def _edge_flow(self, name: str, T: np.ndarray, T_in: float | None = None) -> BoundaryFlow:
+        """Flows across an edge; the inflow's temperature is ``T_in`` (weak inflow) or the nodal field."""
         out = inn = hout = hin = 0.0
         for conn, N, qp, qm in self._edges[name]:
             Tq = T[conn] @ N.T
             out += float(qp.sum())
             inn += float(qm.sum())
             hout += float(np.sum(qp * Tq))
-            hin += float(np.sum(qm * Tq))
+            hin += float(np.sum(qm * (Tq if T_in is None else T_in)))
         af = self.mesh.area_factor
         return BoundaryFlow(outflow=af * out, inflow=af * inn,
                             T_out_c=hout / out if out > 0 else float("nan"),
                             T_in_c=hin / inn if inn > 0 else float("nan"))
+
+    # ------------------------------------------------------------------ wall coupling
+    def pad_coupling_matrix(self):
+        """Galerkin matrix M_p = ∫ α_p N_a N_b dA (n, n) of the film-to-pad conduction [W/K] of the
+        modelled film (no area factor): the pad receives M_p (T − T_p) at its face nodes, exactly
+        what the film loses (SUPG terms sum to zero over all test functions)."""
+        Me = np.zeros((self.mesh.n_elements, 8, 8))
+        for g in self.groups:
+            Me[g["elems"]] = np.einsum("eq,qa,qb->eab", g["alpha_p"] * g["wdet"], g["N"], g["N"])
+        return self.asm.matrix(Me).tocsr()
+
+    def journal_weights(self) -> np.ndarray:
+        """w_a = ∫ α_j N_a dA (n,) [W/K] (no area factor): the film loses Σ_a w_a T_a − T_j Σ w_a to
+        the journal, so a journal in thermal equilibrium has T_j = Σ w·T / Σ w over all pads."""
+        fe = np.zeros((self.mesh.n_elements, 8))
+        for g in self.groups:
+            fe[g["elems"]] = (g["alpha_j"] * g["wdet"]) @ g["N"]
+        return self.asm.vector(fe)
 
     # ------------------------------------------------------------------ solve
     def solve(self, T_inlet_c: float) -> EnergySolution:
@@ -594,14 +719,17 @@ class FilmEnergy:
         T[self.dirichlet_leading] = T_inlet_c
         T[self.dirichlet_other] = T_amb
         Td = T[self.dirichlet].copy()
+        rhs = self.f + T_inlet_c * self._b_inflow["leading"] + T_amb * self._b_inflow["other"]
         if self.c_dc > 0.0 and self._dc_last is not None:
             T[self.free] = self._dc_last[self.free]       # warm start of the Picard iteration
+        elif self.inflow == "weak":
+            T = self._x["f"] + T_inlet_c * self._x["leading"] + T_amb * self._x["other"]
         else:
-            T[self.free] = self._lu.solve(self.f[self.free] - self._Kfd @ Td)
+            T[self.free] = self._lu.solve(rhs[self.free] - self._Kfd @ Td)
         if self.c_dc > 0.0:
-            T = self._dc_iterate(T, Td)
+            T = self._dc_iterate(T, Td, rhs)
             self._dc_last = T.copy()
-        return self._post(T, float(T_inlet_c))
+        return self._post(T, float(T_inlet_c), T_amb)
 
     # ------------------------------------------------------------------ discontinuity capturing
     def _dc_setup(self, g: dict[str, np.ndarray]) -> None:
@@ -628,7 +756,7 @@ class FilmEnergy:
         pe = amag * ht / (2.0 * k / rc)
         g["dc_alpha"] = np.maximum(0.0, self.c_dc - 1.0 / np.maximum(pe, 1e-300))
 
-    def _dc_iterate(self, T: np.ndarray, Td: np.ndarray) -> np.ndarray:
+    def _dc_iterate(self, T: np.ndarray, Td: np.ndarray, rhs: np.ndarray) -> np.ndarray:
         conn = self.mesh.conn
         rc = self.oil.rho_cp
         n_it, dmax = 0, np.inf
@@ -650,7 +778,7 @@ class FilmEnergy:
             Aff = A[self.free][:, self.free].tocsc()
             Afd = A[self.free][:, self.dirichlet]
             Tn = T.copy()
-            Tn[self.free] = spla.spsolve(Aff, self.f[self.free] - Afd @ Td)
+            Tn[self.free] = spla.spsolve(Aff, rhs[self.free] - Afd @ Td)
             Tn = 0.5 * (T + Tn)
             dmax = float(np.abs(Tn - T).max())
             T = Tn
@@ -659,11 +787,12 @@ class FilmEnergy:
         self.dc_info = {"iterations": float(n_it), "last_change_k": dmax}
         return T
 
-    def _post(self, T: np.ndarray, T_inlet_c: float) -> EnergySolution:
+    def _post(self, T: np.ndarray, T_inlet_c: float, T_amb: float) -> EnergySolution:
         af = self.mesh.area_factor
         k = self.oil.conductivity
         acc = dict.fromkeys(("inj", "drain", "drainT", "shear", "pois", "jet", "pw", "shaft",
-                             "flow_work", "holes", "pad", "src", "area", "Tarea"), 0.0)
+                             "flow_work", "holes", "pad", "journal", "stored", "src", "area",
+                             "Tarea"), 0.0)
         for g in self.groups:
             Tq = T[self.mesh.conn[g["elems"]]] @ g["N"].T
             wd = g["wdet"]
@@ -679,16 +808,23 @@ class FilmEnergy:
             tau_j = g["mu"] * self.U / g["h"] + 0.5 * g["h"] * g["gp"][..., 0]
             acc["shaft"] += np.sum(tau_j * self.U * wd)
             acc["holes"] += np.sum(g["chi"] * 2.0 * k / g["h"] * (Tq - g["T_inj"]) * wd)
-            acc["pad"] += np.sum(g["alpha"] * (Tq - g["Tw"]) * wd)
+            a_j, a_t = g["alpha_j"], g["alpha_t"]
+            q_j = a_j * (Tq - self.T_journal)
+            q_t = a_t * (Tq - g["T_prev"])
+            acc["journal"] += np.sum(q_j * wd)
+            acc["stored"] += np.sum(q_t * wd)
+            acc["pad"] += np.sum((g["alpha"] * (Tq - g["Tw"]) - q_j - q_t) * wd)
             acc["src"] += np.sum(g["s"] * wd)
             acc["area"] += np.sum(wd)
             acc["Tarea"] += np.sum(Tq * wd)
         parts = {"shear": af * acc["shear"], "poiseuille": af * acc["pois"], "jet": af * acc["jet"]}
+        weak = self.inflow == "weak"
         inj = self.injection
         return EnergySolution(
             T_c=T, T_inlet_c=T_inlet_c, dirichlet=self.dirichlet,
-            leading=self._edge_flow("leading", T), trailing=self._edge_flow("trailing", T),
-            side=self._edge_flow("side", T),
+            leading=self._edge_flow("leading", T, T_inlet_c if weak else None),
+            trailing=self._edge_flow("trailing", T, T_amb if weak else None),
+            side=self._edge_flow("side", T, T_amb if weak else None),
             injected_flow=af * acc["inj"], drained_flow=af * acc["drain"],
             T_drain_c=acc["drainT"] / acc["drain"] if acc["drain"] > 0 else float("nan"),
             T_inj_c=inj.temperature_c if inj is not None else float("nan"),
@@ -696,6 +832,7 @@ class FilmEnergy:
             pressure_work=af * acc["pw"], shaft_power=af * acc["shaft"],
             flow_work=af * acc["flow_work"], heat_to_holes=af * acc["holes"],
             heat_to_pad=af * acc["pad"], extra_source=af * acc["src"],
+            heat_to_journal=af * acc["journal"], heat_stored=af * acc["stored"],
             T_max_c=float(T.max()), T_mean_c=float(acc["Tarea"] / acc["area"]),
             area_factor=af, rho_cp=self.oil.rho_cp)
 

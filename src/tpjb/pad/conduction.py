@@ -108,6 +108,7 @@ class PadConduction:
         self.owner = owner                                  # index into self.dirichlet, −1 free
         asm = Assembler(mesh.conn, mesh.n_nodes)
         K = asm.matrix(hex20.conduction(mesh.coords, mesh.conn, conductivity))
+        self.K_conduction = sp.csr_matrix(K)                # k_p ∇² part only, without Robin terms
         self._robin_load = {}
         for name, h in robin.items():
             faces = mesh.faces[name]

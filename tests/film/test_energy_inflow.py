@@ -1,0 +1,42 @@
+"""Weak, two-stream inflow condition of the film energy equation (docs/theory/energy.md §4).
+
+References:
+* the forward part ∫₀¹ max(u, 0) dξ of the Couette–Poiseuille profile u = (1 − ξ)(U + Gξ) against
+  adaptive quadrature (scipy.integrate.quad, split at the root), to 1e-10;
+* mass: on each edge the entering and leaving streams differ by the net flow, so the pad's mass
+  balance (edges against holes) is the Reynolds solution's own defect, as with the strong condition;
+* energy: Φ = heat carried out + heat to the orifice oil within 1 % (measured ≤ 0.3 %), also with
+  oil pushed back into the groove by the hole at 120 bar;
+* physics: at 40 bar the hole's backflow reaches the leading edge under the Couette inflow — the
+  net flow still enters (the strong condition sees no outflow) but a hotter stream leaves.
+"""
+
+import numpy as np
+import pytest
+from scipy.integrate import quad
+from test_energy_pad import _solve
+
+from tpjb.film.energy import couette_poiseuille_forward
+
+
+@pytest.mark.parametrize("U, G", [(1.0, 0.0), (1.0, 2.0), (1.0, -0.5), (1.0, -3.0), (1.0, -20.0),
+                                  (-1.0, 3.0), (0.0, -2.0), (0.0, 2.0), (2.5, -2.5)])
+def test_forward_flux_against_quadrature(U, G):
+    root = [-U / G] if G and 0 < -U / G < 1 else None
+    ref = quad(lambda x: max((1 - x) * (U + G * x), 0.0), 0.0, 1.0, points=root, limit=200)[0]
+    assert float(couette_poiseuille_forward(U, np.array(G))) == pytest.approx(ref, abs=1e-10)
+
+
+@pytest.mark.parametrize("P_inj", [40e5, 120e5])
+def test_two_streams_at_the_leading_edge(P_inj):
+    _, _, fe, s = _solve(P_inj)
+    _, _, _, d = _solve(P_inj, inflow="strong")
+    assert fe.dirichlet.size == 0
+    assert abs(s.energy_residual()) < 0.01                     # measured 0.18 %, 0.30 %
+    # mass: both streams together carry the net flow; defect as small as with strong inflow
+    assert abs(s.mass_residual()) < 1.5 * abs(d.mass_residual()) + 1e-9
+    assert s.leading.outflow > 0.0                             # oil leaves towards the groove
+    assert s.leading.T_out_c >= s.T_inlet_c - 0.01            # SUPG: 2e-5 K below at 40 bar
+    if P_inj == 40e5:
+        assert d.leading.outflow == 0.0                        # the net flow still enters
+        assert s.leading.inflow - s.leading.outflow == pytest.approx(d.leading.inflow, rel=0.02)
