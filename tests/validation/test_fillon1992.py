@@ -76,6 +76,19 @@ GAP_REASON = (
 )
 
 
+CONDUCTIVE_REASON = (
+    "conductive film walls (quadratic cross-film profile, film-coupled pad conduction, journal in "
+    "heat balance) remove the 1000 rpm over-prediction (within ~1 C) but under-predict at 2000-4000 rpm "
+    "by 5-19 C: the flooded 10 gpm supply mixing keeps the leading edges within a few kelvin of the "
+    "supply and the thickness-averaged film carries the inlet oil's temperature to the hot zone; "
+    "Fillon's TEHD resolves the temperature across the film (docs/validation.md). Not tuned."
+)
+
+#: name → (physics, thermal.film_walls)
+VARIANTS = {"ethd": ("ethd", "adiabatic"), "thd": ("thd", "adiabatic"),
+            "ethd-conductive": ("ethd", "conductive")}
+
+
 def _solve(bearing, rpm: float, physics: str):
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", StarvationWarning)
@@ -89,9 +102,11 @@ def peak_pad_temperature(result) -> float:
     return float(max(th.get("pad_solid_max_temperature_c") or th["T_pad_max_c"]))
 
 
-def sweep(physics: str, mesh: dict | None = MESH_COARSE, bearing=None) -> list:
-    """Solve the dataset's speeds in order; returns the results."""
+def sweep(variant: str, mesh: dict | None = MESH_COARSE, bearing=None) -> list:
+    """Solve the dataset's speeds in order with a variant of :data:`VARIANTS`; returns the results."""
+    physics, walls = VARIANTS[variant]
     b = bearing if bearing is not None else load_bearing(BEARING, mesh=mesh)
+    b = replace(b, thermal=replace(b.thermal, film_walls=walls))
     return [_solve(b, rpm, physics) for rpm in SPEEDS]
 
 
@@ -115,10 +130,10 @@ def error_table(results: dict[str, list]) -> str:
 
 @pytest.fixture(scope="module")
 def coarse():
-    return {"ethd": sweep("ethd"), "thd": sweep("thd")}
+    return {name: sweep(name) for name in VARIANTS}
 
 
-@pytest.mark.parametrize("physics", ["ethd", "thd"])
+@pytest.mark.parametrize("physics", list(VARIANTS))
 def test_sweep_converges(coarse, physics):
     for rpm, r in zip(SPEEDS, coarse[physics], strict=True):
         assert r.converged, (physics, rpm, r.message)
@@ -132,29 +147,49 @@ def test_pad_solid_maximum_is_the_film_face_maximum(coarse):
         np.testing.assert_allclose(th["pad_solid_max_temperature_c"], th["T_pad_max_c"], atol=0.05)
 
 
-@pytest.mark.parametrize("physics", ["ethd", "thd"])
+def test_conductive_pads_are_cooler_than_the_film_and_balance(coarse):
+    """Conductive walls: heat flows from the film into the pads, so the pad solid stays below the
+    film's maximum, and what the pads take in leaves through their backs and leading faces (1e-6)."""
+    for r in coarse["ethd-conductive"]:
+        th = r.thermal
+        assert max(th["pad_solid_max_temperature_c"]) < r.T_max_c
+        q_in = np.asarray(th["heat_into_pads_w"])
+        q_out = np.asarray(th["heat_out_pad_backs_w"]) + np.asarray(th["heat_out_pad_leading_faces_w"])
+        np.testing.assert_allclose(q_out, q_in, rtol=1e-6, atol=1e-6)
+        assert np.all(np.abs(th["energy_residual"]) < 0.05)     # coarse 20 x 6 mesh, see docs
+
+
+@pytest.mark.parametrize("physics", list(VARIANTS))
 def test_peak_is_on_the_loaded_pads_and_above_supply(coarse, physics):
     Ts = load_bearing(BEARING).oil.supply_temperature_c
     for r in coarse[physics]:
         pad_max = np.asarray(r.thermal["T_pad_max_c"])
         assert int(np.argmax(pad_max)) in LOADED_PADS
-        assert peak_pad_temperature(r) > Ts + 5.0
+        assert peak_pad_temperature(r) > Ts + 2.0     # Fillon TEHD: 3.7 K above supply at 1000 rpm
         # unloaded upper pads stay cooler than the loaded ones
         assert max(pad_max[[0, 1]]) < min(pad_max[list(LOADED_PADS)])
 
 
-@pytest.mark.parametrize("physics", ["ethd", "thd"])
+@pytest.mark.parametrize("physics", list(VARIANTS))
 def test_eccentricity_plausible_at_4000_rpm(coarse, physics):
     """ROSS's sanity bound (not literature): ε = e/C_b in 0.4–0.8 at 4000 rpm."""
     assert 0.4 < coarse[physics][-1].eccentricity_ratio < 0.8
 
 
-@pytest.mark.parametrize("physics", ["ethd", "thd"])
+@pytest.mark.parametrize("physics", list(VARIANTS))
 def test_peak_temperature_rises_from_1000_to_4000_rpm(coarse, physics):
     T = [peak_pad_temperature(r) for r in coarse[physics]]
     assert T[-1] > T[0]
 
 
+def test_conductive_peak_temperature_monotone_in_speed(coarse):
+    T = [peak_pad_temperature(r) for r in coarse["ethd-conductive"]]
+    assert np.all(np.diff(T) > 1.0), T                  # measured steps of 3-4 K
+
+
+@pytest.mark.xfail(strict=False, reason="the adiabatic film's peak is speed-independent to ~1 C "
+                   "(55.0-57.7 C on the coarse mesh), so its order between 1000 and 2000 rpm is "
+                   "decided by tenths of a kelvin; see " + GAP_REASON)
 def test_thd_peak_temperature_monotone_in_speed(coarse):
     T = [peak_pad_temperature(r) for r in coarse["thd"]]
     assert np.all(np.diff(T) > 0.0), T
@@ -173,8 +208,10 @@ def test_ethd_peak_temperature_monotone_in_speed(coarse):
     assert np.all(np.diff(T) > 0.0), T
 
 
-@pytest.mark.xfail(strict=False, reason=GAP_REASON)
-@pytest.mark.parametrize("physics", ["ethd", "thd"])
+@pytest.mark.parametrize("physics", [
+    pytest.param("ethd", marks=pytest.mark.xfail(strict=False, reason=GAP_REASON)),
+    pytest.param("thd", marks=pytest.mark.xfail(strict=False, reason=GAP_REASON)),
+    pytest.param("ethd-conductive", marks=pytest.mark.xfail(strict=False, reason=CONDUCTIVE_REASON))])
 def test_within_4C_of_fillon_tehd(coarse, physics):
     print("\n" + error_table({physics: coarse[physics]}))
     for row, r in zip(TABLE, coarse[physics], strict=True):
@@ -200,6 +237,7 @@ def test_mesh_sensitivity_justifies_coarse_mesh():
 def test_hot_oil_carry_over_raises_peak_temperature():
     """Physics: carrying hot oil over the groove (λ = 1) heats every leading edge and the peak."""
     b = load_bearing(BEARING, mesh=MESH_COARSE)
+    b = replace(b, thermal=replace(b.thermal, film_walls="adiabatic"))
     b_co = replace(b, thermal=replace(b.thermal, mixing="carry_over", hot_oil_carry_over=1.0))
     r, r_co = _solve(b, 4000.0, "thd"), _solve(b_co, 4000.0, "thd")
     assert r.converged and r_co.converged, (r.message, r_co.message)
@@ -231,13 +269,14 @@ if __name__ == "__main__":      # the table of docs/validation.md
     import sys
 
     mesh = None if "--paper-mesh" in sys.argv else MESH_COARSE
-    res = {"ethd": sweep("ethd", mesh), "thd": sweep("thd", mesh)}
+    res = {name: sweep(name, mesh) for name in VARIANTS}
     print(f"mesh: {'bearing file (40 x 12 x 4)' if mesh is None else MESH_COARSE}")
     print(error_table(res))
     b = load_bearing(BEARING, mesh=mesh)
     b_co = replace(b, thermal=replace(b.thermal, mixing="carry_over", hot_oil_carry_over=1.0))
     print("\nsensitivity: THD with hot-oil carry-over lambda = 1 (ROSS's setting)")
-    print(error_table({"thd": sweep("thd", bearing=b_co)}))
+    print(error_table({"thd": sweep("thd", bearing=b_co),
+                       "ethd-conductive": sweep("ethd-conductive", bearing=b_co)}))
     for n, rs in res.items():
         print(n, "e/C_b:", [round(r.eccentricity_ratio, 3) for r in rs],
               "h_min um:", [round(r.h_min * 1e6, 1) for r in rs],

@@ -375,7 +375,7 @@ def solve_point_thd(bearing, *, speed_rpm: float, load_n: float, load_angle_deg:
         # from the first iteration and half the relaxation (strong inflow: also hold weak leading-
         # edge backflow at the groove temperature, with hysteresis)
         retry = {**options, "pseudo_time_transits": 1.0, "pseudo_time_after": 1,
-                 "relaxation": 0.5}
+                 "relaxation": 0.5, "max_iter": max(int(options.get("max_iter", 60)), 100)}
         how = "pseudo-time steps of one transit from the first iteration, relaxation 0.5"
         if strong:
             retry["energy_options"] = {**energy_opts, "backflow_tolerance": 1.0}
