@@ -11,11 +11,15 @@ One outer iteration:
    per pad) iterated with the groove mixing balance around the bearing
    (:func:`tpjb.film.mixing.iterate_mixing`, to 0.01 K);
 4. relaxation T ← T + ω (T_new − T) (ω = 0.8 to start: 7 outer iterations at 9000 rpm against
-   12 with 0.5 and 9 with 1.0 on the paper bearing), halved whenever the update grows by half.
+   12 with 0.5 and 9 with 1.0 on the paper bearing), halved whenever the update grows by half;
+   from the seventh iteration on, each energy solve is an implicit pseudo-time step of two transit
+   times from the current temperature (``pseudo_time_transits``), which settles the slow
+   stagnation zone an injection hole makes at a leading edge.
 
 Converged when the RMS of T_new − T over all film nodes is below ``tol_temperature`` (0.05 K), its
 largest nodal value below ``tol_temperature_max`` (1 K) and the change of the coordinates between
-outer iterations below ``tol_position`` × their natural scale (C_b for lengths, C_b/R_piv for tilts). A point that does not converge is returned with ``converged = False`` and the reason.
+outer iterations below ``tol_position`` × their natural scale (C_b for lengths, C_b/R_piv for
+tilts). A point that does not converge is returned with ``converged = False`` and the reason.
 
 ``thd`` physics: rigid, adiabatic, non-conducting pads and no thermal growth (the film's energy
 equation is adiabatic, as the paper's). The shaft temperature (for the ETHD growth) is the
@@ -232,14 +236,13 @@ def thermal_equilibrium(model: BearingModel, *, surface_speed: float, load: floa
         st = eq.state
         mu_nodal = law(T)
 
-        def _pseudo_time(k: int) -> dict:
-            if dt_pseudo is None or it <= pseudo_time_after:
-                return {}
-            return {"time_step": dt_pseudo, "T_previous_c": T[k]}
+        steps = dt_pseudo is not None and it > pseudo_time_after
+        T_prev = T
         opts_it = opts if it > 1 else {**opts, "backflow_tolerance": 0.0}   # strict at first
         pads = [FilmEnergy(mesh, st.h[k], st.p[k], mu_nodal[k], surface_speed, oil, inj,
                            p_injection=st.p_raw[k], T_guess=T[k] if it > 1 else None,
-                           leading_hint=hints[k], **opts_it, **_pseudo_time(k),
+                           leading_hint=hints[k], **opts_it,
+                           **({"time_step": dt_pseudo, "T_previous_c": T_prev[k]} if steps else {}),
                            **(walls.energy_options(k) if walls is not None else {}))
                 for k in range(P)]
         hints = [fe.dirichlet_leading for fe in pads]
