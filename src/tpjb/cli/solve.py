@@ -22,7 +22,9 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--physics", choices=["isothermal", "thd", "ethd"], default="isothermal")
     p.add_argument("--viscosity-pa-s", type=float, default=None,
                    help="constant viscosity for isothermal [Pa s] (default: at the supply temperature)")
-    p.add_argument("--modes-per-pad", type=int, default=1, help="pad coordinates per pad (1 = rigid)")
+    p.add_argument("--modes-per-pad", type=int, default=None,
+                   help="pad coordinates per pad (1 = rigid tilt; default 2 for ethd — tilt and the "
+                        "first bending mode, as the paper — and 1 otherwise)")
     p.add_argument("--cavitation", choices=["gumbel", "reynolds"], default="gumbel")
     p.add_argument("--mesh-circumferential", type=int, default=None, help="override mesh.circumferential")
     p.add_argument("--mesh-axial", type=int, default=None, help="override mesh.axial")
@@ -42,7 +44,9 @@ def run(args: argparse.Namespace) -> int:
     result = solve_point(bearing, speed_rpm=args.speed_rpm, load_n=args.load_n,
                          load_angle_deg=args.load_angle_deg, p_inj_bar=args.p_inj_bar,
                          physics=args.physics, viscosity_pa_s=args.viscosity_pa_s,
-                         modes_per_pad=args.modes_per_pad, cavitation=args.cavitation)
+                         modes_per_pad=(args.modes_per_pad if args.modes_per_pad is not None
+                                        else 2 if args.physics == "ethd" else 1),
+                         cavitation=args.cavitation)
     data = result.to_json_dict()
     text = json.dumps(data, indent=2)
     if args.out is not None:
