@@ -21,7 +21,7 @@ from typing import Any
 
 from tpjb.bearing.flexible import pad_basis_for, pad_modes_from_basis
 from tpjb.bearing.thermal import solve_point_thd
-from tpjb.bearing.thermoelastic import BearingThermalGrowth, ConductiveWalls
+from tpjb.bearing.thermoelastic import BearingThermalGrowth, ConductiveWalls, CrossFilmWalls
 from tpjb.config.bearing import Bearing
 from tpjb.config.errors import ConfigError
 
@@ -55,6 +55,10 @@ def solve_point_ethd(bearing: Bearing, *, speed_rpm: float, load_n: float, load_
         from tpjb.bearing.model import film_mesh_for
 
         growth = ConductiveWalls(growth, solved.pads.count, film_mesh_for(solved).n_nodes)
+    elif solved.thermal.film_walls == "cross_film":
+        from tpjb.bearing.model import film_mesh_for
+
+        growth = CrossFilmWalls(growth, solved.pads.count, film_mesh_for(solved).n_nodes)
     return solve_point_thd(bearing, speed_rpm=speed_rpm, load_n=load_n, load_angle_deg=load_angle_deg,
                            p_inj_bar=p_inj_bar, cavitation=cavitation, modes=modes,
                            thermal_growth=growth, physics="ethd", **options)

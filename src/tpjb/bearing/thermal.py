@@ -239,13 +239,18 @@ def thermal_equilibrium(model: BearingModel, *, surface_speed: float, load: floa
         steps = dt_pseudo is not None and it > pseudo_time_after
         T_prev = T
         opts_it = opts if it > 1 else {**opts, "backflow_tolerance": 0.0}   # strict at first
-        pads = [FilmEnergy(mesh, st.h[k], st.p[k], mu_nodal[k], surface_speed, oil, inj,
-                           p_injection=st.p_raw[k], T_guess=T[k] if it > 1 else None,
-                           leading_hint=hints[k], **opts_it,
-                           **({"time_step": dt_pseudo, "T_previous_c": T_prev[k]} if steps else {}),
-                           **(walls.energy_options(k) if walls is not None else {}))
-                for k in range(P)]
-        hints = [fe.dirichlet_leading for fe in pads]
+        make = getattr(walls, "make_energy", None)
+        if make is not None:         # cross-film energy equation (its own wall conditions)
+            pads = [make(k, mesh, st.h[k], st.p[k], mu_nodal[k], surface_speed, oil, inj,
+                         p_injection=st.p_raw[k]) for k in range(P)]
+        else:
+            pads = [FilmEnergy(mesh, st.h[k], st.p[k], mu_nodal[k], surface_speed, oil, inj,
+                               p_injection=st.p_raw[k], T_guess=T[k] if it > 1 else None,
+                               leading_hint=hints[k], **opts_it,
+                               **({"time_step": dt_pseudo, "T_previous_c": T_prev[k]} if steps else {}),
+                               **(walls.energy_options(k) if walls is not None else {}))
+                    for k in range(P)]
+        hints = [getattr(fe, "dirichlet_leading", None) for fe in pads]
         with warnings.catch_warnings():          # starvation is reported once, at the end
             warnings.simplefilter("ignore", StarvationWarning)
             mix = iterate_mixing(lambda k, Tle, pads=pads: pads[k].solve(Tle), P, Ts, Qg,
@@ -258,7 +263,7 @@ def thermal_equilibrium(model: BearingModel, *, surface_speed: float, load: floa
         T_mix = mix.T_mix_c.copy()
         if walls is not None:                    # G of the wall state from the new film state
             x_walls = walls.state()
-            dW = walls.update(T_new, T_mix, pads)
+            dW = walls.update(T_new, T_mix, pads, solutions=energies)
             g_walls = walls.state()
         else:
             dW = 0.0
@@ -302,7 +307,16 @@ def thermal_equilibrium(model: BearingModel, *, surface_speed: float, load: floa
         warnings.warn(f"groove(s) feeding pad(s) {starved} starved: the pads draw more oil than "
                       "the upstream pad and the supply provide", StarvationWarning, stacklevel=2)
     wall_info: dict[str, Any] = {"film_walls": "adiabatic"}
-    if walls is not None:
+    if walls is not None and getattr(walls, "make_energy", None) is not None:
+        wall_info = {
+            "film_walls": "cross_film",
+            "T_shaft_c": float(walls.T_journal),
+            "heat_film_to_pads_w": [float(e.heat_to_pad) for e in energies],
+            "heat_film_to_journal_w": [float(e.heat_to_journal) for e in energies],
+            "heat_into_pads_w": [float(q) for q in walls.last_heat],
+            "pad_face_max_c": [float(t) for t in walls.T_wall.max(axis=1)],
+        }
+    elif walls is not None:
         last = walls.last
         wall_info = {
             "film_walls": "conductive",

@@ -112,7 +112,8 @@ class ConductiveWalls:
         return dict(pad_nusselt=self.NUSSELT, journal_nusselt=self.NUSSELT,
                     T_pad_c=self.T_face[k], T_journal_c=self.T_journal)
 
-    def update(self, T_film: np.ndarray, T_mix: np.ndarray, energies: list) -> float:
+    def update(self, T_film: np.ndarray, T_mix: np.ndarray, energies: list,
+               solutions: list | None = None) -> float:
         """Solve the coupled pad conduction for the film temperatures (P, n) and groove temperatures
         (P,), with the coupling matrices of the pads' :class:`FilmEnergy`; update T_p and T_j.
         Returns the largest change of T_p or T_j [K]."""
@@ -151,3 +152,85 @@ class ConductiveWalls:
         return ThermalGrowth(extra_thickness=radial - dR, pad_radial=radial, shaft_growth=dR,
                              shaft_temperature_c=float(self.T_journal),
                              pad_max_temperature_c=self.T_pad.max(axis=1), heat_into_pads_w=heat)
+
+
+class CrossFilmWalls:
+    """Film temperature resolved across the thickness, in perfect thermal contact with pads and
+    journal (``thermal.film_walls: cross_film``; :mod:`tpjb.film.energy3d`, docs/theory/energy.md §11).
+
+    Each outer iteration of :func:`tpjb.bearing.thermal.thermal_equilibrium` solves, per pad, the
+    cross-film energy equation and the pad's conduction as one system (:meth:`make_energy`: the
+    film's top level is the pad's film face; the pad keeps the paper's leading-face and back
+    conditions) with the journal temperature T_j at ξ = 0. :meth:`update` then sets T_j so that the
+    journal takes no net heat — exact for the current film, which is affine in T_j — and keeps the
+    pad temperatures for the thermal distortion. The journal temperature is relaxed with the film's.
+    """
+
+    def __init__(self, growth_model: BearingThermalGrowth, n_pads: int, n_film_nodes: int,
+                 layers: int = 8) -> None:
+        from tpjb.pad.conduction import PadConduction
+
+        b = growth_model.bearing
+        self.model = growth_model
+        self.layers = int(layers)
+        self.n_pads, self.n_film = n_pads, n_film_nodes
+        if getattr(growth_model, "contact_pad", None) is None:
+            growth_model.contact_pad = PadConduction(growth_model.mesh, b.pad_material.conductivity,
+                                                     dirichlet=("leading", "back"))
+        self.pad = growth_model.contact_pad
+        self.reset()
+
+    def reset(self) -> None:
+        """Start state: pads, walls and journal at the supply temperature."""
+        Ts = float(self.model.bearing.oil.supply_temperature_c)
+        self.T_wall = np.full((self.n_pads, self.n_film), Ts)
+        self.T_journal = Ts
+        self.pad_T = np.full((self.n_pads, self.model.mesh.n_nodes), Ts)
+        self.last_heat = np.zeros(self.n_pads)
+
+    def make_energy(self, k: int, mesh, h, p, mu, U, oil, injection, **kw):
+        """The coupled film–pad energy problem of pad ``k`` for the current journal temperature."""
+        from tpjb.film.energy3d import CrossFilmEnergy
+
+        return CrossFilmEnergy(mesh, h, p, mu, U, oil, injection, layers=self.layers,
+                               T_journal_c=self.T_journal, pad=self.pad,
+                               T_back_c=float(self.model.bearing.oil.supply_temperature_c),
+                               p_injection=kw.get("p_injection"))
+
+    def energy_options(self, k: int) -> dict:
+        """No keywords for the averaged equation (the cross-film one is built by :meth:`make_energy`)."""
+        return {}
+
+    def update(self, T_film: np.ndarray, T_mix: np.ndarray, energies: list,
+               solutions: list | None = None) -> float:
+        """New T_j from the journal's heat balance; the largest change of a pad-face temperature or
+        of T_j [K]."""
+        sols = solutions if solutions is not None else energies
+        T_wall = np.stack([e.T_wall_c for e in sols])
+        H = sum(float(e.heat_to_journal) for e in sols)
+        S = sum(float(e.journal_heat_slope) for e in sols)
+        T_j = self.T_journal - H / S if S < 0 else self.T_journal
+        change = max(float(np.max(np.abs(T_wall - self.T_wall))), abs(T_j - self.T_journal))
+        self.T_wall, self.T_journal = T_wall, T_j
+        self.pad_T = np.stack([e.T_pad_c for e in sols])
+        self.last_heat = np.array([float(e.heat_to_pad) for e in sols])
+        return change
+
+    def state(self) -> np.ndarray:
+        """The journal temperature (the only lagged quantity) as a vector."""
+        return np.array([self.T_journal])
+
+    def set_state(self, v: np.ndarray) -> None:
+        """Set the journal temperature from :meth:`state`'s layout."""
+        self.T_journal = float(np.asarray(v, dtype=float)[-1])
+
+    def growth(self, T_film: np.ndarray, T_mix: np.ndarray, T_shaft: float) -> ThermalGrowth:
+        """Thermal film-thickness change from the last pad temperatures and T_j."""
+        b = self.model.bearing
+        radial = self.model.pads.distortion.radial_film_many(self.pad_T)
+        dR = shaft_thermal_growth(b.journal_radius, b.thermal.shaft_expansion, self.T_journal,
+                                  self.model.T_ref)
+        return ThermalGrowth(extra_thickness=radial - dR, pad_radial=radial, shaft_growth=dR,
+                             shaft_temperature_c=float(self.T_journal),
+                             pad_max_temperature_c=self.pad_T.max(axis=1),
+                             heat_into_pads_w=np.asarray(self.last_heat))

@@ -98,7 +98,7 @@ class Thermal:
     shaft_expansion: float = 1.2e-5                # α_shaft [1/K]
     mixing: str = "supply"                         # "supply" | "carry_over"
     hot_oil_carry_over: float = 0.8                # λ for mixing = carry_over
-    film_walls: str = "adiabatic"                  # ETHD: "adiabatic" (paper) | "conductive"
+    film_walls: str = "adiabatic"                  # ETHD: "adiabatic" (paper) | "conductive" | "cross_film"
 
 
 @dataclass(frozen=True)
@@ -358,7 +358,7 @@ def _parse_thermal(d: Any) -> Thermal:
                    shaft_expansion=number(d, "shaft_expansion_1_k", p, lo=0.0, default=1.2e-5),
                    mixing=choice(d, "mixing", p, ["supply", "carry_over"], default="supply"),
                    hot_oil_carry_over=number(d, "hot_oil_carry_over", p, lo=0.0, hi=1.0, default=0.8),
-                   film_walls=choice(d, "film_walls", p, ["adiabatic", "conductive"],
+                   film_walls=choice(d, "film_walls", p, ["adiabatic", "conductive", "cross_film"],
                                      default="adiabatic"))
 
 

@@ -1,0 +1,395 @@
+"""Film energy equation resolved across the film thickness (option ``thermal.film_walls:
+cross_film``; docs/theory/energy.md §11).
+
+The thickness-averaged equation (:mod:`tpjb.film.energy`) carries one temperature per point of the
+film. Here T(ȳ, z̄, ξ) also varies across the film, ξ = x̄/h from the journal (ξ = 0) to the pad
+(ξ = 1). In the mapped coordinates, per unit film area, steady, with the in-plane conduction dropped
+(k_c h ∂²T/∂ȳ² is ~1e-6 of the advection):
+
+    ρc_p h (u ∂T/∂ȳ + w ∂T/∂z̄) + ρc_p (h ω) ∂T/∂ξ − (k_c/h) ∂²T/∂ξ² = (μ/h) (u_ξ² + w_ξ²)
+
+with the Reynolds velocity profiles of a viscosity uniform across the film (μ at the local mean
+temperature), u = U(1 − ξ) + G ξ(1 − ξ), w = G_z ξ(1 − ξ), G = −h² ∂p/∂ȳ/(2μ), G_z = −h² ∂p/∂z̄/(2μ),
+and the cross-film velocity of the mapped continuity equation integrated from the journal, which
+with the Reynolds equation ∇·q = w_inj becomes
+
+    h ω(ξ) = −[U ∂h/∂ȳ ξ(1 − ξ)² + w_inj ξ² (3 − 2ξ)]     (0 at the journal, −w_inj at the pad).
+
+Boundary conditions: the journal temperature T_j at ξ = 0 (isothermal journal). At ξ = 1 either an
+adiabatic face, or — with ``pad`` — perfect thermal contact with the pad: the film's top level *is*
+the pad mesh's film face (the same nodes), and the pad's 3-D conduction matrix (paper eq. 8) is
+assembled into the same system, with the paper's other pad conditions (mixing temperature on the
+leading-edge face, supply temperature on the back, the rest adiabatic). One monolithic solve per pad
+and outer iteration therefore gives film and pad temperatures with continuous temperature and heat
+flux; no partitioned film–pad iteration (a Dirichlet–Neumann exchange of nodal reactions is unstable
+at the element scale). Over a hole the injected oil enters at T_inj through the upwind flux
+ρc_p w⁺ (T − T_inj). On every edge, at every ξ, the upwind inflow flux ρc_p h max(−u·n, 0)
+(T − T_in) — each layer of the velocity profile enters or leaves on its own, so counter-flow at a
+leading edge needs no decision.
+
+Discretisation: the Q8 film mesh times ``layers`` linear elements across (16-node elements),
+SUPG along the full velocity (u, w, dξ/dt = ω) with τ = [(2|a|/h̃)² + (2|ω|/Δξ)² + (4κ/(hΔξ)²)²]^(−1/2)
+(the cross-film conduction limits τ where the velocity vanishes, at the pad face), 3 × 3 × 2 Gauss points (composite rules in hole
+elements, as the averaged equation). The inlet, ambient and journal temperatures enter linearly, so
+one factorisation serves the mixing iteration and the journal balance (superposition of four
+back-substitutions; the supply temperature on the pad backs is part of the constant load).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+import scipy.sparse as sp
+import scipy.sparse.linalg as spla
+
+from tpjb.film.energy import (BoundaryFlow, EnergySolution, Injection, OilThermal, _as_nodal,
+                              _edge_geometry, _mesh_geometry)
+from tpjb.mesh.film import FilmMesh
+
+_XG = np.array([0.5 - 0.5 / np.sqrt(3.0), 0.5 + 0.5 / np.sqrt(3.0)])   # 2-point Gauss on [0, 1]
+_XW = np.array([0.5, 0.5])
+
+
+@dataclass(frozen=True)
+class CrossFilmSolution(EnergySolution):
+    """:class:`EnergySolution` of the cross-film model: ``T_c`` is the thickness-averaged temperature
+    (for the viscosity), ``T_levels`` (n_nodes, layers + 1) the field from journal to pad, ``T_wall_c``
+    the pad-face temperature (level ``layers``), ``journal_heat_slope`` d(heat_to_journal)/dT_j [W/K],
+    ``T_pad_c`` the pad's nodal temperatures (with a coupled pad)."""
+
+    T_levels: np.ndarray = field(default=None, repr=False)
+    T_wall_c: np.ndarray = field(default=None, repr=False)
+    journal_heat_slope: float = 0.0
+    T_pad_c: np.ndarray | None = field(default=None, repr=False)
+
+
+class CrossFilmEnergy:
+    """Assembled, factorised cross-film energy equation of one pad for a frozen film (h, p, μ).
+
+    Parameters
+    ----------
+    mesh, h, p, mu, U, oil, injection, p_injection, hole_subcells : as
+        :class:`tpjb.film.energy.FilmEnergy` (μ nodal or scalar; it sets the velocity profiles).
+    layers : linear elements across the film (≥ 2).
+    T_journal_c : journal temperature [°C] at ξ = 0.
+    pad : the pad's conduction model (:class:`tpjb.pad.conduction.PadConduction` on the pad mesh
+        built on this film mesh, with Dirichlet faces ``leading`` and ``back``) for perfect contact at
+        ξ = 1, or None for an adiabatic pad face.
+    T_back_c : pad back-face temperature [°C] (the supply temperature) when ``pad`` is given.
+    T_ambient_c : temperature of oil entering across trailing or side edges (default the inlet's).
+    """
+
+    def __init__(self, mesh: FilmMesh, h: np.ndarray, p: np.ndarray, mu: np.ndarray | float,
+                 U: float, oil: OilThermal, injection: Injection | None = None, *, layers: int = 8,
+                 T_journal_c: float = 0.0, pad=None, T_back_c: float = 0.0,
+                 p_injection: np.ndarray | None = None, hole_subcells: int = 4,
+                 T_ambient_c: float | None = None) -> None:
+        if layers < 2:
+            raise ValueError(f"layers must be >= 2, got {layers}")
+        n = mesh.n_nodes
+        self.mesh, self.oil, self.U, self.M = mesh, oil, float(U), int(layers)
+        self.h = _as_nodal(h, n, "h")
+        if np.any(self.h <= 0.0):
+            raise ValueError(f"film thickness must be positive; min h = {self.h.min():.3e} m")
+        self.p = _as_nodal(p, n, "p")
+        self.p_inj = self.p if p_injection is None else _as_nodal(p_injection, n, "p_injection")
+        mu_n = _as_nodal(mu, n, "mu")
+        if np.any(mu_n <= 0.0):
+            raise ValueError("viscosity must be positive")
+        self.log_mu = np.log(mu_n)
+        if injection is not None and not np.atleast_2d(injection.centres).size:
+            injection = None
+        self.injection = injection
+        self.T_journal = float(T_journal_c)
+        self.pad = pad
+        self.T_ambient_c = T_ambient_c
+        M = self.M
+        self.n_dof = n * (M + 1)
+        geo = _mesh_geometry(mesh, injection, hole_subcells)
+        rows, cols, vals = [], [], []
+        f = np.zeros(self.n_dof)
+        self._acc = []          # per group: what the post-processing integrates
+        for g in geo["groups"]:
+            Ke, fe, info = self._group_system(g)
+            dofs = self._layer_dofs(g["conn"])                     # (ne, M, 16)
+            rows.append(np.repeat(dofs, 16, axis=-1).ravel())
+            cols.append(np.tile(dofs, (1, 1, 16)).ravel())
+            vals.append(Ke.ravel())
+            np.add.at(f, dofs.ravel(), fe.ravel())
+            self._acc.append(info)
+        # hole inflow at the pad face (ξ = 1): ρc_p w⁺ (T − T_inj), and the pad-face heat flux
+        K = sp.csr_matrix((np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))),
+                          shape=(self.n_dof, self.n_dof))
+        K = K + self._hole_inflow(geo)
+        B, self._b = self._edge_inflow(geo)
+        K = (K + B).tocsr()
+        # perfect contact with the pad: append the pad's non-face nodes and add its conduction
+        fixed_sets = {"journal": np.arange(n)}
+        n_tot = self.n_dof
+        if pad is not None:
+            pm = pad.mesh
+            face = pm.film_to_pad
+            gmap = -np.ones(pm.n_nodes, dtype=np.int64)
+            gmap[face] = M * n + np.arange(n)
+            rest = np.setdiff1d(np.arange(pm.n_nodes), face)
+            gmap[rest] = self.n_dof + np.arange(rest.size)
+            n_tot = self.n_dof + rest.size
+            Kp = sp.coo_matrix(pad.K_conduction)
+            K = sp.bmat([[K, None], [None, sp.csr_matrix((rest.size, rest.size))]]).tocsr()
+            K = K + sp.csr_matrix((Kp.data, (gmap[Kp.row], gmap[Kp.col])), shape=(n_tot, n_tot))
+            for name in ("back", "leading"):
+                nodes = np.setdiff1d(pm.node_sets[name], face)
+                if name == "leading":
+                    nodes = np.setdiff1d(nodes, pm.node_sets["back"])    # back wins the shared edge
+                fixed_sets[name] = gmap[nodes]
+            self._gmap = gmap
+            f = np.concatenate([f, np.zeros(rest.size)])
+            self._b = {key: np.concatenate([v, np.zeros(rest.size)]) for key, v in self._b.items()}
+        self.n_tot = n_tot
+        self.K = K
+        self.f = f
+        fixed = np.concatenate(list(fixed_sets.values()))
+        free = np.setdiff1d(np.arange(n_tot), fixed)
+        Kff = K[free][:, free].tocsc()
+        Kfd = K[free][:, fixed]
+        lu = spla.splu(Kff)
+
+        def unit(*names):
+            v = np.zeros(n_tot)
+            for nm in names:
+                if nm in fixed_sets:
+                    v[fixed_sets[nm]] = 1.0
+            return v[fixed]
+
+        T_back = float(T_back_c)
+        const = unit("back") * T_back
+        self._x = {"f": lu.solve(f[free] + self._b["hole"][free] - Kfd @ const),
+                   "leading": lu.solve(self._b["leading"][free] - Kfd @ unit("leading")),
+                   "other": lu.solve(self._b["other"][free]),
+                   "journal": -lu.solve(Kfd @ unit("journal"))}
+        self._free, self._fixed, self._fixed_sets = free, fixed, fixed_sets
+        self._unit, self._T_back = unit, T_back
+
+    # ------------------------------------------------------------------ assembly
+    def _layer_dofs(self, conn: np.ndarray) -> np.ndarray:
+        n, M = self.mesh.n_nodes, self.M
+        lev = np.arange(M)
+        lo = conn[:, None, :] + n * lev[None, :, None]
+        return np.concatenate([lo, lo + n], axis=-1)              # (ne, M, 16): a at l, a at l+1
+
+    def _profiles(self, g: dict) -> dict:
+        """In-plane fields at the group's quadrature points (ne, nq)."""
+        conn, N, dN = g["conn"], g["N"], g["dN"]
+        he, pe = self.h[conn], self.p[conn]
+        hq = he @ N.T
+        gh = np.einsum("eqad,ea->eqd", dN, he)
+        gp = np.einsum("eqad,ea->eqd", dN, pe)
+        mu = np.exp(self.log_mu[conn] @ N.T)
+        inj = self.injection
+        if inj is not None:
+            w = (inj.pressure - self.p_inj[conn] @ N.T) * g["F"] / (4.0 * inj.viscosity * inj.length)
+        else:
+            w = np.zeros_like(hq)
+        return dict(h=hq, hy=gh[..., 0], G=-hq**2 * gp[..., 0] / (2 * mu),
+                    Gz=-hq**2 * gp[..., 1] / (2 * mu), mu=mu, w=w)
+
+    def _group_system(self, g: dict):
+        oil, U, M = self.oil, self.U, self.M
+        rc, k = oil.rho_cp, oil.conductivity
+        pr = self._profiles(g)
+        N, dN, wdet, Jinv = g["N"], g["dN"], g["wdet"], g["Jinv"]
+        ne, nq = wdet.shape
+        h, G, Gz = pr["h"], pr["G"], pr["Gz"]
+        dxi = 1.0 / M
+        # 1-D linear shape functions across a layer at its Gauss points: L (2 pts, 2 fns), dL/dξ
+        L = np.stack([1.0 - _XG, _XG], axis=-1)                   # (2, 2)
+        dL = np.array([-1.0, 1.0]) / dxi                           # (2,)
+        Ke = np.zeros((ne, M, 16, 16))
+        fe = np.zeros((ne, M, 16))
+        acc = dict(diss=0.0, shaft=0.0)
+        for lay in range(M):
+            for s, xs in enumerate(_XG):
+                xi = (lay + xs) * dxi
+                wx = _XW[s] * dxi
+                u = U * (1.0 - xi) + G * xi * (1.0 - xi)
+                wv = Gz * xi * (1.0 - xi)
+                uxi = -U + G * (1.0 - 2.0 * xi)
+                wxi = Gz * (1.0 - 2.0 * xi)
+                hom = -(U * pr["hy"] * xi * (1.0 - xi) ** 2 + pr["w"] * xi**2 * (3.0 - 2.0 * xi))
+                phi = pr["mu"] / h * (uxi**2 + wxi**2)                # h Φ per unit area and ξ
+                # 16 test/trial functions: index a + 8 i, value N_a L_i, gradients
+                Nl = (N[None, :, :, None] * L[s][None, None, None, :])          # (1, nq, 8, 2)
+                Nl = np.broadcast_to(Nl, (ne, nq, 8, 2)).reshape(ne, nq, 16, order="F")
+                adv_a = np.einsum("eqad,eqd->eqa", dN, np.stack([u, wv], -1))    # a·∇N_a
+                Avec = (adv_a[..., None] * L[s][None, None, None, :]).reshape(ne, nq, 16, order="F")
+                Dxi = np.broadcast_to((N[None, :, :, None] * dL[None, None, None, :]),
+                                      (ne, nq, 8, 2)).reshape(ne, nq, 16, order="F")
+                # operator on trial b: ρc_p h a·∇ + ρc_p hω ∂_ξ
+                Lb = rc * h[..., None] * Avec + rc * hom[..., None] * Dxi
+                wq = wdet * wx
+                Ke[:, lay] += np.einsum("eqa,eqb,eq->eab", Nl, Lb, wq)
+                Ke[:, lay] += np.einsum("eqa,eqb,eq->eab", Dxi, Dxi, k / h * wq)
+                fe[:, lay] += np.einsum("eqa,eq->ea", Nl, phi * wq)
+                # SUPG in the plane: τ (a·∇N_a) L_i × residual
+                amag = np.hypot(u, wv)
+                shat = np.stack([u, wv], -1) / np.maximum(amag, 1e-300)[..., None]
+                sgrad = np.abs(np.einsum("eqd,eqDd->eqD", shat, Jinv))
+                ht = 1.0 / np.maximum(sgrad.max(axis=-1), 1e-300)      # half the streamline length
+                kappa = k / rc
+                om = hom / h                                          # dξ/dt [1/s]
+                tau = 1.0 / np.sqrt((2.0 * amag / ht) ** 2 + (2.0 * om / dxi) ** 2
+                                    + (4.0 * kappa / (h * dxi) ** 2) ** 2)
+                # SUPG weight τ (a·∇)(N_a L_i) with the full (ȳ, z̄, ξ) velocity
+                Wt = tau[..., None] * (Avec + om[..., None] * Dxi)
+                Ke[:, lay] += np.einsum("eqa,eqb,eq->eab", Wt, Lb, wq)
+                fe[:, lay] += np.einsum("eqa,eq->ea", Wt, phi * wq)
+                acc["diss"] += float(np.sum(phi * wq))
+                tau_j = pr["mu"] * (U - G) / h                    # journal shear stress at ξ = 0
+                if lay == 0 and s == 0:
+                    acc["shaft"] += float(np.sum(tau_j * U * wdet))
+        return Ke, fe, acc
+
+    def _mass(self, geo: dict) -> sp.csr_matrix:
+        """Film-face mass matrix ∫ N_a N_b dA of the modelled film (n, n)."""
+        n = self.mesh.n_nodes
+        rows, cols, vals = [], [], []
+        for g in geo["groups"]:
+            Me = np.einsum("eq,qa,qb->eab", g["wdet"], g["N"], g["N"])
+            rows.append(np.repeat(g["conn"], 8, axis=1).ravel())
+            cols.append(np.tile(g["conn"], (1, 8)).ravel())
+            vals.append(Me.ravel())
+        return sp.csr_matrix((np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))),
+                             shape=(n, n))
+
+    def _hole_inflow(self, geo: dict) -> sp.csr_matrix:
+        """ρc_p w⁺ N_a N_b at the pad-face level (ξ = 1) over the holes, and its load ρc_p w⁺ T_inj."""
+        n, M, rc = self.mesh.n_nodes, self.M, self.oil.rho_cp
+        b = np.zeros(self.n_dof)
+        rows, cols, vals = [], [], []
+        self._inj = self._drain = 0.0
+        self._b_hole = b
+        if self.injection is not None:
+            for g in geo["groups"]:
+                pr = self._profiles(g)
+                wp = np.maximum(pr["w"], 0.0)
+                self._inj += float(np.sum(wp * g["wdet"]))
+                self._drain += float(np.sum(np.maximum(-pr["w"], 0.0) * g["wdet"]))
+                Me = rc * np.einsum("eq,qa,qb->eab", wp * g["wdet"], g["N"], g["N"])
+                dofs = g["conn"] + M * n
+                rows.append(np.repeat(dofs, 8, axis=1).ravel())
+                cols.append(np.tile(dofs, (1, 8)).ravel())
+                vals.append(Me.ravel())
+                np.add.at(b, dofs.ravel(), (rc * self.injection.temperature_c
+                                            * (wp * g["wdet"]) @ g["N"]).ravel())
+        if not rows:
+            return sp.csr_matrix((self.n_dof, self.n_dof))
+        return sp.csr_matrix((np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))),
+                             shape=(self.n_dof, self.n_dof))
+
+    def _edge_inflow(self, geo: dict):
+        """Upwind inflow flux on the edges at every ξ: matrix and the unit-temperature loads."""
+        n, M, U, rc = self.mesh.n_nodes, self.M, self.U, self.oil.rho_cp
+        dxi = 1.0 / M
+        L = np.stack([1.0 - _XG, _XG], axis=-1)
+        rows, cols, vals = [], [], []
+        b = {"leading": np.zeros(self.n_dof), "other": np.zeros(self.n_dof),
+             "hole": self._b_hole}
+        self._edges = {}
+        for name, lst in geo["edges"].items():
+            key = "leading" if name == "leading" else "other"
+            self._edges[name] = []
+            for e in lst:
+                conn, Ne, ax = e["conn"], e["N"], e["ax"]
+                hq = self.h[conn] @ Ne.T
+                gpn = np.einsum("eqa,ea->eq", e["dN"][..., ax], self.p[conn])
+                mu = np.exp(self.log_mu[conn] @ Ne.T)
+                Gn = -hq**2 * gpn / (2 * mu)
+                dofs = self._layer_dofs(conn)                       # (ne, M, 16)
+                for lay in range(M):
+                    for s, xs in enumerate(_XG):
+                        xi = (lay + xs) * dxi
+                        un = ((U * (1 - xi) if ax == 0 else 0.0) + Gn * xi * (1 - xi)) * e["sign"]
+                        q_in = np.maximum(-un, 0.0) * hq * e["dl"] * _XW[s] * dxi
+                        q_out = np.maximum(un, 0.0) * hq * e["dl"] * _XW[s] * dxi
+                        Nl = (Ne[:, :, None] * L[s][None, None, :]).reshape(Ne.shape[0], 16,
+                                                                           order="F")
+                        Be = rc * np.einsum("eq,qa,qb->eab", q_in, Nl, Nl)
+                        d = dofs[:, lay]
+                        rows.append(np.repeat(d, 16, axis=1).ravel())
+                        cols.append(np.tile(d, (1, 16)).ravel())
+                        vals.append(Be.ravel())
+                        np.add.at(b[key], d.ravel(), (rc * q_in @ Nl).ravel())
+                        self._edges[name].append((d, Nl, q_out, q_in))
+        Bm = sp.csr_matrix((np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))),
+                           shape=(self.n_dof, self.n_dof))
+        return Bm, b
+
+    # ------------------------------------------------------------------ solve
+    def solve(self, T_inlet_c: float) -> CrossFilmSolution:
+        """Temperature field for the leading-edge (groove) temperature ``T_inlet_c`` [°C]."""
+        T_amb = float(T_inlet_c) if self.T_ambient_c is None else float(self.T_ambient_c)
+        x = self._x
+        T = np.empty(self.n_tot)
+        T[self._fixed] = (self._unit("journal") * self.T_journal + self._unit("back") * self._T_back
+                          + self._unit("leading") * T_inlet_c)
+        T[self._free] = (x["f"] + T_inlet_c * x["leading"] + T_amb * x["other"]
+                         + self.T_journal * x["journal"])
+        # heat into journal and pad = −(reactions at their fixed dofs); the journal's slope in T_j
+        rhs_full = self.f + self._b["hole"] + T_inlet_c * self._b["leading"] + T_amb * self._b["other"]
+        r = self.K @ T - rhs_full
+        fs = self._fixed_sets
+        q_j = float(-r[fs["journal"]].sum())
+        q_p = float(-sum(r[fs[nm]].sum() for nm in ("back", "leading") if nm in fs))
+        Tj1 = np.zeros(self.n_tot)
+        Tj1[fs["journal"]] = 1.0
+        Tj1[self._free] = x["journal"]
+        slope = float(-(self.K @ Tj1)[fs["journal"]].sum())
+        return self._post(T, float(T_inlet_c), T_amb, q_j, slope, q_p)
+
+    def _post(self, T, T_inlet_c, T_amb, q_j, slope, q_p) -> CrossFilmSolution:
+        n, M, rc = self.mesh.n_nodes, self.M, self.oil.rho_cp
+        levels = T[:self.n_dof].reshape(M + 1, n).T                 # (n, M + 1)
+        T_pad = T[self._gmap] if self.pad is not None else None
+        wts = np.full(M + 1, 1.0 / M)
+        wts[[0, -1]] *= 0.5
+        T_mean = levels @ wts
+        af = self.mesh.area_factor
+        flows = {}
+        for name, lst in self._edges.items():
+            out = inn = hout = 0.0
+            T_in = T_inlet_c if name == "leading" else T_amb
+            for d, Nl, q_out, q_in in lst:
+                Tq = T[d] @ Nl.T
+                out += float(q_out.sum())
+                inn += float(q_in.sum())
+                hout += float(np.sum(q_out * Tq))
+            flows[name] = BoundaryFlow(outflow=af * out, inflow=af * inn,
+                                       T_out_c=hout / out if out > 0 else float("nan"),
+                                       T_in_c=T_in if inn > 0 else float("nan"))
+        diss = af * sum(a["diss"] for a in self._acc)
+        shaft = af * sum(a["shaft"] for a in self._acc)
+        inj = self.injection
+        T_wall = levels[:, -1].copy()
+        return CrossFilmSolution(
+            T_c=T_mean, T_inlet_c=T_inlet_c, dirichlet=np.zeros(0, dtype=np.int64),
+            leading=flows["leading"], trailing=flows["trailing"], side=flows["side"],
+            injected_flow=af * self._inj, drained_flow=af * self._drain,
+            T_drain_c=float(np.nan if self._drain == 0 else self._drain_temperature(T_wall)),
+            T_inj_c=inj.temperature_c if inj is not None else float("nan"),
+            dissipation=diss, dissipation_parts={"shear_and_poiseuille": diss, "jet": 0.0},
+            pressure_work=0.0, shaft_power=shaft, flow_work=0.0, heat_to_holes=0.0,
+            heat_to_pad=af * q_p, extra_source=0.0,
+            heat_to_journal=af * q_j, heat_stored=0.0,
+            T_max_c=float(levels.max()), T_mean_c=float(T_mean.mean()), area_factor=af,
+            rho_cp=rc, T_levels=levels, T_wall_c=T_wall, journal_heat_slope=af * slope,
+            T_pad_c=T_pad)
+
+    def _drain_temperature(self, T_wall: np.ndarray) -> float:
+        """Oil draining into a hole leaves at the pad-face temperature (flux-weighted)."""
+        num = den = 0.0
+        for g in _mesh_geometry(self.mesh, self.injection, 4)["groups"]:
+            wm = np.maximum(-self._profiles(g)["w"], 0.0) * g["wdet"]
+            num += float(np.sum(wm * (T_wall[g["conn"]] @ g["N"].T)))
+            den += float(np.sum(wm))
+        return num / den if den > 0 else float("nan")
