@@ -28,9 +28,10 @@ at the element scale). Over a hole the injected oil enters at T_inj through the 
 leading edge needs no decision.
 
 Discretisation: the Q8 film mesh times ``layers`` linear elements across (16-node elements),
-SUPG along the full velocity (u, w, dξ/dt = ω) with τ = [(2|a|/h̃)² + (2|ω|/Δξ)² + (4κ/(hΔξ)²)²]^(−1/2)
-(the cross-film conduction limits τ where the velocity vanishes, at the pad face), 3 × 3 × 2 Gauss points (composite rules in hole
-elements, as the averaged equation). The inlet, ambient and journal temperatures enter linearly, so
+SUPG along the full velocity (u, w, dξ/dt = ω) with
+τ = [(2|a|/h̃)² + (2|ω|/Δξ)² + (4κ/(hΔξ)²)²]^(−1/2) (the cross-film conduction limits τ where the
+velocity vanishes, at the pad face), 3 × 3 × 2 Gauss points (composite rules in hole elements, as
+the averaged equation). The inlet, ambient and journal temperatures enter linearly, so
 one factorisation serves the mixing iteration and the journal balance (superposition of four
 back-substitutions; the supply temperature on the pad backs is part of the constant load).
 """
@@ -43,8 +44,7 @@ import numpy as np
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
-from tpjb.film.energy import (BoundaryFlow, EnergySolution, Injection, OilThermal, _as_nodal,
-                              _edge_geometry, _mesh_geometry)
+from tpjb.film.energy import BoundaryFlow, EnergySolution, Injection, OilThermal, _as_nodal, _mesh_geometry
 from tpjb.mesh.film import FilmMesh
 
 _XG = np.array([0.5 - 0.5 / np.sqrt(3.0), 0.5 + 0.5 / np.sqrt(3.0)])   # 2-point Gauss on [0, 1]
@@ -289,7 +289,7 @@ class CrossFilmEnergy:
 
     def _edge_inflow(self, geo: dict):
         """Upwind inflow flux on the edges at every ξ: matrix and the unit-temperature loads."""
-        n, M, U, rc = self.mesh.n_nodes, self.M, self.U, self.oil.rho_cp
+        M, U, rc = self.M, self.U, self.oil.rho_cp
         dxi = 1.0 / M
         L = np.stack([1.0 - _XG, _XG], axis=-1)
         rows, cols, vals = [], [], []
