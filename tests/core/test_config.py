@@ -64,6 +64,9 @@ BAD = [
     ("pad_material.poisson_ratio", 0.5, "pad_material.poisson_ratio", "(-1, 0.5)"),
     ("mesh.axial", 1, "mesh.axial", "integer"),
     ("rotation", "sideways", "rotation", "one of"),
+    ("thermal.film_walls", "porous", "thermal.film_walls", "one of"),
+    ("thermal.pad_convection_w_m2k", -5.0, "thermal.pad_convection_w_m2k", "[0, inf]"),
+    ("thermal.pad_convection_faces", ["film"], "thermal.pad_convection_faces", "distinct faces"),
 ]
 
 
@@ -109,3 +112,17 @@ def test_missing_file_and_bad_mesh_override(tmp_path):
     with pytest.raises(ConfigError) as info:
         load_bearing(PAPER, mesh={"circumferentail": 10})
     assert info.value.field == "mesh.circumferentail"
+
+
+def test_convective_pads_need_a_wall_model_that_supports_them(paper_dict):
+    """thermal.pad_convection_w_m2k with film_walls: conductive is refused with the field named."""
+    from tpjb.bearing.ethd import solve_point_ethd
+
+    d = copy.deepcopy(paper_dict)
+    d["thermal"].update({"film_walls": "conductive", "pad_convection_w_m2k": 50.0})
+    d["mesh"].update({"circumferential": 8, "axial": 2, "radial": 1})
+    b = bearing_from_dict(d)
+    assert b.thermal.pad_convection == 50.0 and b.thermal.pad_convection_faces == ("back", "trailing", "side")
+    with pytest.raises(ConfigError) as info:
+        solve_point_ethd(b, speed_rpm=4500.0, load_n=1918.0, modes_per_pad=1)
+    assert info.value.field == "thermal.pad_convection_w_m2k"

@@ -84,9 +84,23 @@ CONDUCTIVE_REASON = (
     "Fillon's TEHD resolves the temperature across the film (docs/validation.md). Not tuned."
 )
 
-#: name → (physics, thermal.film_walls)
-VARIANTS = {"ethd": ("ethd", "adiabatic"), "thd": ("thd", "adiabatic"),
-            "ethd-conductive": ("ethd", "conductive")}
+CROSS_FILM_REASON = (
+    "cross-film energy equation with the dataset's modelling inputs (lambda = 1, convective pad faces "
+    "73.59 W/(m2 K)): within 4 C of Fillon's TEHD at 3000 and 4000 rpm (+1.7, -1.3 C) but +5.6 and "
+    "+4.1 C at 1000 and 2000 rpm, where it matches the measurement instead (-0.2, -2.0 C); "
+    "docs/validation.md. Not tuned."
+)
+
+#: the dataset's modelling inputs (ROSS's fillon_bearing(), provenance unstated; the dataset's
+#: ``ross_model_inputs_provenance_unstated``): hot-oil carry-over λ = 1 and convection of 73.59 W/(m² K)
+#: on the pads' back, trailing and side faces; tpjb computes the journal temperature from its heat
+#: balance instead of ROSS's fixed 49 °C
+DATASET_INPUTS = {"mixing": "carry_over", "hot_oil_carry_over": 1.0, "pad_convection": 73.59}
+
+#: name → (physics, thermal overrides)
+VARIANTS = {"ethd": ("ethd", {"film_walls": "adiabatic"}), "thd": ("thd", {"film_walls": "adiabatic"}),
+            "ethd-conductive": ("ethd", {"film_walls": "conductive"}),
+            "ethd-cross-film": ("ethd", {"film_walls": "cross_film", **DATASET_INPUTS})}
 
 
 def _solve(bearing, rpm: float, physics: str):
@@ -104,9 +118,9 @@ def peak_pad_temperature(result) -> float:
 
 def sweep(variant: str, mesh: dict | None = MESH_COARSE, bearing=None) -> list:
     """Solve the dataset's speeds in order with a variant of :data:`VARIANTS`; returns the results."""
-    physics, walls = VARIANTS[variant]
+    physics, overrides = VARIANTS[variant]
     b = bearing if bearing is not None else load_bearing(BEARING, mesh=mesh)
-    b = replace(b, thermal=replace(b.thermal, film_walls=walls))
+    b = replace(b, thermal=replace(b.thermal, **overrides))
     return [_solve(b, rpm, physics) for rpm in SPEEDS]
 
 
@@ -182,9 +196,28 @@ def test_peak_temperature_rises_from_1000_to_4000_rpm(coarse, physics):
     assert T[-1] > T[0]
 
 
-def test_conductive_peak_temperature_monotone_in_speed(coarse):
-    T = [peak_pad_temperature(r) for r in coarse["ethd-conductive"]]
-    assert np.all(np.diff(T) > 1.0), T                  # measured steps of 3-4 K
+@pytest.mark.parametrize("variant", ["ethd-conductive", "ethd-cross-film"])
+def test_peak_temperature_monotone_in_speed(coarse, variant):
+    T = [peak_pad_temperature(r) for r in coarse[variant]]
+    assert np.all(np.diff(T) > 1.0), T                  # measured steps of 3-4 K and 6-8 K
+
+
+def test_cross_film_within_the_measurement_bar(coarse):
+    """ROSS's bar against the measurement (±8 °C; measured −0.2, −2.0, −2.6, −4.9 °C) and ±6 °C
+    against Fillon's TEHD (measured +5.6, +4.1, +1.7, −1.3 °C)."""
+    for row, r in zip(TABLE, coarse["ethd-cross-film"], strict=True):
+        T = peak_pad_temperature(r)
+        assert abs(T - row["Tpad_max_measured_C"]) <= 8.0, (row["speed_rpm"], T)
+        assert abs(T - row["Tpad_max_TEHD_Fillon1992_C"]) <= 6.0, (row["speed_rpm"], T)
+
+
+def test_cross_film_pads_take_what_the_film_gives(coarse):
+    """Perfect contact: pad face = film wall temperature, and the pad solid stays between the supply
+    temperature and the film's maximum."""
+    for r in coarse["ethd-cross-film"]:
+        th = r.thermal
+        assert max(th["pad_solid_max_temperature_c"]) <= r.T_max_c + 1e-6
+        assert min(th["heat_into_pads_w"]) > 0.0
 
 
 @pytest.mark.xfail(strict=False, reason="the adiabatic film's peak is speed-independent to ~1 C "
@@ -211,7 +244,8 @@ def test_ethd_peak_temperature_monotone_in_speed(coarse):
 @pytest.mark.parametrize("physics", [
     pytest.param("ethd", marks=pytest.mark.xfail(strict=False, reason=GAP_REASON)),
     pytest.param("thd", marks=pytest.mark.xfail(strict=False, reason=GAP_REASON)),
-    pytest.param("ethd-conductive", marks=pytest.mark.xfail(strict=False, reason=CONDUCTIVE_REASON))])
+    pytest.param("ethd-conductive", marks=pytest.mark.xfail(strict=False, reason=CONDUCTIVE_REASON)),
+    pytest.param("ethd-cross-film", marks=pytest.mark.xfail(strict=False, reason=CROSS_FILM_REASON))])
 def test_within_4C_of_fillon_tehd(coarse, physics):
     print("\n" + error_table({physics: coarse[physics]}))
     for row, r in zip(TABLE, coarse[physics], strict=True):

@@ -82,8 +82,9 @@ class ThermalState:
 
     @property
     def T_max_c(self) -> float:
-        """Maximum film temperature over all pads [°C]."""
-        return float(self.T.max())
+        """Maximum film temperature over all pads [°C] (across the film too, for the cross-film
+        model, whose ``T`` holds the thickness-averaged field)."""
+        return float(max(self.T.max(), max(e.T_max_c for e in self.energies)))
 
     @property
     def T_mean_c(self) -> float:

@@ -45,6 +45,9 @@ class BearingThermalGrowth:
 
     def __init__(self, bearing: Bearing, robin: dict[str, float] | None = None) -> None:
         self.bearing = bearing
+        th = bearing.thermal
+        if robin is None and th.pad_convection is not None:
+            robin = dict.fromkeys(th.pad_convection_faces, th.pad_convection)
         self.mesh = build_pad_mesh(film_mesh_for(bearing), pad_clearance=bearing.pad_clearance,
                                    assembled_clearance=bearing.assembled_clearance,
                                    thickness=bearing.pads.thickness, n_radial=bearing.mesh.radial)
@@ -91,6 +94,12 @@ class ConductiveWalls:
 
         b = growth_model.bearing
         self.model = growth_model
+        if growth_model.robin:
+            from tpjb.config.errors import ConfigError
+
+            raise ConfigError("thermal.pad_convection_w_m2k", b.thermal.pad_convection,
+                              "convective pad faces are not supported with film_walls: conductive "
+                              "(use adiabatic or cross_film)")
         if growth_model.coupled is None:
             alpha_ref = (2.0 / 3.0) * self.NUSSELT * b.oil.conductivity / b.assembled_clearance
             growth_model.coupled = FilmCoupledConduction(growth_model.mesh,
@@ -175,8 +184,10 @@ class CrossFilmWalls:
         self.layers = int(layers)
         self.n_pads, self.n_film = n_pads, n_film_nodes
         if getattr(growth_model, "contact_pad", None) is None:
-            growth_model.contact_pad = PadConduction(growth_model.mesh, b.pad_material.conductivity,
-                                                     dirichlet=("leading", "back"))
+            robin = growth_model.robin
+            growth_model.contact_pad = PadConduction(
+                growth_model.mesh, b.pad_material.conductivity,
+                dirichlet=tuple(f for f in ("leading", "back") if f not in robin), robin=robin)
         self.pad = growth_model.contact_pad
         self.reset()
 

@@ -99,6 +99,8 @@ class Thermal:
     mixing: str = "supply"                         # "supply" | "carry_over"
     hot_oil_carry_over: float = 0.8                # λ for mixing = carry_over
     film_walls: str = "adiabatic"                  # ETHD: "adiabatic" (paper) | "conductive" | "cross_film"
+    pad_convection: float | None = None            # h [W/(m² K)] of convective pad faces; None = paper's
+    pad_convection_faces: tuple[str, ...] = ("back", "trailing", "side")   # faces it applies to
 
 
 @dataclass(frozen=True)
@@ -350,7 +352,16 @@ def _parse_mesh(d: Any, p: str, injection: Injection | None) -> MeshSpec:
 def _parse_thermal(d: Any) -> Thermal:
     p = "thermal"
     check_keys(d, p, [], ["reference_temperature_c", "shaft_expansion_1_k", "mixing", "hot_oil_carry_over",
-                          "film_walls"])
+                          "film_walls", "pad_convection_w_m2k", "pad_convection_faces"])
+    h_conv = d.get("pad_convection_w_m2k")
+    if h_conv is not None:
+        h_conv = check_number(h_conv, f"{p}.pad_convection_w_m2k", lo=0.0)
+    faces = d.get("pad_convection_faces", ["back", "trailing", "side"])
+    allowed = ["back", "trailing", "side", "leading"]
+    if (not isinstance(faces, (list, tuple)) or not faces
+            or any(f not in allowed for f in faces) or len(set(faces)) != len(faces)):
+        raise ConfigError(f"{p}.pad_convection_faces", faces,
+                          f"must be a non-empty list of distinct faces from {allowed}")
     tref = d.get("reference_temperature_c")
     if tref is not None:
         tref = check_number(tref, f"{p}.reference_temperature_c", lo=-273.15, lo_open=True)
@@ -359,7 +370,8 @@ def _parse_thermal(d: Any) -> Thermal:
                    mixing=choice(d, "mixing", p, ["supply", "carry_over"], default="supply"),
                    hot_oil_carry_over=number(d, "hot_oil_carry_over", p, lo=0.0, hi=1.0, default=0.8),
                    film_walls=choice(d, "film_walls", p, ["adiabatic", "conductive", "cross_film"],
-                                     default="adiabatic"))
+                                     default="adiabatic"),
+                   pad_convection=h_conv, pad_convection_faces=tuple(faces))
 
 
 def _check_mesh_symmetry(b: Bearing) -> None:
