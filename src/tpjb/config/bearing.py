@@ -101,6 +101,7 @@ class Thermal:
     film_walls: str = "adiabatic"                  # ETHD: "adiabatic" (paper) | "conductive" | "cross_film"
     pad_convection: float | None = None            # h [W/(m² K)] of convective pad faces; None = paper's
     pad_convection_faces: tuple[str, ...] = ("back", "trailing", "side")   # faces it applies to
+    cross_film_layers: int = 8                     # linear elements across the film (cross_film)
 
 
 @dataclass(frozen=True)
@@ -352,7 +353,8 @@ def _parse_mesh(d: Any, p: str, injection: Injection | None) -> MeshSpec:
 def _parse_thermal(d: Any) -> Thermal:
     p = "thermal"
     check_keys(d, p, [], ["reference_temperature_c", "shaft_expansion_1_k", "mixing", "hot_oil_carry_over",
-                          "film_walls", "pad_convection_w_m2k", "pad_convection_faces"])
+                          "film_walls", "pad_convection_w_m2k", "pad_convection_faces",
+                          "cross_film_layers"])
     h_conv = d.get("pad_convection_w_m2k")
     if h_conv is not None:
         h_conv = check_number(h_conv, f"{p}.pad_convection_w_m2k", lo=0.0)
@@ -371,7 +373,8 @@ def _parse_thermal(d: Any) -> Thermal:
                    hot_oil_carry_over=number(d, "hot_oil_carry_over", p, lo=0.0, hi=1.0, default=0.8),
                    film_walls=choice(d, "film_walls", p, ["adiabatic", "conductive", "cross_film"],
                                      default="adiabatic"),
-                   pad_convection=h_conv, pad_convection_faces=tuple(faces))
+                   pad_convection=h_conv, pad_convection_faces=tuple(faces),
+                   cross_film_layers=integer(d, "cross_film_layers", p, lo=2, hi=64, default=8))
 
 
 def _check_mesh_symmetry(b: Bearing) -> None:
