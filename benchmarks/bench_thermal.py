@@ -14,6 +14,7 @@ Targets (issue 4): THD ≤ 2 s and ETHD ≤ 5 s per point on one core.
     python benchmarks/bench_thermal.py                       # the issue's 8 points, 3 repeats
     python benchmarks/bench_thermal.py --pressures 0,20,40 --repeats 1   # also the 20 bar rows
     python benchmarks/bench_thermal.py --mesh 20,6,2 --repeats 1         # coarse test mesh
+    python benchmarks/bench_thermal.py --physics ethd --film-walls cross_film --repeats 1
 """
 
 import os
@@ -26,6 +27,7 @@ import json  # noqa: E402
 import statistics  # noqa: E402
 import time  # noqa: E402
 import warnings  # noqa: E402
+from dataclasses import replace  # noqa: E402
 from pathlib import Path  # noqa: E402
 
 from tpjb.bearing.ethd import thermal_growth_model  # noqa: E402
@@ -60,12 +62,15 @@ def main() -> None:
     ap.add_argument("--repeats", type=int, default=3)
     ap.add_argument("--mesh", default=None, help="circumferential,axial,radial (default: the file's)")
     ap.add_argument("--json", default=None, help="write the rows to this JSON file")
+    ap.add_argument("--film-walls", default="adiabatic", choices=["adiabatic", "conductive", "cross_film"],
+                    help="thermal.film_walls of the ETHD solves (docs/theory/energy.md §10-11)")
     args = ap.parse_args()
     mesh = None
     if args.mesh:
         c, a, r = (int(v) for v in args.mesh.split(","))
         mesh = {"circumferential": c, "axial": a, "radial": r}
     bearing = load_bearing(BEARING, mesh=mesh)
+    bearing = replace(bearing, thermal=replace(bearing.thermal, film_walls=args.film_walls))
     speeds = [float(v) for v in args.speeds_rpm.split(",")]
     pressures = [float(v) for v in args.pressures.split(",")]
     m = bearing.mesh
