@@ -253,3 +253,27 @@ if __name__ == "__main__":      # the tables of docs/validation.md
               f"{np.round(per_pad, 4).tolist()}, bearing {total:.4f}; dissipation "
               f"{sum(r.thermal['dissipation_w']):.1f} W, heat into pads "
               f"{sum(r.thermal.get('heat_into_pads_w') or [0.0]):.1f} W")
+
+
+@pytest.fixture(scope="module")
+def cross_film_9000():
+    b = load_bearing(BEARING, mesh=MESHES["coarse"])
+    b = replace(b, thermal=replace(b.thermal, film_walls="cross_film"))
+    return {p: _solve(b, 9000.0, p, "ethd") for p in (0.0, 40.0)}
+
+
+def test_cross_film_converges_balances_and_keeps_the_trends(cross_film_9000):
+    """Temperature resolved across the film (docs/theory/energy.md §11) at 9000 rpm, 0 and 40 bar,
+    coarse 20 x 6 mesh: converges (measured 9 outer iterations each, where the averaged film needs
+    the retry at 40 bar); Φ = enthalpy out + heat to pads and journal per pad within 2 % on this mesh
+    (measured ≤ 1.34 %; ≤ 0.85 % on the paper mesh, closing note of session 2); and the paper's trends:
+    injection lowers T_mean and h_min and tilts the loaded pad more."""
+    r0, r40 = cross_film_9000[0.0], cross_film_9000[40.0]
+    for r in (r0, r40):
+        assert r.converged, r.message
+        assert r.thermal["film_walls"] == "cross_film"
+        assert np.all(np.abs(r.thermal["energy_residual"]) < 2.0 * BALANCE_TOL), r.thermal["energy_residual"]
+        assert min(r.thermal["heat_into_pads_w"]) > 0.0
+    assert r40.T_mean_c < r0.T_mean_c
+    assert r40.h_min < r0.h_min
+    assert r40.pad_tilts[LOADED_PAD] > r0.pad_tilts[LOADED_PAD]
