@@ -514,9 +514,9 @@ class FilmEnergy:
         self._Kfd = self.K[self.free][:, self.dirichlet]
         self._lu = spla.splu(self.K[self.free][:, self.free].tocsc())
         if self.inflow == "weak":      # T = x_f + T_in x_lead + T_amb x_other: mixing needs no solve
-            self._x = {key: self._lu.solve(v) for key, v in
-                       (("f", self.f), ("leading", self._b_inflow["leading"]),
-                        ("other", self._b_inflow["other"]))}
+            X = self._lu.solve(np.column_stack([self.f, self._b_inflow["leading"],
+                                                self._b_inflow["other"]]))
+            self._x = {"f": X[:, 0], "leading": X[:, 1], "other": X[:, 2]}
 
     # ------------------------------------------------------------------ fields at quadrature points
     def _gauss_fields(self, base: dict[str, np.ndarray]) -> dict[str, np.ndarray]:

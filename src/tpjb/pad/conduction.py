@@ -139,6 +139,32 @@ class PadConduction:
         ambient : Robin face → ambient temperature T_∞.
         face_values : temperatures of other Dirichlet faces (``trailing=…``, ``side=…``).
         """
+        T, f = self._boundary_values(film, leading, back, ambient, face_values)
+        T[self.free] = self._factor.solve(f[self.free] - self._Kfd @ T[self.fixed])
+        return self._post(T, f, ambient)
+
+    def solve_many(self, *, film: np.ndarray, leading: np.ndarray | float | None = None,
+                   back: float | None = None,
+                   ambient: dict[str, float] | None = None) -> list[PadTemperature]:
+        """:meth:`solve` for several pads at once (one multi-right-hand-side back-substitution).
+
+        film : (P, n_film_nodes); leading : (P,) or a scalar; back : scalar; ambient as :meth:`solve`.
+        """
+        film = np.atleast_2d(np.asarray(film, dtype=float))
+        P = film.shape[0]
+        lead = np.broadcast_to(np.asarray(0.0 if leading is None else leading, dtype=float), (P,))
+        parts = [self._boundary_values(film[k], None if leading is None else lead[k], back, ambient, {})
+                 for k in range(P)]
+        rhs = np.column_stack([f[self.free] - self._Kfd @ T[self.fixed] for T, f in parts])
+        X = self._factor.solve(rhs)
+        out = []
+        for k, (T, f) in enumerate(parts):
+            T[self.free] = X[:, k]
+            out.append(self._post(T, f, ambient))
+        return out
+
+    def _boundary_values(self, film, leading, back, ambient, face_values):
+        """Nodal vector with the Dirichlet values set, and the Robin load f."""
         m = self.mesh
         values = dict(face_values, leading=leading, back=back)
         T = np.zeros(m.n_nodes)
@@ -161,8 +187,11 @@ class PadConduction:
             if name not in ambient:
                 raise ValueError(f"ambient[{name!r}]: ambient temperature required for Robin face")
             f += ambient[name] * self._robin_load[name]
-        rhs = f[self.free] - self._Kfd @ T[self.fixed]
-        T[self.free] = self._factor.solve(rhs)
+        return T, f
+
+    def _post(self, T: np.ndarray, f: np.ndarray, ambient) -> PadTemperature:
+        m = self.mesh
+        ambient = dict(ambient or {})
         r = self.K @ T - f                                   # heat into the pad at fixed nodes
         heat = {}
         for k, name in enumerate(self.dirichlet):

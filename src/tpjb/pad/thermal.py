@@ -208,14 +208,10 @@ class PadThermoElastic:
         n_pads = Tf.shape[0]
         Tl = np.broadcast_to(np.asarray(leading_temperature, dtype=float), (n_pads,))
         dirichlet = self.conduction.dirichlet
-        temps = []
-        for k in range(n_pads):  # a handful of pads; each solve reuses the factorisation
-            kw = {}
-            if "leading" in dirichlet:
-                kw["leading"] = Tl[k]
-            if "back" in dirichlet:
-                kw["back"] = supply_temperature
-            temps.append(self.conduction.solve(film=Tf[k], ambient=ambient, **kw))
+        # all pads in one multi-right-hand-side back-substitution of the shared factorisation
+        temps = self.conduction.solve_many(
+            film=Tf, leading=Tl if "leading" in dirichlet else None,
+            back=supply_temperature if "back" in dirichlet else None, ambient=ambient)
         radial = self.distortion.radial_film_many(np.stack([t.temperature for t in temps]))
         return PadThermalState(radial_film=radial,
                                heat_from_film=np.array([t.heat_from_film_full for t in temps]),
