@@ -147,3 +147,20 @@ def test_centred_full_film_identities():
     s2 = np.max(np.abs(K2))
     assert abs(K2[0, 1] - 0.5 * Om * C2[0, 0]) < 2e-3 * s2
     assert abs(C2[0, 1]) < 1e-10 * np.max(np.abs(C2))
+
+
+def test_swift_stieber_on_a_load_between_pads_bearing():
+    """The tilt scan of a load-between-pads bearing reaches positions where every pad diverges and
+    the film has no pressure anywhere; the Swift–Stieber solver must return p = 0 there (it raised).
+    Reference: with so little cavitation at equilibrium Swift–Stieber and Gumbel agree — h_min and
+    e/C_b within 0.1 % (measured 6e-5) on the Fillon bearing at 4000 rpm, 10 kN."""
+    from tpjb.bearing.solve import solve_point
+    from tpjb.config import load_bearing
+
+    b = load_bearing("config/bearings/fillon-1992.yaml",
+                     mesh={"circumferential": 12, "axial": 4, "radial": 1})
+    r = solve_point(b, speed_rpm=4000.0, load_n=10_000.0, cavitation="reynolds")
+    g = solve_point(b, speed_rpm=4000.0, load_n=10_000.0, cavitation="gumbel")
+    assert r.converged, r.message
+    assert r.h_min == pytest.approx(g.h_min, rel=1e-3)
+    assert r.eccentricity_ratio == pytest.approx(g.eccentricity_ratio, rel=1e-3)

@@ -315,5 +315,10 @@ def _active_set(band: BandedAssembler, ab: np.ndarray, f: np.ndarray, x0: np.nda
             return x, free, factor, it
         free = new_free
         if not free.any():
-            raise FloatingPointError("Reynolds cavitation: the whole film cavitated")
+            if np.all(f <= 0.0):
+                # no pressure anywhere solves the complementarity problem (every pad diverging,
+                # e.g. a tilt scan position): p = 0, λ = −f ≥ 0
+                factor = BandedCholesky(band.constrain(ab, np.ones(n, dtype=bool)), blocks)
+                return np.zeros(n), free, factor, it
+            free = f > 0.0                 # a transient of the iteration: restart from the load
     raise FloatingPointError(f"Reynolds cavitation: active set did not settle in {max_iter} iterations")
