@@ -324,7 +324,8 @@ def fields_dataarrays(fields: Any) -> dict[str, xr.DataArray]:
              "y": ("m", "node circumferential coordinate from the leading edge"),
              "pressure": ("Pa", "film pressure"), "film_thickness": ("m", "film thickness"),
              "h": ("m", "film thickness"), "temperature": ("degree_Celsius", "film temperature"),
-             "T": ("degree_Celsius", "film temperature"), "p": ("Pa", "film pressure")}
+             "T": ("degree_Celsius", "film temperature"), "p": ("Pa", "film pressure"),
+             "temperature_pad_face": ("degree_Celsius", "oil temperature at the pad face")}
     try:
         if isinstance(fields, Mapping):
             arrays = {k: np.asarray(v, dtype=float) for k, v in fields.items() if v is not None}

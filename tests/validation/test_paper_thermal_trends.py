@@ -274,6 +274,9 @@ def test_cross_film_converges_balances_and_keeps_the_trends(cross_film_9000):
         assert r.thermal["film_walls"] == "cross_film"
         assert np.all(np.abs(r.thermal["energy_residual"]) < 2.0 * BALANCE_TOL), r.thermal["energy_residual"]
         assert min(r.thermal["heat_into_pads_w"]) > 0.0
+        lev = r.fields["temperature_levels"]                    # (pads, nodes, layers + 1)
+        np.testing.assert_allclose(lev[..., -1], r.fields["temperature_pad_face"])
+        assert lev.max() == pytest.approx(r.T_max_c)
     assert r40.T_mean_c < r0.T_mean_c
     assert r40.h_min < r0.h_min
     assert r40.pad_tilts[LOADED_PAD] > r0.pad_tilts[LOADED_PAD]

@@ -430,5 +430,8 @@ def solve_point_thd(bearing, *, speed_rpm: float, load_n: float, load_angle_deg:
         })
         result.fields["thermal_distortion"] = g.pad_radial.copy()
     result.fields["temperature"] = th.T.copy()
+    if getattr(th.energies[0], "T_levels", None) is not None:     # cross-film model
+        result.fields["temperature_levels"] = np.stack([e.T_levels for e in th.energies])
+        result.fields["temperature_pad_face"] = np.stack([e.T_wall_c for e in th.energies])
     result.wall_time = time.perf_counter() - t0
     return result
