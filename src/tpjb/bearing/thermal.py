@@ -184,8 +184,10 @@ def thermal_equilibrium(model: BearingModel, *, surface_speed: float, load: floa
         solves (plain relaxation). On the paper bearing at 9000 rpm, 40 bar (ETHD) 2 transits
         converge in 22 iterations where steady solves keep a 2 K limit cycle.
     pseudo_time_after : outer iterations solved steady before the pseudo-time steps start.
-    walls : conductive-wall state (:class:`tpjb.bearing.thermoelastic.ConductiveWalls`) or None for
-        the adiabatic film: its ``energy_options(k)`` enter every energy solve, ``update`` solves the
+    walls : two-way wall state (:class:`tpjb.bearing.thermoelastic.ConductiveWalls`, whose
+        ``energy_options(k)`` enter every averaged energy solve, or
+        :class:`~tpjb.bearing.thermoelastic.CrossFilmWalls`, whose ``make_energy`` builds the
+        cross-film equation) or None for the adiabatic film: ``update`` solves the
         film-coupled pad conduction after every temperature update, and its journal temperature is
         the shaft temperature passed to ``growth``; convergence then also needs the pad-face and
         journal temperatures to settle (``tol_temperature``).
@@ -249,7 +251,8 @@ def thermal_equilibrium(model: BearingModel, *, surface_speed: float, load: floa
                                p_injection=st.p_raw[k], T_guess=T[k] if it > 1 else None,
                                leading_hint=hints[k], **opts_it,
                                **({"time_step": dt_pseudo, "T_previous_c": T_prev[k]} if steps else {}),
-                               **(walls.energy_options(k) if walls is not None else {}))
+                               **(walls.energy_options(k) if hasattr(walls, "energy_options")
+                                  else {}))
                     for k in range(P)]
         hints = [getattr(fe, "dirichlet_leading", None) for fe in pads]
         with warnings.catch_warnings():          # starvation is reported once, at the end
@@ -356,7 +359,7 @@ def solve_point_thd(bearing, *, speed_rpm: float, load_n: float, load_angle_deg:
     S.bearing_model(solved, "coarse")
     t0 = time.perf_counter()
     last_growth: list[Any] = []
-    walls = getattr(thermal_growth, "energy_options", None) and thermal_growth
+    walls = thermal_growth if hasattr(thermal_growth, "update") else None   # two-way wall models
     if walls:
         options["walls"] = walls
     if thermal_growth is not None:

@@ -61,14 +61,24 @@ class BearingThermalGrowth:
 
     def growth(self, T_film: np.ndarray, T_mix: np.ndarray, T_shaft: float) -> ThermalGrowth:
         """Thermal film-thickness change for film temperatures (P, n) and mixing temperatures (P,) [°C]."""
-        b = self.bearing
-        Ts = b.oil.supply_temperature_c
+        Ts = self.bearing.oil.supply_temperature_c
         st = self.pads.solve(T_film, T_mix, Ts, ambient=dict.fromkeys(self.robin, Ts))
+        return self.combine(st.radial_film, T_shaft, st.pad_max_temperature, st.heat_from_film)
+
+    def from_pad_temperatures(self, T_pad: np.ndarray, T_shaft: float,
+                              heat_into_pads: np.ndarray) -> ThermalGrowth:
+        """Thermal film-thickness change for given nodal pad temperatures (P, n_pad_nodes) [°C]."""
+        radial = self.pads.distortion.radial_film_many(T_pad)
+        return self.combine(radial, T_shaft, T_pad.max(axis=1), heat_into_pads)
+
+    def combine(self, pad_radial: np.ndarray, T_shaft: float, pad_max: np.ndarray,
+                heat_into_pads: np.ndarray) -> ThermalGrowth:
+        """Pad distortion (P, n) and the shaft's growth at ``T_shaft`` as one :class:`ThermalGrowth`."""
+        b = self.bearing
         dR = shaft_thermal_growth(b.journal_radius, b.thermal.shaft_expansion, T_shaft, self.T_ref)
-        return ThermalGrowth(extra_thickness=st.radial_film - dR, pad_radial=st.radial_film,
-                             shaft_growth=dR, shaft_temperature_c=float(T_shaft),
-                             pad_max_temperature_c=st.pad_max_temperature,
-                             heat_into_pads_w=st.heat_from_film)
+        return ThermalGrowth(extra_thickness=pad_radial - dR, pad_radial=pad_radial, shaft_growth=dR,
+                             shaft_temperature_c=float(T_shaft), pad_max_temperature_c=pad_max,
+                             heat_into_pads_w=np.asarray(heat_into_pads))
 
 
 class ConductiveWalls:
@@ -153,14 +163,8 @@ class ConductiveWalls:
     def growth(self, T_film: np.ndarray, T_mix: np.ndarray, T_shaft: float) -> ThermalGrowth:
         """Thermal film-thickness change from the coupled pad temperatures and T_j (the arguments
         are those of :meth:`BearingThermalGrowth.growth`; ``T_shaft`` is ignored for T_j)."""
-        b = self.model.bearing
-        radial = self.model.pads.distortion.radial_film_many(self.T_pad)
-        dR = shaft_thermal_growth(b.journal_radius, b.thermal.shaft_expansion, self.T_journal,
-                                  self.model.T_ref)
         heat = self.last.heat_from_film if self.last is not None else np.zeros(self.n_pads)
-        return ThermalGrowth(extra_thickness=radial - dR, pad_radial=radial, shaft_growth=dR,
-                             shaft_temperature_c=float(self.T_journal),
-                             pad_max_temperature_c=self.T_pad.max(axis=1), heat_into_pads_w=heat)
+        return self.model.from_pad_temperatures(self.T_pad, self.T_journal, heat)
 
 
 class CrossFilmWalls:
@@ -173,6 +177,8 @@ class CrossFilmWalls:
     conditions) with the journal temperature T_j at ξ = 0. :meth:`update` then sets T_j so that the
     journal takes no net heat — exact for the current film, which is affine in T_j — and keeps the
     pad temperatures for the thermal distortion. The journal temperature is relaxed with the film's.
+    The cross-film equation takes no pseudo-time steps: the counter-flow it resolves is what the
+    averaged film needs them for (9–10 outer iterations on the paper bearing without).
     """
 
     def __init__(self, growth_model: BearingThermalGrowth, n_pads: int, n_film_nodes: int,
@@ -208,10 +214,6 @@ class CrossFilmWalls:
                                T_back_c=float(self.model.bearing.oil.supply_temperature_c),
                                p_injection=kw.get("p_injection"))
 
-    def energy_options(self, k: int) -> dict:
-        """No keywords for the averaged equation (the cross-film one is built by :meth:`make_energy`)."""
-        return {}
-
     def update(self, T_film: np.ndarray, T_mix: np.ndarray, energies: list,
                solutions: list | None = None) -> float:
         """New T_j from the journal's heat balance; the largest change of a pad-face temperature or
@@ -237,11 +239,4 @@ class CrossFilmWalls:
 
     def growth(self, T_film: np.ndarray, T_mix: np.ndarray, T_shaft: float) -> ThermalGrowth:
         """Thermal film-thickness change from the last pad temperatures and T_j."""
-        b = self.model.bearing
-        radial = self.model.pads.distortion.radial_film_many(self.pad_T)
-        dR = shaft_thermal_growth(b.journal_radius, b.thermal.shaft_expansion, self.T_journal,
-                                  self.model.T_ref)
-        return ThermalGrowth(extra_thickness=radial - dR, pad_radial=radial, shaft_growth=dR,
-                             shaft_temperature_c=float(self.T_journal),
-                             pad_max_temperature_c=self.pad_T.max(axis=1),
-                             heat_into_pads_w=np.asarray(self.last_heat))
+        return self.model.from_pad_temperatures(self.pad_T, self.T_journal, self.last_heat)

@@ -109,11 +109,12 @@ class CrossFilmEnergy:
         M = self.M
         self.n_dof = n * (M + 1)
         geo = _mesh_geometry(mesh, injection, hole_subcells)
+        self._groups = [(g, self._profiles(g)) for g in geo["groups"]]   # fields at the points
         rows, cols, vals = [], [], []
         f = np.zeros(self.n_dof)
         self._acc = []          # per group: what the post-processing integrates
-        for g in geo["groups"]:
-            Ke, fe, info = self._group_system(g)
+        for g, pr in self._groups:
+            Ke, fe, info = self._group_system(g, pr)
             dofs = self._layer_dofs(g["conn"])                     # (ne, M, 16)
             rows.append(np.repeat(dofs, 16, axis=-1).ravel())
             cols.append(np.tile(dofs, (1, 1, 16)).ravel())
@@ -123,7 +124,7 @@ class CrossFilmEnergy:
         # hole inflow at the pad face (ξ = 1): ρc_p w⁺ (T − T_inj), and the pad-face heat flux
         K = sp.csr_matrix((np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))),
                           shape=(self.n_dof, self.n_dof))
-        K = K + self._hole_inflow(geo)
+        K = K + self._hole_inflow()
         B, self._b = self._edge_inflow(geo)
         K = (K + B).tocsr()
         # perfect contact with the pad: append the pad's non-face nodes and add its conduction
@@ -151,8 +152,7 @@ class CrossFilmEnergy:
             f = np.concatenate([f, np.zeros(rest.size)])
             # Robin faces exchange with the ambient at T_back_c (the supply temperature)
             self._robin_K = sp.csr_matrix(pad.K - pad.K_conduction)
-            self._robin_f = sum((v for v in pad._robin_load.values()), np.zeros(pm.n_nodes)) \
-                * float(T_back_c)
+            self._robin_f = sum(pad.robin_load.values(), np.zeros(pm.n_nodes)) * float(T_back_c)
             np.add.at(f, gmap, self._robin_f)
             self._b = {key: np.concatenate([v, np.zeros(rest.size)]) for key, v in self._b.items()}
         self.n_tot = n_tot
@@ -234,10 +234,9 @@ class CrossFilmEnergy:
         return dict(h=hq, hy=gh[..., 0], G=-hq**2 * gp[..., 0] / (2 * mu),
                     Gz=-hq**2 * gp[..., 1] / (2 * mu), mu=mu, w=w)
 
-    def _group_system(self, g: dict):
+    def _group_system(self, g: dict, pr: dict):
         oil, U, M = self.oil, self.U, self.M
         rc, k = oil.rho_cp, oil.conductivity
-        pr = self._profiles(g)
         N, dN, wdet, Jinv = g["N"], g["dN"], g["wdet"], g["Jinv"]
         ne, nq = wdet.shape
         h, G, Gz = pr["h"], pr["G"], pr["Gz"]
@@ -290,19 +289,7 @@ class CrossFilmEnergy:
                     acc["shaft"] += float(np.sum(tau_j * U * wdet))
         return Ke, fe, acc
 
-    def _mass(self, geo: dict) -> sp.csr_matrix:
-        """Film-face mass matrix ∫ N_a N_b dA of the modelled film (n, n)."""
-        n = self.mesh.n_nodes
-        rows, cols, vals = [], [], []
-        for g in geo["groups"]:
-            Me = np.einsum("eq,qa,qb->eab", g["wdet"], g["N"], g["N"])
-            rows.append(np.repeat(g["conn"], 8, axis=1).ravel())
-            cols.append(np.tile(g["conn"], (1, 8)).ravel())
-            vals.append(Me.ravel())
-        return sp.csr_matrix((np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))),
-                             shape=(n, n))
-
-    def _hole_inflow(self, geo: dict) -> sp.csr_matrix:
+    def _hole_inflow(self) -> sp.csr_matrix:
         """ρc_p w⁺ N_a N_b at the pad-face level (ξ = 1) over the holes, and its load ρc_p w⁺ T_inj."""
         n, M, rc = self.mesh.n_nodes, self.M, self.oil.rho_cp
         b = np.zeros(self.n_dof)
@@ -310,8 +297,7 @@ class CrossFilmEnergy:
         self._inj = self._drain = 0.0
         self._b_hole = b
         if self.injection is not None:
-            for g in geo["groups"]:
-                pr = self._profiles(g)
+            for g, pr in self._groups:
                 wp = np.maximum(pr["w"], 0.0)
                 self._inj += float(np.sum(wp * g["wdet"]))
                 self._drain += float(np.sum(np.maximum(-pr["w"], 0.0) * g["wdet"]))
@@ -431,8 +417,8 @@ class CrossFilmEnergy:
     def _drain_temperature(self, T_wall: np.ndarray) -> float:
         """Oil draining into a hole leaves at the pad-face temperature (flux-weighted)."""
         num = den = 0.0
-        for g in _mesh_geometry(self.mesh, self.injection, 4)["groups"]:
-            wm = np.maximum(-self._profiles(g)["w"], 0.0) * g["wdet"]
+        for g, pr in self._groups:
+            wm = np.maximum(-pr["w"], 0.0) * g["wdet"]
             num += float(np.sum(wm * (T_wall[g["conn"]] @ g["N"].T)))
             den += float(np.sum(wm))
         return num / den if den > 0 else float("nan")

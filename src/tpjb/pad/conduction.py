@@ -18,8 +18,8 @@ zero to round-off), and for Robin faces as ∫ h (T_∞ − T) dA. ``*_full`` va
 (×2 for a half model).
 
 The matrix and its factorisation depend only on the mesh, k_p, the Dirichlet faces and the Robin
-coefficients (the "BC pattern"); :class:`PadConduction` builds them once and :meth:`solve` reuses
-them for any boundary values.
+coefficients (the "BC pattern"); :class:`PadConduction` builds them once (the factorisation on the
+first solve) and :meth:`solve` reuses them for any boundary values.
 """
 
 from __future__ import annotations
@@ -109,22 +109,29 @@ class PadConduction:
         asm = Assembler(mesh.conn, mesh.n_nodes)
         K = asm.matrix(hex20.conduction(mesh.coords, mesh.conn, conductivity))
         self.K_conduction = sp.csr_matrix(K)                # k_p ∇² part only, without Robin terms
-        self._robin_load = {}
+        self.robin_load: dict[str, np.ndarray] = {}          # face → ∫ h N_a dA (load per unit T_∞)
         for name, h in robin.items():
             faces = mesh.faces[name]
             fasm = Assembler(faces, mesh.n_nodes)
             K = K + fasm.matrix(hex20.face_scalar_mass(mesh.coords, faces, h))
-            self._robin_load[name] = fasm.vector(hex20.face_scalar_load(mesh.coords, faces, h))
+            self.robin_load[name] = fasm.vector(hex20.face_scalar_load(mesh.coords, faces, h))
         self.K = sp.csr_matrix(K)
         self.free = np.nonzero(owner < 0)[0]
         self.fixed = np.nonzero(owner >= 0)[0]
         if self.fixed.size == 0 and not any(h > 0 for h in robin.values()):
             raise ValueError("conduction problem is singular: give at least one Dirichlet face or a "
                              "Robin face with h > 0")
-        Kff = self.K[self.free][:, self.free]
-        self._Kfd = self.K[self.free][:, self.fixed]
-        perm = dof_permutation(nested_dissection(mesh.grid_index), self.free, 1)
-        self._factor = SparseFactor(Kff.tocsc(), perm)
+        self.K_free_fixed = self.K[self.free][:, self.fixed]
+        self._factor: SparseFactor | None = None
+
+    @property
+    def factor(self) -> SparseFactor:
+        """Factorisation of the free block, built on first use (a model whose matrix is only
+        assembled into a larger system, :mod:`tpjb.film.energy3d`, never pays for it)."""
+        if self._factor is None:
+            perm = dof_permutation(nested_dissection(self.mesh.grid_index), self.free, 1)
+            self._factor = SparseFactor(self.K[self.free][:, self.free].tocsc(), perm)
+        return self._factor
 
     def solve(self, *, film: np.ndarray | float, leading: np.ndarray | float | None = None,
               back: np.ndarray | float | None = None, ambient: dict[str, float] | None = None,
@@ -140,7 +147,7 @@ class PadConduction:
         face_values : temperatures of other Dirichlet faces (``trailing=…``, ``side=…``).
         """
         T, f = self._boundary_values(film, leading, back, ambient, face_values)
-        T[self.free] = self._factor.solve(f[self.free] - self._Kfd @ T[self.fixed])
+        T[self.free] = self.factor.solve(f[self.free] - self.K_free_fixed @ T[self.fixed])
         return self._post(T, f, ambient)
 
     def solve_many(self, *, film: np.ndarray, leading: np.ndarray | float | None = None,
@@ -155,8 +162,8 @@ class PadConduction:
         lead = np.broadcast_to(np.asarray(0.0 if leading is None else leading, dtype=float), (P,))
         parts = [self._boundary_values(film[k], None if leading is None else lead[k], back, ambient, {})
                  for k in range(P)]
-        rhs = np.column_stack([f[self.free] - self._Kfd @ T[self.fixed] for T, f in parts])
-        X = self._factor.solve(rhs)
+        rhs = np.column_stack([f[self.free] - self.K_free_fixed @ T[self.fixed] for T, f in parts])
+        X = self.factor.solve(rhs)
         out = []
         for k, (T, f) in enumerate(parts):
             T[self.free] = X[:, k]
@@ -186,7 +193,7 @@ class PadConduction:
         for name in self.robin:
             if name not in ambient:
                 raise ValueError(f"ambient[{name!r}]: ambient temperature required for Robin face")
-            f += ambient[name] * self._robin_load[name]
+            f += ambient[name] * self.robin_load[name]
         return T, f
 
     def _post(self, T: np.ndarray, f: np.ndarray, ambient) -> PadTemperature:

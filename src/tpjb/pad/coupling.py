@@ -134,11 +134,11 @@ class FilmCoupledConduction:
         if T_start is not None:
             T[free] = np.asarray(T_start, dtype=float).T[free]
         else:
-            T[free] = self.base._factor.solve(src[free] - self.base._Kfd @ T[fixed])
+            T[free] = self.base.factor.solve(src[free] - self.base.K_free_fixed @ T[fixed])
         r = (src - apply(T))[free]
         bnorm = np.maximum(np.linalg.norm((src - apply(np.where(np.isnan(Tfix), 0.0, Tfix)))[free],
                                           axis=0), 1e-300)
-        z = self.base._factor.solve(r)
+        z = self.base.factor.solve(r)
         p = z.copy()
         rz = np.einsum("ij,ij->j", r, z)
         it, rel = 0, float(np.max(np.linalg.norm(r, axis=0) / bnorm))
@@ -154,7 +154,7 @@ class FilmCoupledConduction:
             rel = float(np.max(np.linalg.norm(r, axis=0) / bnorm))
             if rel <= rtol:
                 break
-            z = self.base._factor.solve(r)
+            z = self.base.factor.solve(r)
             rz_new = np.einsum("ij,ij->j", r, z)
             p = z + p * (rz_new / np.where(rz != 0, rz, 1.0))
             rz = rz_new
