@@ -51,6 +51,7 @@ def solve_point_ethd(bearing: Bearing, *, speed_rpm: float, load_n: float, load_
     if modes_per_pad > 1 or basis is not None:
         modes = pad_modes_from_basis(solved, basis or pad_basis_for(solved, modes_per_pad), modes_per_pad)
     growth: Any = thermal_growth_model(solved)
+    growth.pads.distortion.forget()      # each point independent of the ones solved before it
     if solved.thermal.film_walls == "conductive":
         from tpjb.bearing.model import film_mesh_for
 

@@ -135,12 +135,13 @@ def thermal_equilibrium(model: BearingModel, *, surface_speed: float, load: floa
                         X0: np.ndarray | None = None, first_equilibrium: Equilibrium | None = None,
                         relaxation: float = 0.8, min_relaxation: float = 0.2,
                         tol_temperature: float = 0.05, tol_temperature_max: float = 1.0,
-                        tol_position: float = 1e-5, max_iter: int = 60,
+                        tol_position: float = 1e-4, max_iter: int = 60,
                         extra_thickness: np.ndarray | None = None,
                         energy_options: dict[str, Any] | None = None,
                         growth: Callable[[np.ndarray, np.ndarray, float], np.ndarray] | None = None,
                         walls: Any = None,
                         pseudo_time_transits: float | None = 2.0, pseudo_time_after: int = 6,
+                        T0: tuple[np.ndarray, np.ndarray] | None = None,
                         ) -> ThermalState:
     """THD equilibrium of one operating point (module docstring).
 
@@ -184,6 +185,8 @@ def thermal_equilibrium(model: BearingModel, *, surface_speed: float, load: floa
         solves (plain relaxation). On the paper bearing at 9000 rpm, 40 bar (ETHD) 2 transits
         converge in 22 iterations where steady solves keep a 2 K limit cycle.
     pseudo_time_after : outer iterations solved steady before the pseudo-time steps start.
+    T0 : start temperatures (film (P, n), grooves (P,)) [°C], e.g. a previous attempt's
+        (default: the supply temperature everywhere).
     walls : two-way wall state (:class:`tpjb.bearing.thermoelastic.ConductiveWalls`, whose
         ``energy_options(k)`` enter every averaged energy solve, or
         :class:`~tpjb.bearing.thermoelastic.CrossFilmWalls`, whose ``make_energy`` builds the
@@ -210,8 +213,8 @@ def thermal_equilibrium(model: BearingModel, *, surface_speed: float, load: floa
     opts = dict(energy_options or {})
     hints: list[np.ndarray | None] = [None] * P
 
-    T = np.full((P, mesh.n_nodes), Ts)
-    T_mix = np.full(P, Ts)
+    T = np.full((P, mesh.n_nodes), Ts) if T0 is None else np.array(T0[0], dtype=float)
+    T_mix = np.full(P, Ts) if T0 is None else np.array(T0[1], dtype=float)
     X = None if X0 is None else np.array(X0, dtype=float)
     history: list[dict[str, float]] = []
     converged, message = False, f"THD loop did not converge in {max_iter} outer iterations"
@@ -219,7 +222,7 @@ def thermal_equilibrium(model: BearingModel, *, surface_speed: float, load: floa
     energies: list[EnergySolution] = []
     mix: MixingResult | None = None
     mu_g = law(rs.at_gauss(T))
-    it, k_w, n_w = 0, 0, 0
+    it, k_w, n_w, n_shrink = 0, 0, 0, 0
     omega = float(relaxation)
     dt_pseudo = (None if not pseudo_time_transits
                  else float(pseudo_time_transits) * mesh.arc_length / abs(surface_speed))
@@ -271,9 +274,19 @@ def thermal_equilibrium(model: BearingModel, *, surface_speed: float, load: floa
             g_walls = walls.state()
         else:
             dW = 0.0
-        # adaptive relaxation: halve ω when the update grows by half (the loop oscillates)
-        if history and dT > 1.5 * history[-1]["dT_k"]:
+        # adaptive relaxation: halve ω when the update grows by half (the loop oscillates); let it
+        # recover once the update has shrunk three times in a row (a spike early on must not leave
+        # the loop creeping at the smallest ω for the rest of the run)
+        if history and dT_rms > 1.5 * history[-1]["dT_rms_k"]:
             omega = max(0.5 * omega, min_relaxation)
+            n_shrink = 0
+        elif history and dT_rms < history[-1]["dT_rms_k"]:
+            n_shrink += 1
+            if n_shrink >= 3 and omega < relaxation:
+                omega = min(1.5 * omega, float(relaxation))
+                n_shrink = 0
+        else:
+            n_shrink = 0
         T = T + omega * (T_new - T)
         if walls is not None:
             walls.set_state(x_walls + omega * (g_walls - x_walls))
@@ -284,8 +297,8 @@ def thermal_equilibrium(model: BearingModel, *, surface_speed: float, load: floa
         history.append({"dT_k": dT, "dX": dX, "T_max_c": float(T_new.max()), "omega": omega,
                         "newton": float(eq.iterations), "mixing": float(mix.iterations),
                         "dT_walls_k": dW, "dT_rms_k": dT_rms})
-        log.info("THD iteration %d: max|dT| = %.3g K (rms %.3g K), dX = %.3g, T_max = %.2f C", it, dT,
-                 dT_rms, dX, T_new.max())
+        log.info("THD iteration %d: max|dT| = %.3g K (rms %.3g K), dX = %.3g, T_max = %.2f C, ω = %.2g",
+                 it, dT, dT_rms, dX, T_new.max(), omega)
         if (dT_rms < tol_temperature and dT < tol_temperature_max and dX < tol_position
                 and dW < tol_temperature_max):
             converged, message = True, "converged"
@@ -392,25 +405,25 @@ def solve_point_thd(bearing, *, speed_rpm: float, load_n: float, load_angle_deg:
                              X0=eq0.X if eq0.converged else None, **first)
     if not th.converged and may_retry and eq0.converged:
         # where injected oil meets the leading-edge inflow the slow, hot stagnation zone can keep
-        # the loop from settling; retry once from the start with pseudo-time steps of one transit
-        # from the first iteration and half the relaxation (strong inflow: also hold weak leading-
-        # edge backflow at the groove temperature, with hysteresis)
-        retry = {**options, "pseudo_time_transits": 1.0, "pseudo_time_after": 1,
+        # the loop from settling; go on from where the first attempt stopped (everything else is
+        # settled by then) with pseudo-time steps of one transit and half the relaxation (strong
+        # inflow: also hold weak leading-edge backflow at the groove temperature, with hysteresis)
+        retry = {**options, "pseudo_time_transits": 1.0, "pseudo_time_after": 0,
                  "relaxation": 0.5, "max_iter": max(int(options.get("max_iter", 60)), 100)}
-        how = "pseudo-time steps of one transit from the first iteration, relaxation 0.5"
+        how = "pseudo-time steps of one transit, relaxation 0.5"
         if strong:
             retry["energy_options"] = {**energy_opts, "backflow_tolerance": 1.0}
             how += ", leading-edge backflow weaker than Uh/2 held at the groove temperature"
-        if walls:
-            walls.reset()
+        start = th.equilibrium.X if th.equilibrium.converged else eq0.X
+        if last_growth:
+            retry["extra_thickness"] = last_growth[0].extra_thickness
         th2 = thermal_equilibrium(model, surface_speed=U, load=op.load, load_angle=load_angle,
                                   injection_pressure=op.injection_pressure, cavitation=cavitation,
-                                  X0=eq0.X, **retry)
-        if th2.converged:
-            th2.message = (f"{th2.message} on a second attempt with {how} (the first did not "
-                           f"settle: {th.message})")
-            th2.iterations += th.iterations
-            th = th2
+                                  X0=start, T0=(th.T, th.T_mix), **retry)
+        th2.iterations += th.iterations
+        th2.message = (f"{th2.message} after {th.iterations} iterations continued with {how} "
+                       f"(the first {th.iterations} did not settle: {th.message})")
+        th = th2
     eq = th.equilibrium
     if eq.C_film is None:      # coefficients at the final state (viscosity frozen)
         eq.K_film, eq.C_film = model.film_coefficients(eq.state)

@@ -66,3 +66,89 @@ class SparseFactor:
     def operator(self) -> sla.LinearOperator:
         """The inverse as a :class:`scipy.sparse.linalg.LinearOperator` (for ``eigsh``'s OPinv)."""
         return sla.LinearOperator((self.n, self.n), matvec=self.solve, dtype=float)
+
+
+class RecyclingSolver:
+    """Solves A x = b for a sequence of slowly changing right-hand sides, reusing earlier solutions.
+
+    The solutions of earlier direct solves span a basis V, kept A-orthonormal (Vᵀ A V = I) with
+    W = A V stored alongside (W is the matching right-hand sides, so A itself is not needed). For a
+    new b the Galerkin approximation x_r = V Vᵀ b — the best approximation of x in the energy norm
+    from that span — is accepted when its relative residual ‖b − W Vᵀ b‖/‖b‖ is at most ``rtol``;
+    otherwise ``factor`` solves directly and the solution joins the basis (two Gram–Schmidt passes;
+    the oldest vector is dropped beyond ``max_basis``). Columns of an (n, k) right-hand side are
+    tested one by one; the ones that fail are solved directly together.
+
+    The outer ETHD loop feeds it the pads' thermal loads, which change less and less from one
+    iteration to the next, so after the first few iterations most solves are projections
+    (``stats``).
+
+    Parameters
+    ----------
+    factor : factorisation of the SPD matrix A (anything with ``solve(b)`` for (n,) or (n, k)).
+    rtol : accepted relative residual of a projected solution; 0 disables the projection.
+    max_basis : largest number of basis vectors kept.
+    """
+
+    def __init__(self, factor, rtol: float = 1e-3, max_basis: int = 40) -> None:
+        if rtol < 0:
+            raise ValueError(f"rtol must be >= 0, got {rtol}")
+        if max_basis < 1:
+            raise ValueError(f"max_basis must be >= 1, got {max_basis}")
+        self.factor = factor
+        self.rtol = float(rtol)
+        self.max_basis = int(max_basis)
+        self.stats = {"direct": 0, "projected": 0}
+        self.forget()
+
+    def forget(self) -> None:
+        """Drop the basis (the next solve is direct)."""
+        self._V: np.ndarray | None = None
+        self._W: np.ndarray | None = None
+
+    @property
+    def basis_size(self) -> int:
+        return 0 if self._V is None else self._V.shape[1]
+
+    def solve(self, b: np.ndarray) -> np.ndarray:
+        """x with A x ≈ b for (n,) or (n, k) ``b`` (class docstring for the accuracy)."""
+        b = np.asarray(b, dtype=float)
+        B = b.reshape(b.shape[0], -1)
+        X = np.empty_like(B)
+        direct = np.ones(B.shape[1], dtype=bool)
+        if self._V is not None and self.rtol > 0:
+            a = self._V.T @ B
+            res = np.linalg.norm(B - self._W @ a, axis=0)
+            direct = res > self.rtol * np.linalg.norm(B, axis=0)
+            X[:, ~direct] = self._V @ a[:, ~direct]
+            self.stats["projected"] += int(np.count_nonzero(~direct))
+        if direct.any():
+            X[:, direct] = np.asarray(self.factor.solve(B[:, direct])).reshape(B.shape[0], -1)
+            self.stats["direct"] += int(np.count_nonzero(direct))
+            if self.rtol > 0:
+                for j in np.flatnonzero(direct):
+                    self._add(X[:, j], B[:, j])
+        return X.reshape(b.shape)
+
+    def _add(self, x: np.ndarray, b: np.ndarray) -> None:
+        x, b = x.copy(), b.copy()
+        energy = float(x @ b)
+        if not energy > 0.0:
+            return
+        if self._V is not None:
+            for _ in range(2):
+                c = self._W.T @ x
+                x -= self._V @ c
+                b -= self._W @ c
+        e = float(x @ b)
+        if e <= 1e-20 * energy:               # already in the span
+            return
+        x /= np.sqrt(e)
+        b /= np.sqrt(e)
+        if self._V is None:
+            self._V, self._W = x[:, None], b[:, None]
+        else:
+            self._V = np.column_stack([self._V[:, -(self.max_basis - 1):] if self.max_basis > 1
+                                       else self._V[:, :0], x])
+            self._W = np.column_stack([self._W[:, -(self.max_basis - 1):] if self.max_basis > 1
+                                       else self._W[:, :0], b])

@@ -27,7 +27,7 @@ from tpjb.fem import hex20
 from tpjb.fem.assembly import Assembler
 from tpjb.mesh.pad import PadMesh
 from tpjb.pad.elasticity import Reduction, elasticity_matrices
-from tpjb.pad.linalg import SparseFactor
+from tpjb.pad.linalg import RecyclingSolver, SparseFactor
 from tpjb.pad.modes import film_radial
 
 
@@ -70,10 +70,16 @@ class PadThermalModel:
     youngs_modulus [Pa], poisson_ratio [-], expansion α_p [1/K] : pad material.
     reference_temperature : T_ref [same unit as the temperatures passed to :meth:`solve`].
     density : only scales M in the tilt projection, which it does not affect (uniform pad).
+    recycle_rtol : relative residual accepted by :meth:`radial_film_many`'s projection on earlier
+        solutions (:class:`tpjb.pad.linalg.RecyclingSolver`); 0 = every solve direct. On the paper
+        bearing's ETHD loop the film-face error of a projected solve is about 0.4 × residual ×
+        |u_r|, below 1 nm at 1e-3 (measured; ``tests/pad/test_thermal_recycling.py`` checks the
+        projection).
     """
 
     def __init__(self, mesh: PadMesh, youngs_modulus: float, poisson_ratio: float,
-                 expansion: float, reference_temperature: float, density: float = 1.0) -> None:
+                 expansion: float, reference_temperature: float, density: float = 1.0,
+                 recycle_rtol: float = 1e-3) -> None:
         self.mesh = mesh
         self.E, self.nu, self.alpha = float(youngs_modulus), float(poisson_ratio), float(expansion)
         self.T_ref = float(reference_temperature)
@@ -100,6 +106,7 @@ class PadThermalModel:
         order = red.perm[red.perm != drop]
         perm = np.searchsorted(keep, order)
         self._factor = SparseFactor(Krr.tocsc(), perm)
+        self.recycler = RecyclingSolver(self._factor, rtol=recycle_rtol)
         lam, mu = hex20.lame(youngs_modulus, poisson_ratio)
         Ce = hex20.thermal_coupling(mesh.coords, mesh.conn)          # (n_el, 60, 20)
         dconn = hex20.dof_connectivity(mesh.conn)
@@ -136,15 +143,21 @@ class PadThermalModel:
         return ThermalDistortion(displacement=u.reshape(-1, 3), radial_film=film_radial(self.mesh, u),
                                  tilt_removed=c)
 
+    def forget(self) -> None:
+        """Forget earlier solutions (so that a solve does not depend on the ones before it)."""
+        self.recycler.forget()
+
     def radial_film_many(self, temperatures: np.ndarray) -> np.ndarray:
         """Film-face radial distortion (k, n_film) for k nodal temperature fields (k, n_nodes).
 
         One factorised solve with k right-hand sides (the pads of a bearing), about as costly as a
-        single one: the triangular factors are traversed once.
+        single one: the triangular factors are traversed once; or, when the loads are close enough
+        to earlier ones, their Galerkin projection on the earlier solutions (``recycle_rtol``).
+        Call :meth:`forget` to start a new sequence (a new operating point).
         """
         dT = np.atleast_2d(np.asarray(temperatures, dtype=float)) - self.T_ref
         f = self._C @ dT.T                                            # (3 n_nodes, k)
-        u = self._T @ self._factor.solve(np.asarray(self._T.T @ f))
+        u = self._T @ self.recycler.solve(np.asarray(self._T.T @ f))
         c = (self._Mt @ u) / self._tMt                                # (k,)
         u -= self._t[:, None] * c[None, :]
         return film_radial(self.mesh, u).T
