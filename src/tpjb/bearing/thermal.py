@@ -11,15 +11,20 @@ One outer iteration:
    per pad) iterated with the groove mixing balance around the bearing
    (:func:`tpjb.film.mixing.iterate_mixing`, to 0.01 K);
 4. relaxation T ← T + ω (T_new − T) (ω = 0.8 to start: 7 outer iterations at 9000 rpm against
-   12 with 0.5 and 9 with 1.0 on the paper bearing), halved whenever the update grows by half;
-   from the seventh iteration on, each energy solve is an implicit pseudo-time step of two transit
-   times from the current temperature (``pseudo_time_transits``), which settles the slow
+   12 with 0.5 and 9 with 1.0 on the paper bearing), halved whenever the RMS update grows by half
+   and raised again (×1.5, up to its start value) after three shrinking updates in a row — a spike
+   early on does not leave the loop creeping at the smallest ω; from the seventh iteration on,
+   each energy solve is an implicit pseudo-time step of two transit times from the current
+   temperature (``pseudo_time_transits``), which settles the slow
    stagnation zone an injection hole makes at a leading edge.
 
 Converged when the RMS of T_new − T over all film nodes is below ``tol_temperature`` (0.05 K), its
 largest nodal value below ``tol_temperature_max`` (1 K) and the change of the coordinates between
-outer iterations below ``tol_position`` × their natural scale (C_b for lengths, C_b/R_piv for
-tilts). A point that does not converge is returned with ``converged = False`` and the reason.
+outer iterations below ``tol_position`` (1e-4) × their natural scale (C_b for lengths, C_b/R_piv
+for tilts). The three are consistent: an RMS change of 0.05 K changes μ by β ΔT ≈ 1.5e-3 and the
+positions by ~1e-4 C_b (measured on the paper bearing: with 1e-5 the loop spent 20–40 more
+iterations moving the journal by nanometres). A point that does not converge is returned with
+``converged = False`` and the reason.
 
 ``thd`` physics: rigid, adiabatic, non-conducting pads and no thermal growth (the film's energy
 equation is adiabatic, as the paper's). The shaft temperature (for the ETHD growth) is the
@@ -155,14 +160,17 @@ def thermal_equilibrium(model: BearingModel, *, surface_speed: float, load: floa
     first_equilibrium : an already solved equilibrium at μ(T_s) to start from (e.g. the lead's
         two-level solve); skips step 2 of the first iteration.
     relaxation : initial ω of the temperature update; halved (down to ``min_relaxation``)
-        whenever max |T_new − T| grows by more than half from one outer iteration to the next.
+        whenever the RMS of T_new − T grows by more than half from one outer iteration to the
+        next, and raised by half (up to ``relaxation``) after three shrinking updates in a row.
+        The RMS, not the largest nodal change, steers ω: one stagnation-zone node must not slow
+        the whole film down.
     tol_temperature : [K], bound on the RMS (over all film nodes) of the temperature update.
     tol_temperature_max : [K], bound on its largest nodal value (and on the wall-state update).
         Two bounds because a node next to a stagnation point where injected oil meets the
         leading-edge inflow can wobble by a few tenths of a kelvin from one iteration to the next
         while everything else — positions, h_min, T_max, the coefficients — is settled; the
         largest change left is reported in ``message`` and in ``history``.
-    tol_position : relative.
+    tol_position : relative to the natural scale of each coordinate (module docstring).
     max_iter : outer iterations.
     extra_thickness : (P, n) fixed thermal distortion/growth added to h [m] (ETHD hook).
     energy_options : keywords for :class:`FilmEnergy` (e.g. ``discontinuity_capturing``,
