@@ -159,6 +159,53 @@ def test_energy_balance_thd_with_injection(balance_thd):
 
 
 @pytest.fixture(scope="module")
+def balance_thd_without_injection():
+    b = load_bearing(BEARING, mesh=MESHES["medium"])
+    return {"passive": _solve_cav(replace(b, injection=None), "gumbel"),
+            "open holes": _solve_cav(b, "gumbel"), "open holes, full film": _solve_cav(b, "none")}
+
+
+def _solve_cav(bearing, cavitation: str):
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", StarvationWarning)
+        return solve_point(bearing, speed_rpm=4500.0, load_n=LOAD_N, p_inj_bar=0.0, physics="thd",
+                           cavitation=cavitation)
+
+
+def test_energy_balance_thd_without_injection(balance_thd_without_injection):
+    """4500 rpm, no injection, 30 x 9 mesh (measured residuals in the comments).
+
+    The passive bearing (no holes; nothing cavitates) closes within 1 % on every pad (0.15-0.19 %).
+    With the holes open at 0 bar the film drains into them and the unloaded pads 1-2 partly
+    cavitate. Gumbel's clipped pressure field is then not conservative (``mass_residual_m3_s``: 4.9
+    and 3.4 % of those pads' inflow) and their balances miss by the enthalpy that unbalanced flow
+    carries (−1.44, −0.96 %), bounded by ρc_p |ΔQ| (T_max − T_leading) of the pad; the full-film
+    (conservative) pressure field on the same bearing closes every pad (≤ 0.11 %), so the miss is
+    the cavitation model's, not the energy equation's. The bearing closes within 1 % either way."""
+    res = balance_thd_without_injection
+    for key, r in res.items():
+        assert r.converged, (key, r.message)
+        per_pad, total = _balance(r)
+        assert abs(total) < BALANCE_TOL, (key, total)
+        th = r.thermal
+        # edge flows recovered from the Q8 pressure gradients leave 0.1-0.3 % of the inflow
+        defect = np.abs(th["mass_residual_m3_s"]) / np.asarray(th["flow_leading_m3_s"])
+        if key != "open holes":
+            assert np.all(np.abs(per_pad) < BALANCE_TOL), (key, per_pad)
+            assert np.all(defect < 5e-3), (key, defect)
+    r = res["open holes"]
+    th = r.thermal
+    per_pad, _ = _balance(r)
+    assert r.flow_injected < 0.0                                     # the holes drain
+    assert max(np.abs(th["mass_residual_m3_s"]) / np.asarray(th["flow_leading_m3_s"])) > 0.02
+    diss = np.asarray(th["dissipation_w"])
+    rho_cp = r.bearing.oil.density * r.bearing.oil.specific_heat
+    rise = np.asarray(th["T_pad_max_c"]) - np.asarray(th["T_leading_edge_c"])
+    bound = rho_cp * np.abs(th["mass_residual_m3_s"]) * rise + BALANCE_TOL * diss
+    assert np.all(np.abs(per_pad) * diss <= bound), (per_pad, bound / diss)
+
+
+@pytest.fixture(scope="module")
 def balance_ethd():
     return _solve(load_bearing(BEARING, mesh=MESHES["medium"]), 4500.0, 20.0, "ethd")
 

@@ -114,6 +114,9 @@ class ThermalState:
             "flow_supplied_m3_s": [float(g.Q_supply_used) for g in self.mixing.grooves],
             "groove_starved": [bool(g.starved) for g in self.mixing.grooves],
             "energy_residual": [float(s.energy_residual()) for s in e],
+            # net outflow − net injection of the pressure field: nonzero where Gumbel clipping or
+            # Swift–Stieber cavitation breaks continuity; it leaves ρc_p × (this) × ΔT in the balance
+            "mass_residual_m3_s": [float(s.mass_residual()) for s in e],
             "outer_iterations": self.iterations,
             "mixing_sweeps": self.mixing.iterations,
             "converged": self.converged,

@@ -25,8 +25,11 @@ flow (outflow) and the symmetry plane.
 Cavitated zones: the pressure field is used as given (Gumbel-clipped or Reynolds-cavitated, p = 0 in
 the cavity), so there q = (Uh/2, 0) and Φ = μU²/h, the full-film values. For a striated film of oil
 fraction θ both the heat capacity flow and the shear heating scale with θ, so the temperature is
-the same as the full-film one; only the flows and the power in the cavity are then overestimated
-(the paper's cases do not cavitate, paper §5.2).
+the same as the full-film one; only the flows and the power in the cavity are then overestimated.
+A cavitated pressure field is not conservative, and the balance of such a pad misses by the enthalpy
+its mass defect carries (``EnergySolution.mass_residual``): on the paper bearing at 4500 rpm with the
+holes open at 0 bar, the unloaded pads 1–2 cavitate partly (mass defect 3–5 % of their inflow,
+balance −1.0 to −1.6 %); the passive bearing and the injected cases do not.
 
 Discretisation: Galerkin plus streamline-upwind Petrov–Galerkin weighting τ (a·∇N_a) of the full
 residual (a = q/h), Brooks–Hughes τ = (h̃/2|a|)(coth Pe − 1/Pe), Pe = |a|h̃/(2κ), κ = k_c/(ρc_p),
