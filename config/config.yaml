@@ -10,9 +10,12 @@ bearings:
     rotor_nodes: [8, 50]         # rotor nodes this database serves (bearing 1 = bearing 2)
 
 solver:
-  # The paper's runs are ETHD; until tpjb.bearing.solve_point accepts thermal physics the default run is
-  # isothermal at mu(60 degC) = 0.014 Pa s, a representative film temperature. Switch to thd/ethd here.
-  physics: isothermal            # isothermal | thd | ethd
+  # The paper's physics (ETHD: THD loop, flexible conducting pads, thermal growth) on the paper mesh:
+  # 69 points in about 10 min on 2 cores (9.5-57 s per point, ~9 s of it the pad models' set-up).
+  # A few injected points (20-40 bar) do not settle: the stagnation zone where a hole's backflow
+  # meets the leading-edge inflow (docs/theory/energy.md §9); they are reported and masked.
+  # isothermal (mu = viscosity_pa_s) runs the same grid in about 1.5 min.
+  physics: ethd                  # isothermal | thd | ethd
   modes_per_pad: 2               # pad coordinates per pad: tilt + 1 bending mode (basis from modal_basis); 1 = rigid
   cavitation: gumbel             # the paper's choice; reynolds = Swift-Stieber complementarity
   viscosity_pa_s: 0.014          # constant viscosity (isothermal only); null = mu at the supply temperature

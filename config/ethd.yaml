@@ -1,7 +1,7 @@
-# The paper's physics (ETHD: THD loop with flexible, conducting pads) on a coarser mesh and grid, so
-# that it runs in about half an hour on 2 cores (a point takes 5-140 s here). Run it with
+# The paper's physics (ETHD: THD loop with flexible, conducting pads) on a coarser mesh (24 x 8 x 2)
+# and grid (33 points): a quick look, 1 min 17 s on 2 cores (session 3). Run it with
 #   snakemake --cores 2 --workflow-profile workflow/profiles/default --configfile config/ethd.yaml
-# Its outputs go to results/ethd_case/ and leave the default (isothermal) run in results/ alone.
+# Its outputs go to results/ethd_case/ and leave the default (paper-mesh) run in results/ alone.
 results_dir: results/ethd_case
 bearings:
   bearing2:

@@ -174,7 +174,7 @@ properties:
     additionalProperties: false
     default: {}
     properties:
-      ethd_point_mem_mb: {type: integer, minimum: 100, default: 1000}
+      ethd_point_mem_mb: {type: integer, minimum: 100, default: 2000}
       ethd_point_runtime_min: {type: integer, minimum: 1, default: 10}
   debug:
     type: object

@@ -150,7 +150,7 @@ def solve_command(attrs: Mapping[str, Any], speed_rpm: float, p_inj_bar: float) 
            f"--physics {attrs['physics']} --modes-per-pad {attrs['modes_per_pad']} "
            f"--cavitation {attrs['cavitation']}")
     visc = json.loads(attrs.get("viscosity_pa_s", "null"))
-    if visc is not None:
+    if visc is not None and attrs["physics"] == "isothermal":      # thd/ethd compute μ(T)
         cmd += f" --viscosity-pa-s {visc:g}"
     mesh = json.loads(attrs.get("mesh", "null"))
     if mesh:
