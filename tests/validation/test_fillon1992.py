@@ -220,6 +220,31 @@ def test_cross_film_pads_take_what_the_film_gives(coarse):
         assert min(th["heat_into_pads_w"]) > 0.0
 
 
+def test_cross_film_energy_balance_closes_and_its_miss_is_the_cavitation_mass_defect(coarse):
+    """Cross-film model at 2000 rpm: Φ = enthalpy out + heat to pads and journal per pad.
+
+    With the full-film (conservative) pressure field every pad closes within 1 % (measured 0.08-0.12
+    %). With Gumbel's clipping (the dataset run) the loaded pads' leading parts cavitate, the clipped
+    field is not conservative (mass residual 4.9 and 4.6 % of their inflow) and their balances miss
+    by the enthalpy that defect carries (−3.2, −4.0 %), bounded by ρc_p |ΔQ| (T_max − T_leading)."""
+    b = load_bearing(BEARING, mesh=MESH_COARSE)
+    physics, overrides = VARIANTS["ethd-cross-film"]
+    b = replace(b, thermal=replace(b.thermal, **overrides))
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", StarvationWarning)
+        full = solve_point(b, speed_rpm=2000.0, load_n=LOAD_N, physics=physics, modes_per_pad=2,
+                           cavitation="none")
+    assert full.converged, full.message
+    assert np.all(np.abs(full.thermal["energy_residual"]) < 0.01), full.thermal["energy_residual"]
+    r = coarse["ethd-cross-film"][SPEEDS.index(2000.0)]
+    th = r.thermal
+    diss = np.asarray(th["dissipation_w"])
+    rho_cp = b.oil.density * b.oil.specific_heat
+    rise = np.asarray(th["T_pad_max_c"]) - np.asarray(th["T_leading_edge_c"])
+    bound = rho_cp * np.abs(th["mass_residual_m3_s"]) * rise + 0.01 * diss
+    assert np.all(np.abs(th["energy_residual"]) * diss <= bound), (th["energy_residual"], bound / diss)
+
+
 @pytest.mark.xfail(strict=False, reason="the adiabatic film's peak is speed-independent to ~1 C "
                    "(55.0-57.7 C on the coarse mesh), so its order between 1000 and 2000 rpm is "
                    "decided by tenths of a kelvin; see " + GAP_REASON)
