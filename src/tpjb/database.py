@@ -248,6 +248,7 @@ def solve_point_dataset(bearing_file: str | Path, *, speed_rpm: float, p_inj_bar
                         cavitation: str = "gumbel", mesh: Mapping[str, Any] | None = None,
                         viscosity_pa_s: float | None = None, force_failure: bool = False,
                         basis_file: str | Path | None = None,
+                        influence_file: str | Path | None = None,
                         solver: Callable[..., Any] | None = None) -> xr.Dataset:
     """Solve one point with ``tpjb.bearing.solve_point`` and return :func:`point_dataset`.
 
@@ -262,6 +263,8 @@ def solve_point_dataset(bearing_file: str | Path, *, speed_rpm: float, p_inj_bar
     viscosity_pa_s : as in :func:`global_attrs` and ``tpjb.bearing.solve_point``.
     force_failure : record the point as failed without solving (tests of failure handling).
     basis_file : pad modal basis (:func:`modal_dataset` file), used when ``modes_per_pad > 1``.
+    influence_file : pad thermal influence map (:func:`thermal_influence_dataset` file), used by
+        ``physics = "ethd"``.
     solver : replacement for ``tpjb.bearing.solve_point`` (same keywords), for tests.
     """
     attrs = global_attrs(bearing_file=str(bearing_file), load_n=load_n, load_angle_deg=load_angle_deg,
@@ -282,6 +285,8 @@ def solve_point_dataset(bearing_file: str | Path, *, speed_rpm: float, p_inj_bar
         extra = {}
         if basis_file is not None and int(modes_per_pad) > 1:
             extra["basis"] = pad_basis(basis_file)
+        if influence_file is not None and physics == "ethd":
+            extra["thermal_influence"] = thermal_influence(influence_file)
         log.info("solving %s at %g rpm, %g bar, %g N (%s)", bearing_file, speed_rpm, p_inj_bar, load_n,
                  physics)
         res = solver(bearing, speed_rpm=float(speed_rpm), load_n=float(load_n),
@@ -545,6 +550,44 @@ def modal_dataset(bearing: Any, modes_per_pad: int) -> xr.Dataset:
     ds.attrs["status"] = f"pseudo-modal basis from tpjb.pad, {int(modes_per_pad)} coordinate(s) per pad"
     ds.attrs["bearing"] = bearing.name
     return ds
+
+
+def thermal_influence_dataset(bearing: Any) -> xr.Dataset:
+    """The pad's thermal influence map (:class:`tpjb.pad.thermal.ThermalInfluence`) as a dataset:
+    ``film`` (film_node, film_node_in) [m/K] and the ``leading``, ``back``, ``ambient`` and
+    ``uniform`` vectors (film_node) [m/K]; attributes ``reference_temperature_c`` and the pad
+    model's ``fingerprint``. Read back with :func:`thermal_influence`."""
+    from tpjb.bearing.ethd import thermal_influence_for
+
+    t0 = time.perf_counter()
+    inf = thermal_influence_for(bearing)
+    dims = ("film_node",)
+    ds = xr.Dataset(
+        {"film": (("film_node", "film_node_in"), inf.film, {"units": "m K-1",
+                  "long_name": "film-face radial distortion per unit film-face temperature"}),
+         "leading": (dims, inf.leading, {"units": "m K-1"}),
+         "back": (dims, inf.back, {"units": "m K-1"}),
+         "ambient": (dims, inf.ambient, {"units": "m K-1"}),
+         "uniform": (dims, inf.uniform, {"units": "m K-1",
+                     "long_name": "distortion of a uniform unit temperature rise"})},
+        attrs={"title": "tpjb pad thermal influence map", "bearing": bearing.name,
+               "reference_temperature_c": float(inf.reference_temperature),
+               "fingerprint": inf.fingerprint, "tpjb_version": __version__,
+               "build_time_s": round(time.perf_counter() - t0, 2)})
+    return ds
+
+
+def thermal_influence(path: str | Path) -> Any:
+    """The :class:`tpjb.pad.thermal.ThermalInfluence` of a :func:`thermal_influence_dataset` file, for
+    ``solve_point(..., thermal_influence=...)``."""
+    from tpjb.pad.thermal import ThermalInfluence
+
+    ds = read(path)
+    return ThermalInfluence(film=ds["film"].values, leading=ds["leading"].values,
+                            back=ds["back"].values, ambient=ds["ambient"].values,
+                            uniform=ds["uniform"].values,
+                            reference_temperature=float(ds.attrs["reference_temperature_c"]),
+                            fingerprint=str(ds.attrs["fingerprint"]))
 
 
 def pad_basis(basis_file: str | Path) -> Any:

@@ -110,3 +110,19 @@ def test_resume_recomputes_only_the_missing_point(workdir):
     assert lines.get("ethd_point") == "1", out
     proc = run(workdir)
     assert proc.returncode == 0, proc.stderr[-4000:]
+
+
+def test_default_ethd_run_builds_the_thermal_influence_map_once(tmp_path):
+    """The default configuration (the paper's ETHD case): one ``thermal_influence`` job per bearing,
+    on which every grid point waits, so that no point factorises the pad's elasticity (dry run)."""
+    exe = str(SNAKEMAKE) if SNAKEMAKE.exists() else shutil.which("snakemake")
+    cmd = [exe, "--snakefile", str(REPO / "Snakefile"), "--configfile", str(REPO / "config" / "config.yaml"),
+           "--directory", str(tmp_path), "--cores", "2", "-n", "--quiet", "rules"]
+    proc = subprocess.run(cmd, capture_output=True, text=True, timeout=600,
+                          env={**os.environ, "PYTHONWARNINGS": "ignore"})
+    out = proc.stdout + proc.stderr
+    assert proc.returncode == 0, out[-2000:]
+    counts = {line.split()[0]: int(line.split()[-1]) for line in out.splitlines()
+              if line.strip() and line.split()[-1].isdigit() and not line.startswith("total")}
+    assert counts.get("thermal_influence") == 1, out
+    assert counts.get("ethd_point", 0) > 30, out

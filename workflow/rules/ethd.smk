@@ -9,6 +9,8 @@ rule ethd_point:
         loads=f"{RESULTS}/rotor/static_loads.json",
         # the pad basis only matters (and is only waited for) with flexible pads
         modal=lambda wc: [f"{RESULTS}/modal/{wc.bearing}.nc"] if config["solver"]["modes_per_pad"] > 1 else [],
+        # ETHD: the pad's thermal influence map spares every point the elastic factorisation
+        influence=lambda wc: [f"{RESULTS}/thermal/{wc.bearing}.nc"] if config["solver"]["physics"] == "ethd" else [],
     output:
         f"{RESULTS}/ethd/{{bearing}}/rpm~{{rpm}}/pinj~{{kpa}}.nc",
     params:

@@ -34,3 +34,25 @@ rule modal_basis:
         "../envs/tpjb.yaml"
     script:
         "../scripts/modal_basis.py"
+
+
+rule thermal_influence:
+    """The pad's thermal influence map (film-face distortion as a linear map of the pad's boundary
+    temperatures, tpjb.pad.thermal.ThermalInfluence): built once, so that no ETHD grid point has to
+    factorise the pad's elasticity."""
+    input:
+        bearing=lambda wc: repo_file(config["bearings"][wc.bearing]["file"]),
+    output:
+        f"{RESULTS}/thermal/{{bearing}}.nc",
+    params:
+        mesh=config["solver"]["mesh"],
+    log:
+        f"{LOGS}/thermal/{{bearing}}.log",
+    benchmark:
+        f"{BENCH}/thermal/{{bearing}}.tsv"
+    resources:
+        mem_mb=config["resources"]["ethd_point_mem_mb"],
+    conda:
+        "../envs/tpjb.yaml"
+    script:
+        "../scripts/thermal_influence.py"

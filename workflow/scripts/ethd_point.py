@@ -19,9 +19,11 @@ with open(snakemake.input.loads) as f:
 s.pop("load_angle_deg")
 configured = s.pop("bearing_file")  # recorded as configured when it resolves from here
 bearing_file = configured if os.path.exists(configured) else snakemake.input.bearing
+influence = snakemake.input.influence[0] if snakemake.input.influence else None
 ds = database.solve_point_dataset(bearing_file, speed_rpm=snakemake.params.speed_rpm,
                                   p_inj_bar=snakemake.params.p_inj_bar, load_n=load["load_n"],
                                   load_angle_deg=load["load_angle_deg"],
                                   force_failure=snakemake.params.force_failure,
-                                  basis_file=snakemake.input.modal[0] if snakemake.input.modal else None, **s)
+                                  basis_file=snakemake.input.modal[0] if snakemake.input.modal else None,
+                                  influence_file=influence, **s)
 database.write(ds, snakemake.output[0])

@@ -24,6 +24,7 @@ from tpjb.bearing.thermal import solve_point_thd
 from tpjb.bearing.thermoelastic import BearingThermalGrowth, ConductiveWalls, CrossFilmWalls
 from tpjb.config.bearing import Bearing
 from tpjb.config.errors import ConfigError
+from tpjb.pad.thermal import ThermalInfluence
 
 _GROWTH: dict[Bearing, BearingThermalGrowth] = {}
 
@@ -37,11 +38,23 @@ def thermal_growth_model(bearing: Bearing) -> BearingThermalGrowth:
     return _GROWTH[bearing]
 
 
+def thermal_influence_for(bearing: Bearing) -> ThermalInfluence:
+    """The bearing pad's :class:`~tpjb.pad.thermal.ThermalInfluence` (for the rotation the solver
+    uses: a clockwise bearing is solved mirrored). About a minute on the paper mesh."""
+    from tpjb.bearing.solve import mirrored
+
+    solved = mirrored(bearing) if bearing.rotation == "cw" else bearing
+    return thermal_growth_model(solved).pads.influence()
+
+
 def solve_point_ethd(bearing: Bearing, *, speed_rpm: float, load_n: float, load_angle_deg: float = 270.0,
                      p_inj_bar: float = 0.0, cavitation: str = "gumbel", modes_per_pad: int = 2,
-                     basis: Any = None, **options: Any):
+                     basis: Any = None, thermal_influence: ThermalInfluence | None = None,
+                     **options: Any):
     """``solve_point`` for ``physics="ethd"`` (see the module docstring); ``modes_per_pad`` counts
-    the tilt (the paper uses 2: tilt and first bending mode)."""
+    the tilt (the paper uses 2: tilt and first bending mode). ``thermal_influence``
+    (:func:`thermal_influence_for`, e.g. read from the pipeline's NetCDF) replaces the pad's elastic
+    factorisation for the adiabatic film; the two wall models need the factorised pad and ignore it."""
     if bearing.pads.type != "tilting":
         raise ConfigError("physics", "ethd", "needs tilting pads (the pad model is pivoted)")
     from tpjb.bearing.solve import mirrored
@@ -51,7 +64,9 @@ def solve_point_ethd(bearing: Bearing, *, speed_rpm: float, load_n: float, load_
     if modes_per_pad > 1 or basis is not None:
         modes = pad_modes_from_basis(solved, basis or pad_basis_for(solved, modes_per_pad), modes_per_pad)
     growth: Any = thermal_growth_model(solved)
-    growth.pads.distortion.forget()      # each point independent of the ones solved before it
+    if growth.pads.has_distortion:
+        growth.pads.distortion.forget()  # each point independent of the ones solved before it
+    growth.pads.use_influence(thermal_influence if solved.thermal.film_walls == "adiabatic" else None)
     if solved.thermal.film_walls == "conductive":
         from tpjb.bearing.model import film_mesh_for
 

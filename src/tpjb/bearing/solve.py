@@ -173,7 +173,7 @@ def mirrored(bearing: Bearing) -> Bearing:
 def solve_point(bearing: Bearing, *, speed_rpm: float, load_n: float, load_angle_deg: float = 270.0,
                 p_inj_bar: float = 0.0, physics: str = "isothermal", viscosity_pa_s: float | None = None,
                 modes_per_pad: int = 1, cavitation: str = "gumbel",
-                basis: PadBasis | None = None) -> BearingResult:
+                basis: PadBasis | None = None, thermal_influence=None) -> BearingResult:
     """Solve one operating point: static equilibrium, flows, power and dynamic coefficients.
 
     Parameters
@@ -188,12 +188,17 @@ def solve_point(bearing: Bearing, *, speed_rpm: float, load_n: float, load_angle
     cavitation : ``gumbel`` or ``reynolds``.
     basis : precomputed pseudo-modal basis of the pad (:func:`tpjb.pad.basis.build_pad_basis`, e.g.
         read from the pipeline's NetCDF); built and cached here when flexible pads need one.
+    thermal_influence : ``ethd`` only: the pad's precomputed
+        :class:`~tpjb.pad.thermal.ThermalInfluence` (:func:`tpjb.bearing.ethd.thermal_influence_for`,
+        or read from the pipeline's NetCDF), which spares the pad's elastic factorisation.
     """
     op = OperatingPoint.from_user(speed_rpm, load_n, load_angle_deg, p_inj_bar)
     if physics not in PHYSICS_MODELS:
         raise ConfigError("physics", physics, f"must be one of {list(PHYSICS_MODELS)}")
     if cavitation not in CAVITATION_MODELS:
         raise ConfigError("cavitation", cavitation, f"must be one of {list(CAVITATION_MODELS)}")
+    if thermal_influence is not None and physics != "ethd":
+        raise ConfigError("thermal_influence", "given", "only used by physics 'ethd'")
     if physics == "thd":
         from tpjb.bearing.thermal import solve_point_thd
 
@@ -207,7 +212,8 @@ def solve_point(bearing: Bearing, *, speed_rpm: float, load_n: float, load_angle
 
         return solve_point_ethd(bearing, speed_rpm=speed_rpm, load_n=load_n,
                                 load_angle_deg=load_angle_deg, p_inj_bar=p_inj_bar,
-                                cavitation=cavitation, modes_per_pad=modes_per_pad, basis=basis)
+                                cavitation=cavitation, modes_per_pad=modes_per_pad, basis=basis,
+                                thermal_influence=thermal_influence)
     if isinstance(modes_per_pad, bool) or not isinstance(modes_per_pad, int) or not 1 <= modes_per_pad <= 12:
         raise ConfigError("modes_per_pad", modes_per_pad, "must be an integer in [1, 12]")
     if modes_per_pad > 1 and bearing.pads.type != "tilting":

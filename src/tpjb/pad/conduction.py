@@ -157,6 +157,16 @@ class PadConduction:
 
         film : (P, n_film_nodes); leading : (P,) or a scalar; back : scalar; ambient as :meth:`solve`.
         """
+        parts = self._solve_parts(film, leading, back, ambient)
+        return [self._post(T, f, ambient) for T, f in parts]
+
+    def fields_many(self, *, film: np.ndarray, leading: np.ndarray | float | None = None,
+                    back: float | None = None, ambient: dict[str, float] | None = None) -> np.ndarray:
+        """Nodal temperatures (k, n_nodes) for k data sets (arguments as :meth:`solve_many`), without
+        the heat post-processing."""
+        return np.stack([T for T, _ in self._solve_parts(film, leading, back, ambient)])
+
+    def _solve_parts(self, film, leading, back, ambient) -> list[tuple[np.ndarray, np.ndarray]]:
         film = np.atleast_2d(np.asarray(film, dtype=float))
         P = film.shape[0]
         lead = np.broadcast_to(np.asarray(0.0 if leading is None else leading, dtype=float), (P,))
@@ -164,11 +174,9 @@ class PadConduction:
                  for k in range(P)]
         rhs = np.column_stack([f[self.free] - self.K_free_fixed @ T[self.fixed] for T, f in parts])
         X = self.factor.solve(rhs)
-        out = []
-        for k, (T, f) in enumerate(parts):
+        for k, (T, _) in enumerate(parts):
             T[self.free] = X[:, k]
-            out.append(self._post(T, f, ambient))
-        return out
+        return parts
 
     def _boundary_values(self, film, leading, back, ambient, face_values):
         """Nodal vector with the Dirichlet values set, and the Robin load f."""

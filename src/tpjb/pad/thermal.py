@@ -156,8 +156,16 @@ class PadThermalModel:
         Call :meth:`forget` to start a new sequence (a new operating point).
         """
         dT = np.atleast_2d(np.asarray(temperatures, dtype=float)) - self.T_ref
+        return self._radial(dT, self.recycler.solve)
+
+    def radial_film_increments(self, increments: np.ndarray) -> np.ndarray:
+        """Film-face radial distortion (k, n_film) of k nodal temperature rises above T_ref
+        (k, n_nodes): the linear map itself, solved directly (no recycling)."""
+        return self._radial(np.atleast_2d(np.asarray(increments, dtype=float)), self._factor.solve)
+
+    def _radial(self, dT: np.ndarray, solve) -> np.ndarray:
         f = self._C @ dT.T                                            # (3 n_nodes, k)
-        u = self._T @ self.recycler.solve(np.asarray(self._T.T @ f))
+        u = self._T @ solve(np.asarray(self._T.T @ f))
         c = (self._Mt @ u) / self._tMt                                # (k,)
         u -= self._t[:, None] * c[None, :]
         return film_radial(self.mesh, u).T
@@ -182,6 +190,47 @@ class PadThermalState:
     temperatures: list
 
 
+@dataclass(frozen=True)
+class ThermalInfluence:
+    """The pad's film-face thermal distortion as an explicit linear map of its boundary data.
+
+    Conduction and distortion are linear, so for the paper's face conditions (film temperature on
+    the film face, mixing temperature on the leading face, supply temperature on the back; Robin
+    faces at one ambient temperature)
+
+        u_r = S T_film + s_lead T_lead + s_back T_back + s_amb T_amb − g T_ref,
+
+    with g the distortion of a uniform unit rise (free expansion). Built column by column from the
+    factorised models (:meth:`PadThermoElastic.influence`, exact to round-off); applying it costs one
+    dense (n × n) product per pad and no elastic factorisation, so the pipeline computes it once per
+    bearing and every grid point reads it (``thermal_influence`` of :func:`tpjb.bearing.solve.solve_point`).
+
+    Attributes
+    ----------
+    film : (n, n) S [m/K], n film nodes. leading, back, ambient, uniform : (n,) [m/K] (zeros when that
+    face is not of that kind). reference_temperature : T_ref. fingerprint : the pad model it belongs to
+    (:meth:`PadThermoElastic.fingerprint`).
+    """
+
+    film: np.ndarray
+    leading: np.ndarray
+    back: np.ndarray
+    ambient: np.ndarray
+    uniform: np.ndarray
+    reference_temperature: float
+    fingerprint: str
+
+    def radial(self, film_temperature: np.ndarray, leading_temperature: np.ndarray,
+               back_temperature: float, ambient_temperature: float) -> np.ndarray:
+        """Film-face radial distortion (P, n) [m] for film temperatures (P, n) and leading-edge
+        temperatures (P,)."""
+        Tf = np.atleast_2d(np.asarray(film_temperature, dtype=float))
+        Tl = np.broadcast_to(np.asarray(leading_temperature, dtype=float), (Tf.shape[0],))
+        const = (float(back_temperature) * self.back + float(ambient_temperature) * self.ambient
+                 - self.reference_temperature * self.uniform)
+        return Tf @ self.film.T + Tl[:, None] * self.leading[None, :] + const[None, :]
+
+
 class PadThermoElastic:
     """Pad conduction followed by thermal distortion, both factorised once (reused for all pads of
     a bearing, which are identical, and across THD iterations).
@@ -193,6 +242,9 @@ class PadThermoElastic:
     reference_temperature : T_ref at which the clearances hold (recommended: T_supply).
     robin : optional face → h [W/(m² K)] for convective faces (the Dirichlet faces are then the
         paper's minus those listed here); ambient temperatures are passed to :meth:`solve`.
+
+    The distortion model (the elastic factorisation, ~7 s on the paper mesh) is built on first use;
+    with a :class:`ThermalInfluence` set (:meth:`use_influence`) :meth:`solve` never needs it.
     """
 
     def __init__(self, mesh: PadMesh, conductivity: float, youngs_modulus: float,
@@ -202,9 +254,83 @@ class PadThermoElastic:
 
         robin = dict(robin or {})
         dirichlet = tuple(f for f in ("film", "leading", "back") if f not in robin)
+        self.mesh = mesh
         self.conduction = PadConduction(mesh, conductivity, dirichlet=dirichlet, robin=robin)
-        self.distortion = PadThermalModel(mesh, youngs_modulus, poisson_ratio, expansion,
-                                          reference_temperature)
+        self._material = (float(conductivity), float(youngs_modulus), float(poisson_ratio),
+                          float(expansion))
+        self.T_ref = float(reference_temperature)
+        self._distortion: PadThermalModel | None = None
+        self.influence_map: ThermalInfluence | None = None
+
+    @property
+    def distortion(self) -> PadThermalModel:
+        """The factorised thermo-elastic pad model (built on first use)."""
+        if self._distortion is None:
+            _, E, nu, alpha = self._material
+            self._distortion = PadThermalModel(self.mesh, E, nu, alpha, self.T_ref)
+        return self._distortion
+
+    @property
+    def has_distortion(self) -> bool:
+        return self._distortion is not None
+
+    def fingerprint(self) -> str:
+        """Identifies the model an influence map was built for (mesh, material, faces, T_ref)."""
+        import hashlib
+        import json
+
+        m = self.mesh
+        key = {"n_nodes": int(m.n_nodes), "n_film": int(len(m.film_to_pad)),
+               "coords": float(np.round(np.abs(m.coords).sum(), 9)), "material": self._material,
+               "T_ref": self.T_ref, "dirichlet": list(self.conduction.dirichlet),
+               "robin": sorted(self.conduction.robin.items())}
+        return hashlib.sha1(json.dumps(key, sort_keys=True).encode()).hexdigest()[:16]
+
+    def influence(self, block: int = 256) -> ThermalInfluence:
+        """The exact :class:`ThermalInfluence` of this pad: one conduction and one distortion solve
+        per film node (in blocks of ``block`` right-hand sides) and one per other face kind."""
+        c = self.conduction
+        n = len(self.mesh.film_to_pad)
+        zero = {"leading": 0.0 if "leading" in c.dirichlet else None,
+                "back": 0.0 if "back" in c.dirichlet else None,
+                "ambient": dict.fromkeys(c.robin, 0.0)}
+        S = np.empty((n, n))
+        for j0 in range(0, n, block):
+            j1 = min(j0 + block, n)
+            E = np.zeros((j1 - j0, n))
+            E[np.arange(j1 - j0), np.arange(j0, j1)] = 1.0
+            T = c.fields_many(film=E, leading=zero["leading"], back=zero["back"], ambient=zero["ambient"])
+            S[:, j0:j1] = self.distortion.radial_film_increments(T).T
+
+        def unit(face: str) -> np.ndarray:
+            kw = dict(zero)
+            if face == "ambient":
+                if not c.robin:
+                    return np.zeros(n)
+                kw["ambient"] = dict.fromkeys(c.robin, 1.0)
+            elif kw[face] is None:
+                return np.zeros(n)
+            else:
+                kw[face] = 1.0
+            T = c.fields_many(film=np.zeros((1, n)), leading=kw["leading"], back=kw["back"],
+                              ambient=kw["ambient"])
+            return self.distortion.radial_film_increments(T)[0]
+
+        uniform = self.distortion.radial_film_increments(np.ones((1, self.mesh.n_nodes)))[0]
+        return ThermalInfluence(film=S, leading=unit("leading"), back=unit("back"),
+                                ambient=unit("ambient"), uniform=uniform,
+                                reference_temperature=self.T_ref, fingerprint=self.fingerprint())
+
+    def use_influence(self, influence: ThermalInfluence | None) -> None:
+        """Take the film-face distortion from ``influence`` (None: from the factorised model)."""
+        if influence is not None:
+            n = len(self.mesh.film_to_pad)
+            if influence.film.shape != (n, n) or influence.fingerprint != self.fingerprint():
+                raise ValueError(
+                    f"thermal_influence: built for another pad model (fingerprint "
+                    f"{influence.fingerprint}, shape {influence.film.shape}; this pad: "
+                    f"{self.fingerprint()}, ({n}, {n})); rebuild it for this bearing and mesh")
+        self.influence_map = influence
 
     def solve(self, film_temperature: np.ndarray, leading_temperature: np.ndarray,
               supply_temperature: float, ambient: dict[str, float] | None = None) -> PadThermalState:
@@ -225,7 +351,11 @@ class PadThermoElastic:
         temps = self.conduction.solve_many(
             film=Tf, leading=Tl if "leading" in dirichlet else None,
             back=supply_temperature if "back" in dirichlet else None, ambient=ambient)
-        radial = self.distortion.radial_film_many(np.stack([t.temperature for t in temps]))
+        amb = sorted(set((ambient or {}).values()))
+        if self.influence_map is not None and len(amb) <= 1:
+            radial = self.influence_map.radial(Tf, Tl, supply_temperature, amb[0] if amb else 0.0)
+        else:
+            radial = self.distortion.radial_film_many(np.stack([t.temperature for t in temps]))
         return PadThermalState(radial_film=radial,
                                heat_from_film=np.array([t.heat_from_film_full for t in temps]),
                                pad_max_temperature=np.array([t.temperature.max() for t in temps]),
