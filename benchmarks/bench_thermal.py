@@ -15,6 +15,7 @@ Targets (issue 4): THD ≤ 2 s and ETHD ≤ 5 s per point on one core.
     python benchmarks/bench_thermal.py --pressures 0,20,40 --repeats 1   # also the 20 bar rows
     python benchmarks/bench_thermal.py --mesh 20,6,2 --repeats 1         # coarse test mesh
     python benchmarks/bench_thermal.py --physics ethd --film-walls cross_film --repeats 1
+    python benchmarks/bench_thermal.py --physics ethd --influence            # as the pipeline runs ETHD
 """
 
 import os
@@ -30,7 +31,7 @@ import warnings  # noqa: E402
 from dataclasses import replace  # noqa: E402
 from pathlib import Path  # noqa: E402
 
-from tpjb.bearing.ethd import thermal_growth_model  # noqa: E402
+from tpjb.bearing.ethd import thermal_growth_model, thermal_influence_for  # noqa: E402
 from tpjb.bearing.flexible import pad_basis_for, pad_modes_from_basis  # noqa: E402
 from tpjb.bearing.solve import bearing_model, solve_point  # noqa: E402
 from tpjb.config import load_bearing  # noqa: E402
@@ -47,11 +48,12 @@ def _cpu() -> float:
     return t.user + t.system
 
 
-def _solve(bearing, physics: str, rpm: float, p_bar: float):
+def _solve(bearing, physics: str, rpm: float, p_bar: float, influence=None):
+    extra = {"thermal_influence": influence} if physics == "ethd" and influence is not None else {}
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", StarvationWarning)
         return solve_point(bearing, speed_rpm=rpm, load_n=LOAD_N, p_inj_bar=p_bar, physics=physics,
-                           modes_per_pad=2 if physics == "ethd" else 1)
+                           modes_per_pad=2 if physics == "ethd" else 1, **extra)
 
 
 def main() -> None:
@@ -64,6 +66,9 @@ def main() -> None:
     ap.add_argument("--json", default=None, help="write the rows to this JSON file")
     ap.add_argument("--film-walls", default="adiabatic", choices=["adiabatic", "conductive", "cross_film"],
                     help="thermal.film_walls of the ETHD solves (docs/theory/energy.md §10-11)")
+    ap.add_argument("--influence", action="store_true",
+                    help="ETHD with the pad's precomputed thermal influence map, as the pipeline runs "
+                         "it (its build time is printed apart)")
     args = ap.parse_args()
     mesh = None
     if args.mesh:
@@ -81,10 +86,17 @@ def main() -> None:
         # start-up, once per bearing and physics: film models; for ETHD the pad modal basis and the
         # pad conduction/distortion factorisations (all cached, so the solves below only reuse them)
         t0, c0 = time.perf_counter(), _cpu()
-        modes = None
+        modes, influence = None, None
         if physics == "ethd":
             modes = pad_modes_from_basis(bearing, pad_basis_for(bearing, 2), 2)
-            thermal_growth_model(bearing)
+            if args.influence:
+                t1 = time.perf_counter()
+                influence = thermal_influence_for(bearing)
+                print(f"\nthermal influence map: {time.perf_counter() - t1:.1f} s (once per bearing, "
+                      "the pipeline's thermal_influence job)")
+                thermal_growth_model(bearing).pads.use_influence(influence)
+            else:
+                _ = thermal_growth_model(bearing).pads.distortion   # the elastic factorisation
         bearing_model(bearing, "fine", modes)
         bearing_model(bearing, "coarse")
         startup, startup_cpu = time.perf_counter() - t0, _cpu() - c0
@@ -97,7 +109,7 @@ def main() -> None:
                 walls, cpus = [], []
                 for _ in range(max(args.repeats, 1)):
                     c0 = _cpu()
-                    r = _solve(bearing, physics, rpm, p)
+                    r = _solve(bearing, physics, rpm, p, influence)
                     cpus.append(_cpu() - c0)
                     walls.append(r.wall_time)
                 K, C = r.reduced()

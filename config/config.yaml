@@ -11,7 +11,8 @@ bearings:
 
 solver:
   # The paper's physics (ETHD: THD loop, flexible conducting pads, thermal growth) on the paper mesh:
-  # 69 points in about 10 min on 2 cores (9.5-57 s per point, ~9 s of it the pad models' set-up).
+  # 69 points in about 6 min on 2 cores (2.7-26 s per point; the pad's thermal influence map, 66 s,
+  # is built once by the thermal_influence rule).
   # A few injected points (20-40 bar) do not settle: the stagnation zone where a hole's backflow
   # meets the leading-edge inflow (docs/theory/energy.md §9); they are reported and masked.
   # isothermal (mu = viscosity_pa_s) runs the same grid in about 1.5 min.

@@ -25,6 +25,9 @@ set-resources:
   modal_basis:                 # Hex20 pad eigenproblem: 1.1 GB peak at the paper mesh
     mem_mb: 3000
     runtime: 20
+  thermal_influence:           # pad elastic factorisation + 2533 solves: 1.4 GB, 63 s at the paper mesh
+    mem_mb: 3000
+    runtime: 20
   surrogate:
     mem_mb: 2000
     runtime: 20
