@@ -262,11 +262,10 @@ def thd_grid():
 
 @pytest.mark.parametrize("key", [(rpm, p) for rpm in SPEEDS for p in (*PRESSURES, "passive")], ids=str)
 def test_thd_grid_converges(thd_grid, key):
+    # 9000 rpm / 40 bar on this coarse mesh did not converge with session 2's loop (the stagnation
+    # zone where the injected oil meets the leading-edge inflow, docs/theory/energy.md §9); it does
+    # since session 3 (relaxation on the RMS update, continuation instead of restart)
     r = thd_grid[key]
-    if key == (9000.0, 40.0) and not r.converged:
-        pytest.xfail("known THD loop non-convergence at 9000 rpm/40 bar on the coarse 20 x 6 mesh (the "
-                     "stagnation zone where the injected oil meets the leading-edge inflow, "
-                     "docs/theory/energy.md §9; converges on the paper mesh): " + r.message)
     assert r.converged, (key, r.message)
 
 
