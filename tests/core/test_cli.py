@@ -40,3 +40,35 @@ def test_bad_input_is_one_line_and_exit_2(tmp_path):
     assert len(p.stderr.strip().splitlines()) == 1
     p = _run("solve", str(tmp_path / "missing.yaml"), "--speed-rpm", "9000", "--load-n", "1918")
     assert p.returncode == 2 and "not found" in p.stderr
+
+
+def test_solve_reads_the_pipeline_files_for_ethd(tmp_path):
+    """``--basis`` and ``--thermal-influence`` (the pipeline's modal and thermal files) give the same
+    ETHD point as building both in the process (loop tolerances: 1e-4 C_b, 0.05 K)."""
+    from tpjb import database
+    from tpjb.config import load_bearing
+
+    mesh = {"circumferential": 20, "axial": 6, "radial": 2}
+    bearing = load_bearing(PAPER, mesh=mesh)
+    database.write(database.modal_dataset(bearing, 2), tmp_path / "modal.nc")
+    database.write(database.thermal_influence_dataset(bearing), tmp_path / "thermal.nc")
+    common = ["solve", PAPER, "--speed-rpm", "9000", "--load-n", "1918", "--p-inj-bar", "20",
+              "--physics", "ethd", "--mesh-circumferential", "20", "--mesh-axial", "6",
+              "--mesh-radial", "2"]
+    a = _run(*common, "--out", str(tmp_path / "a.json"))
+    b = _run(*common, "--basis", str(tmp_path / "modal.nc"), "--thermal-influence",
+             str(tmp_path / "thermal.nc"), "--out", str(tmp_path / "b.json"))
+    assert a.returncode == 0 and b.returncode == 0, (a.stderr, b.stderr)
+    da, db = (json.loads((tmp_path / f).read_text()) for f in ("a.json", "b.json"))
+    assert abs(da["h_min_m"] - db["h_min_m"]) < 1e-4 * bearing.assembled_clearance
+    assert abs(da["T_mean_c"] - db["T_mean_c"]) < 0.05
+
+
+def test_missing_or_misused_pipeline_files_are_one_line_errors(tmp_path):
+    base = ["solve", PAPER, "--speed-rpm", "9000", "--load-n", "1918"]
+    p = _run(*base, "--physics", "ethd", "--thermal-influence", str(tmp_path / "none.nc"))
+    assert p.returncode == 2 and "--thermal-influence" in p.stderr and "Traceback" not in p.stderr
+    f = tmp_path / "t.nc"
+    f.write_text("not used")
+    p = _run(*base, "--thermal-influence", str(f))
+    assert p.returncode == 2 and "only used with --physics ethd" in p.stderr

@@ -29,6 +29,12 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--mesh-circumferential", type=int, default=None, help="override mesh.circumferential")
     p.add_argument("--mesh-axial", type=int, default=None, help="override mesh.axial")
     p.add_argument("--mesh-radial", type=int, default=None, help="override mesh.radial")
+    p.add_argument("--basis", type=Path, default=None,
+                   help="pad modal basis NetCDF (the pipeline's results/modal/{bearing}.nc) instead of "
+                        "building it (flexible pads)")
+    p.add_argument("--thermal-influence", type=Path, default=None,
+                   help="pad thermal influence map NetCDF (the pipeline's results/thermal/{bearing}.nc), "
+                        "ethd only: spares the pad's elastic factorisation")
     p.add_argument("--out", type=Path, default=None, help="write the JSON here instead of stdout")
     p.add_argument("--summary", action="store_true", help="also print a short table on stderr")
     p.set_defaults(func=run)
@@ -37,16 +43,32 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
 def run(args: argparse.Namespace) -> int:
     from tpjb.bearing.solve import solve_point
     from tpjb.config import load_bearing
+    from tpjb.config.errors import ConfigError
 
     mesh = {k: v for k, v in (("circumferential", args.mesh_circumferential),
                               ("axial", args.mesh_axial), ("radial", args.mesh_radial)) if v is not None}
     bearing = load_bearing(args.bearing, mesh=mesh or None)
+    extra: dict[str, Any] = {}
+    for name, path in (("--basis", args.basis), ("--thermal-influence", args.thermal_influence)):
+        if path is not None and not path.is_file():
+            raise FileNotFoundError(f"{name}: no such file: {path}")
+    if args.basis is not None:
+        from tpjb.database import pad_basis
+
+        extra["basis"] = pad_basis(args.basis)
+    if args.thermal_influence is not None:
+        if args.physics != "ethd":
+            raise ConfigError("--thermal-influence", str(args.thermal_influence),
+                              "only used with --physics ethd")
+        from tpjb.database import thermal_influence
+
+        extra["thermal_influence"] = thermal_influence(args.thermal_influence)
     result = solve_point(bearing, speed_rpm=args.speed_rpm, load_n=args.load_n,
                          load_angle_deg=args.load_angle_deg, p_inj_bar=args.p_inj_bar,
                          physics=args.physics, viscosity_pa_s=args.viscosity_pa_s,
                          modes_per_pad=(args.modes_per_pad if args.modes_per_pad is not None
                                         else 2 if args.physics == "ethd" else 1),
-                         cavitation=args.cavitation)
+                         cavitation=args.cavitation, **extra)
     data = result.to_json_dict()
     text = json.dumps(data, indent=2)
     if args.out is not None:
