@@ -150,7 +150,6 @@ def thermal_equilibrium(model: BearingModel, *, surface_speed: float, load: floa
                         walls: Any = None,
                         pseudo_time_transits: float | None = 2.0, pseudo_time_after: int = 6,
                         T0: tuple[np.ndarray, np.ndarray] | None = None,
-                        anderson: int = 0,
                         ) -> ThermalState:
     """THD equilibrium of one operating point (module docstring).
 
@@ -199,13 +198,6 @@ def thermal_equilibrium(model: BearingModel, *, surface_speed: float, load: floa
     pseudo_time_after : outer iterations solved steady before the pseudo-time steps start.
     T0 : start temperatures (film (P, n), grooves (P,)) [°C], e.g. a previous attempt's
         (default: the supply temperature everywhere).
-    anderson : depth m of Anderson mixing of the film temperatures (0 = plain relaxation; the
-        averaged film only). Each update becomes the least-squares combination of the last m
-        residuals, a multisecant quasi-Newton step that can settle a fixed point the relaxed
-        iteration circles around; a step larger than 10 × the relaxed one (or than
-        ``tol_temperature_max``) is refused and the history restarted. Used by the continuation of
-        :func:`solve_point_thd` only: from the start it extrapolated a stagnation-zone hot spot to
-        150–190 °C (session 2).
     walls : two-way wall state (:class:`tpjb.bearing.thermoelastic.ConductiveWalls`, whose
         ``energy_options(k)`` enter every averaged energy solve, or
         :class:`~tpjb.bearing.thermoelastic.CrossFilmWalls`, whose ``make_energy`` builds the
@@ -242,9 +234,6 @@ def thermal_equilibrium(model: BearingModel, *, surface_speed: float, load: floa
     mix: MixingResult | None = None
     mu_g = law(rs.at_gauss(T))
     it, k_w, n_w, n_shrink = 0, 0, 0, 0
-    aa_prev: tuple[np.ndarray, np.ndarray] | None = None
-    aa_dX: list[np.ndarray] = []
-    aa_dF: list[np.ndarray] = []
     omega = float(relaxation)
     dt_pseudo = (None if not pseudo_time_transits
                  else float(pseudo_time_transits) * mesh.arc_length / abs(surface_speed))
@@ -309,24 +298,7 @@ def thermal_equilibrium(model: BearingModel, *, surface_speed: float, load: floa
                 n_shrink = 0
         else:
             n_shrink = 0
-        f_k = (T_new - T).ravel()
-        step = omega * f_k
-        if anderson and walls is None:
-            if aa_prev is not None:
-                aa_dX.append(T.ravel() - aa_prev[0])
-                aa_dF.append(f_k - aa_prev[1])
-                del aa_dX[:-anderson], aa_dF[:-anderson]
-            aa_prev = (T.ravel().copy(), f_k.copy())
-            if aa_dF:
-                dF, dXh = np.column_stack(aa_dF), np.column_stack(aa_dX)
-                gamma = np.linalg.lstsq(dF, f_k, rcond=1e-10)[0]
-                aa_step = omega * f_k - (dXh + omega * dF) @ gamma
-                if np.max(np.abs(aa_step)) <= 10.0 * max(np.max(np.abs(step)), tol_temperature_max):
-                    step = aa_step
-                else:                            # an extrapolation too far: restart the history
-                    aa_dX.clear()
-                    aa_dF.clear()
-        T = T + step.reshape(T.shape)
+        T = T + omega * (T_new - T)
         if walls is not None:
             walls.set_state(x_walls + omega * (g_walls - x_walls))
         if growth is not None:
@@ -448,8 +420,8 @@ def solve_point_thd(bearing, *, speed_rpm: float, load_n: float, load_angle_deg:
         # settled by then) with pseudo-time steps of one transit and half the relaxation (strong
         # inflow: also hold weak leading-edge backflow at the groove temperature, with hysteresis)
         retry = {**options, "pseudo_time_transits": 1.0, "pseudo_time_after": 0,
-                 "relaxation": 0.5, "anderson": 5, "max_iter": max(int(options.get("max_iter", 60)), 100)}
-        how = "pseudo-time steps of one transit, relaxation 0.5, Anderson mixing (5)"
+                 "relaxation": 0.5, "max_iter": max(int(options.get("max_iter", 60)), 100)}
+        how = "pseudo-time steps of one transit, relaxation 0.5"
         if strong:
             retry["energy_options"] = {**energy_opts, "backflow_tolerance": 1.0}
             how += ", leading-edge backflow weaker than Uh/2 held at the groove temperature"
