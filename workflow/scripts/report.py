@@ -28,6 +28,18 @@ L += ["## Static loads", "", "| bearing | load [N] | direction [deg] | rotor nod
 L += [f"| {b} | {v['load_n']:.1f} | {v['load_angle_deg']:g} | {v['rotor_nodes']} |" for b, v in loads.items()]
 L.append("")
 
+
+
+def _reuse_hint(name: str) -> str:
+    """The pad files of this run that ``tpjb solve`` can read instead of rebuilding them."""
+    opts = []
+    if sv["modes_per_pad"] > 1 and (res / "modal" / f"{name}.nc").exists():
+        opts.append(f"--basis {res.as_posix()}/modal/{name}.nc")
+    if sv["physics"] == "ethd" and (res / "thermal" / f"{name}.nc").exists():
+        opts.append(f"--thermal-influence {res.as_posix()}/thermal/{name}.nc")
+    return f"; add `{' '.join(opts)}` to reuse this run's pad files" if opts else ""
+
+
 for f in inp.databases:
     db = database.read(f)
     name = Path(f).stem
@@ -43,7 +55,7 @@ for f in inp.databases:
           f"[{name}_points.nc](database/{name}_points.nc)); plain table "
           f"[{name}_coefficients.csv](database/{name}_coefficients.csv).", "",
           f"Reproduce any point with: `{database.solve_command(db.attrs, 9000, 20)}` "
-          "(change speed and pressure).", ""]
+          "(change speed and pressure)" + _reuse_hint(name) + ".", ""]
     if conv.any():
         kxx = db["K_reduced"].sel(row="x", col="x").values[conv]
         kyy = db["K_reduced"].sel(row="y", col="y").values[conv]
