@@ -285,9 +285,9 @@ def thermal_equilibrium(model: BearingModel, *, surface_speed: float, load: floa
             g_walls = walls.state()
         else:
             dW = 0.0
-        # adaptive relaxation: halve ω when the update grows by half (the loop oscillates); let it
-        # recover once the update has shrunk three times in a row (a spike early on must not leave
-        # the loop creeping at the smallest ω for the rest of the run)
+        # adaptive relaxation on the RMS update: halve ω when it grows by half (the loop
+        # oscillates); let ω recover once it has shrunk three times in a row (a spike early on
+        # must not leave the loop creeping at the smallest ω for the rest of the run)
         if history and dT_rms > 1.5 * history[-1]["dT_rms_k"]:
             omega = max(0.5 * omega, min_relaxation)
             n_shrink = 0
