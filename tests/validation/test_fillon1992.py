@@ -103,11 +103,11 @@ VARIANTS = {"ethd": ("ethd", {"film_walls": "adiabatic"}), "thd": ("thd", {"film
             "ethd-cross-film": ("ethd", {"film_walls": "cross_film", **DATASET_INPUTS})}
 
 
-def _solve(bearing, rpm: float, physics: str):
+def _solve(bearing, rpm: float, physics: str, cavitation: str = "gumbel"):
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", StarvationWarning)
         return solve_point(bearing, speed_rpm=rpm, load_n=LOAD_N, physics=physics,
-                           modes_per_pad=2 if physics == "ethd" else 1)
+                           modes_per_pad=2 if physics == "ethd" else 1, cavitation=cavitation)
 
 
 def peak_pad_temperature(result) -> float:
@@ -230,10 +230,7 @@ def test_cross_film_energy_balance_closes_and_its_miss_is_the_cavitation_mass_de
     b = load_bearing(BEARING, mesh=MESH_COARSE)
     physics, overrides = VARIANTS["ethd-cross-film"]
     b = replace(b, thermal=replace(b.thermal, **overrides))
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", StarvationWarning)
-        full = solve_point(b, speed_rpm=2000.0, load_n=LOAD_N, physics=physics, modes_per_pad=2,
-                           cavitation="none")
+    full = _solve(b, 2000.0, physics, cavitation="none")
     assert full.converged, full.message
     assert np.all(np.abs(full.thermal["energy_residual"]) < 0.01), full.thermal["energy_residual"]
     r = coarse["ethd-cross-film"][SPEEDS.index(2000.0)]

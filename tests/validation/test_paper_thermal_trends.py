@@ -59,11 +59,11 @@ LOADED_PAD = 3           # pad 4 (276°), the most heavily loaded (paper §5.1)
 BALANCE_TOL = 0.01
 
 
-def _solve(bearing, rpm: float, p_bar: float, physics: str = "ethd"):
+def _solve(bearing, rpm: float, p_bar: float, physics: str = "ethd", cavitation: str = "gumbel"):
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", StarvationWarning)
         return solve_point(bearing, speed_rpm=rpm, load_n=LOAD_N, p_inj_bar=p_bar, physics=physics,
-                           modes_per_pad=2 if physics == "ethd" else 1)
+                           modes_per_pad=2 if physics == "ethd" else 1, cavitation=cavitation)
 
 
 def solve_grid(mesh: dict | None, physics: str = "ethd") -> dict:
@@ -161,15 +161,9 @@ def test_energy_balance_thd_with_injection(balance_thd):
 @pytest.fixture(scope="module")
 def balance_thd_without_injection():
     b = load_bearing(BEARING, mesh=MESHES["medium"])
-    return {"passive": _solve_cav(replace(b, injection=None), "gumbel"),
-            "open holes": _solve_cav(b, "gumbel"), "open holes, full film": _solve_cav(b, "none")}
-
-
-def _solve_cav(bearing, cavitation: str):
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", StarvationWarning)
-        return solve_point(bearing, speed_rpm=4500.0, load_n=LOAD_N, p_inj_bar=0.0, physics="thd",
-                           cavitation=cavitation)
+    return {"passive": _solve(replace(b, injection=None), 4500.0, 0.0, "thd"),
+            "open holes": _solve(b, 4500.0, 0.0, "thd"),
+            "open holes, full film": _solve(b, 4500.0, 0.0, "thd", cavitation="none")}
 
 
 def test_energy_balance_thd_without_injection(balance_thd_without_injection):

@@ -58,6 +58,7 @@ class BearingThermalGrowth:
         self.pads = PadThermoElastic(self.mesh, mat.conductivity, mat.youngs_modulus, mat.poisson_ratio,
                                      mat.expansion, self.T_ref, robin=self.robin)
         self.coupled = None      # FilmCoupledConduction, built on first use by ConductiveWalls
+        self.contact_pad = None  # PadConduction without the film face, built on first use by CrossFilmWalls
 
     def growth(self, T_film: np.ndarray, T_mix: np.ndarray, T_shaft: float) -> ThermalGrowth:
         """Thermal film-thickness change for film temperatures (P, n) and mixing temperatures (P,) [°C]."""
@@ -189,7 +190,7 @@ class CrossFilmWalls:
         self.model = growth_model
         self.layers = int(layers)
         self.n_pads, self.n_film = n_pads, n_film_nodes
-        if getattr(growth_model, "contact_pad", None) is None:
+        if growth_model.contact_pad is None:
             robin = growth_model.robin
             growth_model.contact_pad = PadConduction(
                 growth_model.mesh, b.pad_material.conductivity,
