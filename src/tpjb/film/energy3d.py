@@ -337,61 +337,64 @@ class CrossFilmEnergy:
                     Gz=-hq**2 * gp[..., 1] / (2 * mu), mu=mu, w=w)
 
     def _group_system(self, g: dict, pr: dict):
+        """Element matrices (ne, layers, nd, nd) and loads (ne, layers, nd) of one quadrature group,
+        nd = 8 (q + 1): Galerkin advection, cross-film conduction and SUPG, all layers and
+        cross-film points at once (batched products: the trial/test functions N_a ℓ_i are the
+        same in every layer, only the velocity profile changes with ξ)."""
         oil, U = self.oil, self.U
         rc, k = oil.rho_cp, oil.conductivity
         N, dN, wdet, Jinv = g["N"], g["dN"], g["wdet"], g["Jinv"]
         ne, nq = wdet.shape
-        h, G, Gz = pr["h"], pr["G"], pr["Gz"]
         rule = self.rule
-        dxi = rule.spacing
         nd = 8 * (rule.order + 1)
-        Ke = np.zeros((ne, rule.layers, nd, nd))
-        fe = np.zeros((ne, rule.layers, nd))
-        acc = dict(diss=0.0, shaft=0.0)
-        for lay, (xis, wxs, Ls, dLs) in enumerate(rule.points):
-            for s, xi in enumerate(xis):
-                wx = wxs[s]
-                u = U * (1.0 - xi) + G * xi * (1.0 - xi)
-                wv = Gz * xi * (1.0 - xi)
-                uxi = -U + G * (1.0 - 2.0 * xi)
-                wxi = Gz * (1.0 - 2.0 * xi)
-                hom = -(U * pr["hy"] * xi * (1.0 - xi) ** 2 + pr["w"] * xi**2 * (3.0 - 2.0 * xi))
-                phi = pr["mu"] / h * (uxi**2 + wxi**2)                # h Φ per unit area and ξ
-                # test/trial functions: index a + 8 i, value N_a ℓ_i, gradients
-                nl = Ls.shape[1]
-                Nl = (N[None, :, :, None] * Ls[s][None, None, None, :])
-                Nl = np.broadcast_to(Nl, (ne, nq, 8, nl)).reshape(ne, nq, nd, order="F")
-                adv_a = np.einsum("eqad,eqd->eqa", dN, np.stack([u, wv], -1))    # a·∇N_a
-                Avec = (adv_a[..., None] * Ls[s][None, None, None, :]).reshape(ne, nq, nd, order="F")
-                Dxi = np.broadcast_to((N[None, :, :, None] * dLs[s][None, None, None, :]),
-                                      (ne, nq, 8, nl)).reshape(ne, nq, nd, order="F")
-                # operator on trial b: ρc_p h a·∇ + ρc_p hω ∂_ξ
-                Lb = rc * h[..., None] * Avec + rc * hom[..., None] * Dxi
-                wq = wdet * wx
-                Ke[:, lay] += np.einsum("eqa,eqb,eq->eab", Nl, Lb, wq)
-                Ke[:, lay] += np.einsum("eqa,eqb,eq->eab", Dxi, Dxi, k / h * wq)
-                fe[:, lay] += np.einsum("eqa,eq->ea", Nl, phi * wq)
-                # SUPG in the plane: τ (a·∇N_a) L_i × residual
-                amag = np.hypot(u, wv)
-                shat = np.stack([u, wv], -1) / np.maximum(amag, 1e-300)[..., None]
-                sgrad = np.abs(np.einsum("eqd,eqDd->eqD", shat, Jinv))
-                ht = 1.0 / np.maximum(sgrad.max(axis=-1), 1e-300)      # half the streamline length
-                kappa = k / rc
-                om = hom / h                                          # dξ/dt [1/s]
-                tau = 1.0 / np.sqrt((2.0 * amag / ht) ** 2 + (2.0 * om / dxi) ** 2
-                                    + (4.0 * kappa / (h * dxi) ** 2) ** 2)
-                # SUPG weight τ (a·∇)(N_a L_i) with the full (ȳ, z̄, ξ) velocity
-                Wt = tau[..., None] * (Avec + om[..., None] * Dxi)
-                if rule.order > 1:       # the residual's cross-film conduction −(k/h) ∂²T/∂ξ²
-                    D2 = np.broadcast_to(N[None, :, :, None] * rule.second[s][None, None, None, :],
-                                         (ne, nq, 8, nl)).reshape(ne, nq, nd, order="F")
-                    Lb = Lb - (k / h)[..., None] * D2
-                Ke[:, lay] += np.einsum("eqa,eqb,eq->eab", Wt, Lb, wq)
-                fe[:, lay] += np.einsum("eqa,eq->ea", Wt, phi * wq)
-                acc["diss"] += float(np.sum(phi * wq))
-                tau_j = pr["mu"] * (U - G) / h                    # journal shear stress at ξ = 0
-                if lay == 0 and s == 0:
-                    acc["shaft"] += float(np.sum(tau_j * U * wdet))
+        xi = np.array([p[0] for p in rule.points])                         # (L, ns)
+        wx = np.array([p[1] for p in rule.points])
+        Ls, dLs = rule.points[0][2], rule.points[0][3]                     # (ns, nl): every layer
+        ns = xi.shape[1]
+        X = xi[None, :, None, :]                                           # (1, L, 1, ns)
+        # in-plane fields (ne, nq) → (ne, 1, nq, 1)
+        h, G, Gz, mu, hy, w = (pr[key][:, None, :, None] for key in ("h", "G", "Gz", "mu", "hy", "w"))
+        u = U * (1.0 - X) + G * X * (1.0 - X)                              # (ne, L, nq, ns)
+        wv = Gz * X * (1.0 - X)
+        uxi = -U + G * (1.0 - 2.0 * X)
+        wxi = Gz * (1.0 - 2.0 * X)
+        hom = -(U * hy * X * (1.0 - X) ** 2 + w * X**2 * (3.0 - 2.0 * X))
+        phi = mu / h * (uxi**2 + wxi**2)                                   # h Φ per unit area and ξ
+        wq = wdet[:, None, :, None] * wx[None, :, None, :]
+        # test/trial functions, index a + 8 i: value N_a ℓ_i, ξ-derivative N_a ℓ_i'
+        Nl = np.einsum("qa,si->qsia", N, Ls).reshape(nq, ns, nd)
+        Dxi = np.einsum("qa,si->qsia", N, dLs).reshape(nq, ns, nd)
+        adv = dN[:, None, :, None, :, 0] * u[..., None] + dN[:, None, :, None, :, 1] * wv[..., None]
+        Avec = (Ls[None, None, None, :, :, None] * adv[..., None, :]).reshape(*u.shape, nd)
+        Lb = rc * h[..., None] * Avec + rc * hom[..., None] * Dxi          # ρc_p (h a·∇ + hω ∂_ξ)
+        # SUPG weight τ (a·∇)(N_a ℓ_i) with the full (ȳ, z̄, ξ) velocity
+        amag = np.hypot(u, wv)
+        inv = 1.0 / np.maximum(amag, 1e-300)
+        sgrad = np.abs(u[..., None] * inv[..., None] * Jinv[:, None, :, None, :, 0]
+                       + wv[..., None] * inv[..., None] * Jinv[:, None, :, None, :, 1])
+        ht = 1.0 / np.maximum(sgrad.max(axis=-1), 1e-300)                  # half the streamline length
+        om = hom / h                                                       # dξ/dt [1/s]
+        dxi = rule.spacing
+        tau = 1.0 / np.sqrt((2.0 * amag / ht) ** 2 + (2.0 * om / dxi) ** 2
+                            + (4.0 * (k / rc) / (h * dxi) ** 2) ** 2)
+        Wt = tau[..., None] * (Avec + om[..., None] * Dxi)
+        test = (Nl + Wt) * wq[..., None]                                   # Galerkin + SUPG weights
+        resid = Lb
+        if rule.order > 1:       # the SUPG residual's cross-film conduction −(k/h) ∂²T/∂ξ²
+            D2 = np.einsum("qa,si->qsia", N, rule.second).reshape(nq, ns, nd)
+            resid = Lb - (k / h)[..., None] * D2
+        Q = nq * ns
+        L = rule.layers
+        sh = (ne, L, Q, nd)
+        Ke = np.matmul(np.swapaxes(test.reshape(sh), -1, -2), Lb.reshape(sh))
+        if rule.order > 1:
+            Ke += np.matmul(np.swapaxes((Wt * wq[..., None]).reshape(sh), -1, -2),
+                            (resid - Lb).reshape(sh))
+        cw = (k / h * wq)[..., None] * Dxi                                 # cross-film conduction
+        Ke += np.matmul(np.swapaxes(cw.reshape(sh), -1, -2), Dxi.reshape(Q, nd))
+        fe = np.einsum("elqsa,elqs->ela", test, phi)
+        tau_j = pr["mu"] * (U - pr["G"]) / pr["h"]                         # journal shear stress at ξ = 0
+        acc = dict(diss=float(np.sum(phi * wq)), shaft=float(np.sum(tau_j * U * wdet)))
         return Ke, fe, acc
 
     def _hole_inflow(self) -> sp.csr_matrix:
