@@ -74,7 +74,8 @@ def solve_point_ethd(bearing: Bearing, *, speed_rpm: float, load_n: float, load_
 
         growth = CrossFilmWalls(growth, solved.pads.count, film_mesh_for(solved).n_nodes,
                                 layers=solved.thermal.cross_film_layers,
-                                order=solved.thermal.cross_film_order)
+                                order=solved.thermal.cross_film_order,
+                                energy_mesh=growth.energy_mesh())
     return solve_point_thd(bearing, speed_rpm=speed_rpm, load_n=load_n, load_angle_deg=load_angle_deg,
                            p_inj_bar=p_inj_bar, cavitation=cavitation, modes=modes,
                            thermal_growth=growth, physics="ethd", start=start, **options)

@@ -22,10 +22,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from tpjb.bearing.energy_mesh import EnergyMesh, energy_mesh_for
 from tpjb.bearing.model import film_mesh_for
 from tpjb.config.bearing import Bearing
 from tpjb.mesh.pad import build_pad_mesh
-from tpjb.pad.thermal import PadThermoElastic, shaft_thermal_growth
+from tpjb.pad.thermal import PadThermalModel, PadThermoElastic, shaft_thermal_growth
 
 
 @dataclass(frozen=True)
@@ -59,6 +60,25 @@ class BearingThermalGrowth:
                                      mat.expansion, self.T_ref, robin=self.robin)
         self.coupled = None      # FilmCoupledConduction, built on first use by ConductiveWalls
         self.contact_pad = None  # PadConduction without the film face, built on first use by CrossFilmWalls
+        self._energy_mesh: EnergyMesh | None | bool = False    # built on first use
+        self._energy_distortion: PadThermalModel | None = None
+
+    def energy_mesh(self) -> EnergyMesh | None:
+        """The cross-film energy mesh (:func:`tpjb.bearing.energy_mesh.energy_mesh_for`), built once;
+        None when it is the film mesh itself."""
+        if self._energy_mesh is False:
+            self._energy_mesh = energy_mesh_for(self.bearing, film_mesh_for(self.bearing))
+        return self._energy_mesh
+
+    def energy_distortion(self) -> PadThermalModel:
+        """The factorised thermal distortion of the energy mesh's pad (built once): the cross-film
+        pad temperatures live there, and its elastic factorisation costs a fraction of the film
+        mesh's pad (0.3 s against 7–11 s on the paper bearing)."""
+        if self._energy_distortion is None:
+            mat = self.bearing.pad_material
+            self._energy_distortion = PadThermalModel(self.energy_mesh().pad, mat.youngs_modulus,
+                                                      mat.poisson_ratio, mat.expansion, self.T_ref)
+        return self._energy_distortion
 
     def growth(self, T_film: np.ndarray, T_mix: np.ndarray, T_shaft: float,
                outputs: bool = True) -> ThermalGrowth:
@@ -214,19 +234,22 @@ class CrossFilmWalls:
     anderson = False
 
     def __init__(self, growth_model: BearingThermalGrowth, n_pads: int, n_film_nodes: int,
-                 layers: int = 8, order: int = 1) -> None:
+                 layers: int = 8, order: int = 1, energy_mesh: EnergyMesh | None = None) -> None:
         from tpjb.pad.conduction import PadConduction
 
         b = growth_model.bearing
         self.model = growth_model
         self.layers, self.order = int(layers), int(order)
         self.n_pads, self.n_film = n_pads, n_film_nodes
-        if growth_model.contact_pad is None:
+        self.energy_mesh = energy_mesh
+        pad_mesh = growth_model.mesh if energy_mesh is None else energy_mesh.pad
+        pad = growth_model.contact_pad
+        if pad is None or pad.mesh is not pad_mesh:
             robin = growth_model.robin
-            growth_model.contact_pad = PadConduction(
-                growth_model.mesh, b.pad_material.conductivity,
-                dirichlet=tuple(f for f in ("leading", "back") if f not in robin), robin=robin)
-        self.pad = growth_model.contact_pad
+            fixed = tuple(f for f in ("leading", "back") if f not in robin)
+            pad = PadConduction(pad_mesh, b.pad_material.conductivity, dirichlet=fixed, robin=robin)
+            growth_model.contact_pad = pad
+        self.pad = pad
         self.reset()
 
     def reset(self) -> None:
@@ -234,22 +257,25 @@ class CrossFilmWalls:
         Ts = float(self.model.bearing.oil.supply_temperature_c)
         self.T_wall = np.full((self.n_pads, self.n_film), Ts)
         self.T_journal = Ts
-        self.pad_T = np.full((self.n_pads, self.model.mesh.n_nodes), Ts)
+        self.pad_T = np.full((self.n_pads, self.pad.mesh.n_nodes), Ts)   # on the energy mesh's pad
         self.last_heat = np.zeros(self.n_pads)
         self.previous: list = [None] * self.n_pads   # last energy problem of each pad (reuse)
 
     def make_energy(self, k: int, mesh, h, p, mu, U, oil, injection, *, p_injection=None,
                     film_options: dict | None = None):
         """The coupled film–pad energy problem of pad ``k`` for the current journal temperature
-        (``film_options``, the averaged film's keywords, do not apply)."""
+        (``film_options``, the averaged film's keywords, do not apply), on the energy mesh with
+        its solutions returned on the model meshes."""
         from tpjb.film.energy3d import CrossFilmEnergy
 
-        energy = CrossFilmEnergy(mesh, h, p, mu, U, oil, injection, layers=self.layers,
-                                 order=self.order, T_journal_c=self.T_journal, pad=self.pad,
-                                 T_back_c=float(self.model.bearing.oil.supply_temperature_c),
-                                 p_injection=p_injection, reuse=self.previous[k])
+        em = self.energy_mesh
+        energy = CrossFilmEnergy(mesh if em is None else em.film, h, p, mu, U, oil, injection,
+                                 layers=self.layers, order=self.order, T_journal_c=self.T_journal,
+                                 pad=self.pad, T_back_c=float(self.model.bearing.oil.supply_temperature_c),
+                                 p_injection=p_injection, reuse=self.previous[k],
+                                 fields_mesh=None if em is None else mesh)
         self.previous[k] = energy
-        return energy
+        return energy if em is None else _OnModelMesh(energy, em)
 
     def update(self, T_film: np.ndarray, T_mix: np.ndarray, energies: list,
                solutions: list | None = None) -> float:
@@ -276,8 +302,14 @@ class CrossFilmWalls:
 
     def growth(self, T_film: np.ndarray, T_mix: np.ndarray, T_shaft: float,
                outputs: bool = True) -> ThermalGrowth:
-        """Thermal film-thickness change from the last pad temperatures and T_j."""
-        return self.model.from_pad_temperatures(self.pad_T, self.T_journal, self.last_heat)
+        """Thermal film-thickness change from the last pad temperatures and T_j (on the energy
+        mesh's pad, its film-face distortion interpolated to the film mesh)."""
+        em = self.energy_mesh
+        if em is None:
+            return self.model.from_pad_temperatures(self.pad_T, self.T_journal, self.last_heat)
+        radial = self.model.energy_distortion().radial_film_many(self.pad_T)     # (P, n_energy)
+        return self.model.combine((em.to_model @ radial.T).T, self.T_journal, self.pad_T.max(axis=1),
+                                  self.last_heat)
 
     def summary(self, energies: list) -> dict:
         """The result's wall keys."""
@@ -289,3 +321,13 @@ class CrossFilmWalls:
             "heat_into_pads_w": [float(q) for q in self.last_heat],
             "pad_face_max_c": [float(t) for t in self.T_wall.max(axis=1)],
         }
+
+
+class _OnModelMesh:
+    """A cross-film energy problem on the energy mesh whose solutions come on the model meshes."""
+
+    def __init__(self, energy, energy_mesh: EnergyMesh) -> None:
+        self.energy, self.energy_mesh = energy, energy_mesh
+
+    def solve(self, T_inlet_c: float):
+        return self.energy_mesh.solution_on_model(self.energy.solve(T_inlet_c))

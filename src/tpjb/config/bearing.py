@@ -110,6 +110,8 @@ class Thermal:
     pad_convection_faces: tuple[str, ...] = ("back", "trailing", "side")   # faces it applies to
     cross_film_layers: int = 8                     # elements across the film (cross_film)
     cross_film_order: int = 1                      # their polynomial order (1 = linear layers)
+    energy_mesh: tuple[int, int, int] | None = None   # (circumferential, axial, radial) elements of
+    #   the cross-film energy mesh; None = half the film mesh's (bearing.energy_mesh.default_energy_counts)
     inflow_streams: str = "two_where_entering"     # leading-edge inflow of the averaged film energy
     #   equation: "two_where_entering" | "two" (Couette and Poiseuille streams) | "one" (net flow)
 
@@ -399,7 +401,7 @@ def _parse_thermal(d: Any) -> Thermal:
     p = "thermal"
     check_keys(d, p, [], ["reference_temperature_c", "shaft_expansion_1_k", "mixing", "hot_oil_carry_over",
                           "film_walls", "pad_convection_w_m2k", "pad_convection_faces",
-                          "cross_film_layers", "cross_film_order", "inflow_streams"])
+                          "cross_film_layers", "cross_film_order", "inflow_streams", "energy_mesh"])
     h_conv = d.get("pad_convection_w_m2k")
     if h_conv is not None:
         h_conv = check_number(h_conv, f"{p}.pad_convection_w_m2k", lo=0.0, hi=1e7)
@@ -422,7 +424,19 @@ def _parse_thermal(d: Any) -> Thermal:
                    cross_film_layers=integer(d, "cross_film_layers", p, lo=1, hi=64, default=8),
                    cross_film_order=integer(d, "cross_film_order", p, lo=1, hi=8, default=1),
                    inflow_streams=choice(d, "inflow_streams", p, list(INFLOW_STREAMS),
-                                         default="two_where_entering"))
+                                         default="two_where_entering"),
+                   energy_mesh=_parse_energy_mesh(d.get("energy_mesh"), f"{p}.energy_mesh"))
+
+
+def _parse_energy_mesh(d: Any, p: str) -> tuple[int, int, int] | None:
+    """``thermal.energy_mesh``: null or {circumferential, axial, radial} element counts."""
+    if d is None:
+        return None
+    if not isinstance(d, dict):
+        raise ConfigError(p, d, "must be null or a mapping with circumferential, axial and radial")
+    check_keys(d, p, ["circumferential", "axial", "radial"], [])
+    return (integer(d, "circumferential", p, lo=4, hi=2000), integer(d, "axial", p, lo=2, hi=1000),
+            integer(d, "radial", p, lo=1, hi=100))
 
 
 def _parse_limits(d: Any) -> Limits:

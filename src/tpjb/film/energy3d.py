@@ -48,6 +48,7 @@ import scipy.sparse.linalg as spla
 from tpjb.film.energy import BoundaryFlow, EnergySolution, Injection, OilThermal, _as_nodal, _mesh_geometry
 from tpjb.mesh.film import FilmMesh
 from tpjb.mesh.pad import nested_dissection
+from tpjb.mesh.transfer import film_interpolation
 from tpjb.pad.linalg import SparseFactor
 
 
@@ -133,6 +134,10 @@ class CrossFilmEnergy:
     T_back_c : back-face temperature of a Dirichlet back and ambient temperature of Robin faces [°C]
         (the supply temperature) when ``pad`` is given.
     T_ambient_c : temperature of oil entering across trailing or side edges (default the inlet's).
+    fields_mesh : the film mesh of the same pad on which ``h``, ``p``, ``mu`` and ``p_injection``
+        are given (default ``mesh``): they are then evaluated, with their gradients, at this
+        mesh's quadrature points by that mesh's elements (:mod:`tpjb.mesh.transfer`), so the
+        flow that carries the heat is the one of the Reynolds solution on its own mesh.
     reuse : the same pad's problem of an earlier outer iteration (same mesh, rule and pad): its
         factorisation preconditions GMRES on this matrix, started from its unit responses, where
         a factorisation costs at least 8 × 4 back-substitutions (the paper mesh with the pad:
@@ -155,9 +160,11 @@ class CrossFilmEnergy:
                  U: float, oil: OilThermal, injection: Injection | None = None, *, layers: int = 8,
                  order: int = 1, T_journal_c: float = 0.0, pad=None, T_back_c: float = 0.0,
                  p_injection: np.ndarray | None = None, hole_subcells: int = 4,
-                 T_ambient_c: float | None = None, reuse: CrossFilmEnergy | None = None) -> None:
+                 T_ambient_c: float | None = None, reuse: CrossFilmEnergy | None = None,
+                 fields_mesh: FilmMesh | None = None) -> None:
         self.rule = CrossFilmRule(int(layers), int(order))
-        n = mesh.n_nodes
+        self._src = mesh if fields_mesh is None else fields_mesh
+        n = self._src.n_nodes
         self.mesh, self.oil, self.U, self.M = mesh, oil, float(U), self.rule.n_levels - 1
         self.h = _as_nodal(h, n, "h")
         if np.any(self.h <= 0.0):
@@ -175,6 +182,7 @@ class CrossFilmEnergy:
         self.pad = pad
         self.T_ambient_c = T_ambient_c
         M = self.M
+        n = mesh.n_nodes
         self.n_dof = n * (M + 1)
         geo = _mesh_geometry(mesh, injection, hole_subcells)
         self._groups = [(g, self._profiles(g)) for g in geo["groups"]]   # fields at the points
@@ -322,19 +330,28 @@ class CrossFilmEnergy:
 
     def _profiles(self, g: dict) -> dict:
         """In-plane fields at the group's quadrature points (ne, nq)."""
-        conn, N, dN = g["conn"], g["N"], g["dN"]
-        he, pe = self.h[conn], self.p[conn]
-        hq = he @ N.T
-        gh = np.einsum("eqad,ea->eqd", dN, he)
-        gp = np.einsum("eqad,ea->eqd", dN, pe)
-        mu = np.exp(self.log_mu[conn] @ N.T)
+        hq, hy, py, pz, mu, pinj = self._sample(g["conn"], g["N"], g["dN"], g["xq"])
         inj = self.injection
         if inj is not None:
-            w = (inj.pressure - self.p_inj[conn] @ N.T) * g["F"] / (4.0 * inj.viscosity * inj.length)
+            w = (inj.pressure - pinj) * g["F"] / (4.0 * inj.viscosity * inj.length)
         else:
             w = np.zeros_like(hq)
-        return dict(h=hq, hy=gh[..., 0], G=-hq**2 * gp[..., 0] / (2 * mu),
-                    Gz=-hq**2 * gp[..., 1] / (2 * mu), mu=mu, w=w)
+        return dict(h=hq, hy=hy, G=-hq**2 * py / (2 * mu), Gz=-hq**2 * pz / (2 * mu), mu=mu, w=w)
+
+    def _sample(self, conn: np.ndarray, N: np.ndarray, dN: np.ndarray, xq: np.ndarray):
+        """h, ∂h/∂ȳ, ∂p/∂ȳ, ∂p/∂z̄, μ (log-interpolated) and the injection's p at the points of
+        elements ``conn`` (shape functions N (nq, 8), gradients dN (ne, nq, 8, 2), points xq
+        (ne, nq, 2)); from the fields' own mesh where that is another one."""
+        if self._src is self.mesh:
+            he, pe = self.h[conn], self.p[conn]
+            gh = np.einsum("eqad,ea->eqd", dN, he)
+            gp = np.einsum("eqad,ea->eqd", dN, pe)
+            return (he @ N.T, gh[..., 0], gp[..., 0], gp[..., 1], np.exp(self.log_mu[conn] @ N.T),
+                    self.p_inj[conn] @ N.T)
+        shape = xq.shape[:-1]
+        A, Ay, Az = film_interpolation(self._src, xq.reshape(-1, 2), gradients=True)
+        return tuple(v.reshape(shape) for v in (A @ self.h, Ay @ self.h, Ay @ self.p, Az @ self.p,
+                                                np.exp(A @ self.log_mu), A @ self.p_inj))
 
     def _group_system(self, g: dict, pr: dict):
         """Element matrices (ne, layers, nd, nd) and loads (ne, layers, nd) of one quadrature group,
@@ -433,10 +450,9 @@ class CrossFilmEnergy:
             self._edges[name] = []
             for e in lst:
                 conn, Ne, ax = e["conn"], e["N"], e["ax"]
-                hq = self.h[conn] @ Ne.T
-                gpn = np.einsum("eqa,ea->eq", e["dN"][..., ax], self.p[conn])
-                mu = np.exp(self.log_mu[conn] @ Ne.T)
-                Gn = -hq**2 * gpn / (2 * mu)
+                xq = np.einsum("qa,ead->eqd", Ne, self.mesh.nodes[conn])
+                hq, _, py, pz, mu, _ = self._sample(conn, Ne, e["dN"], xq)
+                Gn = -hq**2 * (py if ax == 0 else pz) / (2 * mu)
                 dofs = self._layer_dofs(conn)                       # (ne, layers, 8 (q + 1))
                 nd = dofs.shape[-1]
                 for lay, (xis, wxs, Ls, _) in enumerate(self.rule.points):
@@ -514,9 +530,17 @@ class CrossFilmEnergy:
             pressure_work=0.0, shaft_power=shaft, flow_work=0.0, heat_to_holes=0.0,
             heat_to_pad=af * q_p, extra_source=0.0,
             heat_to_journal=af * q_j, heat_stored=0.0,
-            T_max_c=float(levels.max()), T_mean_c=float(T_mean.mean()), area_factor=af,
+            T_max_c=float(levels.max()), T_mean_c=self._area_mean(T_mean), area_factor=af,
             rho_cp=rc, T_levels=levels, T_wall_c=T_wall, journal_heat_slope=af * slope,
             T_pad_c=T_pad)
+
+    def _area_mean(self, T: np.ndarray) -> float:
+        """Area mean [°C] of a nodal field over the pad's film (the averaged model's T_mean)."""
+        num = den = 0.0
+        for g, _ in self._groups:
+            num += float(np.sum(g["wdet"] * (T[g["conn"]] @ g["N"].T)))
+            den += float(np.sum(g["wdet"]))
+        return num / den
 
     def _drain_temperature(self, T_wall: np.ndarray) -> float:
         """Oil draining into a hole leaves at the pad-face temperature (flux-weighted)."""

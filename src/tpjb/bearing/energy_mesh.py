@@ -1,0 +1,80 @@
+"""The in-plane mesh of the cross-film energy equation (``thermal.energy_mesh``; docs/theory/energy.md
+§11).
+
+The Reynolds equation and the pad's elasticity need the bearing's film mesh (its ``mesh:`` block) to
+resolve the pressure peaks and the pad's bending; the film temperature resolved across the film is
+smoother in the plane, and the cross-film problem — film levels times film nodes plus the pad's
+conduction, one monolithic system per pad and outer iteration — costs far more per node. It is
+therefore solved on a coarser mesh of the same pad (the same grading rules, so hole edges and pivot
+stay node lines and the hole keeps its elements), and the fields are transferred by the elements'
+own interpolation (:mod:`tpjb.mesh.transfer`, exact for quadratics):
+
+* film thickness, pressure, viscosity and their gradients are evaluated from the model mesh's
+  elements at the energy mesh's quadrature points (so the flow that carries the heat is the
+  Reynolds solution's own, with its mass balance);
+* film temperatures (thickness mean, levels, pad face) → the model mesh's nodes;
+* the pad temperatures stay on the energy mesh's pad, whose own factorised thermal distortion
+  turns them into film-face displacements, interpolated to the model mesh's film nodes.
+
+Every integral (flows, heats, dissipation) is computed on the energy mesh, so each pad's energy
+balance is that of the energy mesh's own discrete problem.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, replace
+
+import scipy.sparse as sp
+
+from tpjb.config.bearing import Bearing
+from tpjb.mesh.film import FilmMesh
+from tpjb.mesh.pad import PadMesh, build_pad_mesh
+from tpjb.mesh.transfer import film_transfer
+
+
+@dataclass(frozen=True)
+class EnergyMesh:
+    """The energy equation's film and pad meshes and the transfers to and from the model meshes.
+
+    Attributes
+    ----------
+    film, pad : the energy mesh's Q8 film mesh and the Hex20 pad mesh built on it.
+    to_model : (model film nodes, film.n_nodes) interpolation of energy-mesh film fields.
+    counts : (circumferential, axial, radial) element counts requested for the energy mesh.
+    """
+
+    film: FilmMesh
+    pad: PadMesh
+    to_model: sp.csr_matrix
+    counts: tuple[int, int, int]
+
+    def solution_on_model(self, sol):
+        """:class:`tpjb.film.energy3d.CrossFilmSolution` with its film fields on the model mesh
+        (``T_pad_c`` stays on the energy mesh's pad)."""
+        return replace(sol, T_c=self.to_model @ sol.T_c, T_levels=self.to_model @ sol.T_levels,
+                       T_wall_c=self.to_model @ sol.T_wall_c)
+
+
+def default_energy_counts(bearing: Bearing) -> tuple[int, int, int]:
+    """The energy mesh of ``thermal.energy_mesh: null``: half the film mesh's elements in each
+    in-plane direction (the hole keeps its own minimum) and half the pad's radial elements."""
+    m = bearing.mesh
+    return (max(4, math.ceil(m.circumferential / 2)), max(2, math.ceil(m.axial / 2)),
+            max(1, math.ceil(m.radial / 2)))
+
+
+def energy_mesh_for(bearing: Bearing, model_film: FilmMesh) -> EnergyMesh | None:
+    """The cross-film energy mesh of ``bearing`` (``thermal.energy_mesh``, default
+    :func:`default_energy_counts`), or None when it is the model mesh itself."""
+    from tpjb.bearing.model import film_mesh_for
+
+    counts = bearing.thermal.energy_mesh or default_energy_counts(bearing)
+    c, a, r = (int(v) for v in counts)
+    if (c, a, r) == (bearing.mesh.circumferential, bearing.mesh.axial, bearing.mesh.radial):
+        return None
+    film = film_mesh_for(bearing, circumferential=c, axial=a)
+    pad = build_pad_mesh(film, pad_clearance=bearing.pad_clearance,
+                         assembled_clearance=bearing.assembled_clearance,
+                         thickness=bearing.pads.thickness, n_radial=r)
+    return EnergyMesh(film=film, pad=pad, to_model=film_transfer(film, model_film), counts=(c, a, r))
