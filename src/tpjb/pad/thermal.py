@@ -251,17 +251,28 @@ class PadThermoElastic:
     def __init__(self, mesh: PadMesh, conductivity: float, youngs_modulus: float,
                  poisson_ratio: float, expansion: float, reference_temperature: float,
                  robin: dict[str, float] | None = None) -> None:
-        from tpjb.pad.conduction import PadConduction
-
         robin = dict(robin or {})
-        dirichlet = tuple(f for f in ("film", "leading", "back") if f not in robin)
         self.mesh = mesh
-        self.conduction = PadConduction(mesh, conductivity, dirichlet=dirichlet, robin=robin)
+        # Dirichlet faces in PadConduction's default priority order (film, back, leading)
+        self._faces = (tuple(f for f in ("film", "back", "leading") if f not in robin), robin)
+        self._conduction = None
         self._material = (float(conductivity), float(youngs_modulus), float(poisson_ratio),
                           float(expansion))
         self.T_ref = float(reference_temperature)
         self._distortion: PadThermalModel | None = None
         self.influence_map: ThermalInfluence | None = None
+
+    @property
+    def conduction(self):
+        """The pad's factorised :class:`~tpjb.pad.conduction.PadConduction` with the paper's faces
+        (built on first use: the cross-film model solves its own pad's conduction)."""
+        if self._conduction is None:
+            from tpjb.pad.conduction import PadConduction
+
+            dirichlet, robin = self._faces
+            self._conduction = PadConduction(self.mesh, self._material[0], dirichlet=dirichlet,
+                                             robin=robin)
+        return self._conduction
 
     @property
     def distortion(self) -> PadThermalModel:
@@ -283,8 +294,8 @@ class PadThermoElastic:
         m = self.mesh
         key = {"n_nodes": int(m.n_nodes), "n_film": int(len(m.film_to_pad)),
                "coords": float(np.round(np.abs(m.coords).sum(), 9)), "material": self._material,
-               "T_ref": self.T_ref, "dirichlet": list(self.conduction.dirichlet),
-               "robin": sorted(self.conduction.robin.items())}
+               "T_ref": self.T_ref, "dirichlet": list(self._faces[0]),
+               "robin": sorted(self._faces[1].items())}
         return hashlib.sha1(json.dumps(key, sort_keys=True).encode()).hexdigest()[:16]
 
     def influence(self, block: int = 256) -> ThermalInfluence:
