@@ -439,8 +439,13 @@ class CrossFilmEnergy:
                              shape=(self.n_dof, self.n_dof))
 
     def _edge_inflow(self, geo: dict):
-        """Upwind inflow flux on the edges at every ξ: matrix and the unit-temperature loads."""
+        """Upwind inflow flux on the edges at every ξ: matrix and the unit-temperature loads (all
+        layers and cross-film points of an edge at once)."""
         U, rc = self.U, self.oil.rho_cp
+        rule = self.rule
+        xi = np.array([p[0] for p in rule.points])[None, None]             # (1, 1, L, ns)
+        wx = np.array([p[1] for p in rule.points])[None, None]
+        Ls = rule.points[0][2]                                             # (ns, nl): every layer
         rows, cols, vals = [], [], []
         b = {"leading": np.zeros(self.n_dof), "other": np.zeros(self.n_dof),
              "hole": self._b_hole}
@@ -452,23 +457,22 @@ class CrossFilmEnergy:
                 conn, Ne, ax = e["conn"], e["N"], e["ax"]
                 xq = np.einsum("qa,ead->eqd", Ne, self.mesh.nodes[conn])
                 hq, _, py, pz, mu, _ = self._sample(conn, Ne, e["dN"], xq)
-                Gn = -hq**2 * (py if ax == 0 else pz) / (2 * mu)
-                dofs = self._layer_dofs(conn)                       # (ne, layers, 8 (q + 1))
-                nd = dofs.shape[-1]
-                for lay, (xis, wxs, Ls, _) in enumerate(self.rule.points):
-                    for s, xi in enumerate(xis):
-                        un = ((U * (1 - xi) if ax == 0 else 0.0) + Gn * xi * (1 - xi)) * e["sign"]
-                        q_in = np.maximum(-un, 0.0) * hq * e["dl"] * wxs[s]
-                        q_out = np.maximum(un, 0.0) * hq * e["dl"] * wxs[s]
-                        Nl = (Ne[:, :, None] * Ls[s][None, None, :]).reshape(Ne.shape[0], nd,
-                                                                            order="F")
-                        Be = rc * np.einsum("eq,qa,qb->eab", q_in, Nl, Nl)
-                        d = dofs[:, lay]
-                        rows.append(np.repeat(d, nd, axis=1).ravel())
-                        cols.append(np.tile(d, (1, nd)).ravel())
-                        vals.append(Be.ravel())
-                        np.add.at(b[key], d.ravel(), (rc * q_in @ Nl).ravel())
-                        self._edges[name].append((d, Nl, q_out, q_in))
+                Gn = (-hq**2 * (py if ax == 0 else pz) / (2 * mu))[..., None, None]
+                un = ((U * (1 - xi) if ax == 0 else 0.0) + Gn * xi * (1 - xi)) * e["sign"]
+                scale = (hq * e["dl"])[..., None, None] * wx                  # (ne, nq, L, ns)
+                q_in, q_out = np.maximum(-un, 0.0) * scale, np.maximum(un, 0.0) * scale
+                nq, ns = Ne.shape[0], Ls.shape[0]
+                Nl = np.einsum("qa,si->qsia", Ne, Ls).reshape(nq, ns, -1)   # (nq, ns, nd)
+                nd = Nl.shape[-1]
+                dofs = self._layer_dofs(conn)                                # (ne, L, nd)
+                W = np.moveaxis(q_in, 2, 1)[..., None] * Nl                  # (ne, L, nq, ns, nd)
+                Be = rc * np.matmul(np.swapaxes(W.reshape(*W.shape[:2], nq * ns, nd), -1, -2),
+                                    Nl.reshape(nq * ns, nd))
+                rows.append(np.repeat(dofs, nd, axis=-1).ravel())
+                cols.append(np.tile(dofs, (1, 1, nd)).ravel())
+                vals.append(Be.ravel())
+                np.add.at(b[key], dofs.ravel(), (rc * W.sum(axis=(2, 3))).ravel())
+                self._edges[name].append((dofs, Nl, q_out, q_in))
         Bm = sp.csr_matrix((np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))),
                            shape=(self.n_dof, self.n_dof))
         return Bm, b
@@ -509,7 +513,7 @@ class CrossFilmEnergy:
             out = inn = hout = 0.0
             T_in = T_inlet_c if name == "leading" else T_amb
             for d, Nl, q_out, q_in in lst:
-                Tq = T[d] @ Nl.T
+                Tq = np.einsum("elA,qsA->eqls", T[d], Nl)            # (ne, nq, L, ns)
                 out += float(q_out.sum())
                 inn += float(q_in.sum())
                 hout += float(np.sum(q_out * Tq))
