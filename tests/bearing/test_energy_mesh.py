@@ -34,9 +34,11 @@ def _bearing(mesh=(16, 4, 2), energy_mesh=None):
     return replace(b, thermal=replace(b.thermal, film_walls="cross_film", energy_mesh=energy_mesh))
 
 
-def test_default_energy_mesh_halves_the_film_mesh_and_the_film_mesh_itself_is_none():
+def test_default_energy_mesh_caps_the_film_mesh_and_the_film_mesh_itself_is_none():
     b = load_bearing(BEARING)
     assert default_energy_counts(b) == (25, 8, 2)
+    small = _bearing(mesh=(20, 6, 2))
+    assert default_energy_counts(small) == (20, 6, 2) and energy_mesh_for(small, film_mesh_for(small)) is None
     em = energy_mesh_for(b, film_mesh_for(b))
     assert em is not None and em.film.n_elements < film_mesh_for(b).n_elements / 3
     same = replace(b, thermal=replace(b.thermal, energy_mesh=(50, 16, 4)))

@@ -5,7 +5,8 @@ The Reynolds equation and the pad's elasticity need the bearing's film mesh (its
 resolve the pressure peaks and the pad's bending; the film temperature resolved across the film is
 smoother in the plane, and the cross-film problem — film levels times film nodes plus the pad's
 conduction, one monolithic system per pad and outer iteration — costs far more per node. It is
-therefore solved on a coarser mesh of the same pad (the same grading rules, so hole edges and pivot
+therefore solved on a coarser mesh of the same pad where the film mesh is fine (by default its
+element counts capped at :data:`ENERGY_MESH_CAP`; the same grading rules, so hole edges and pivot
 stay node lines and the hole keeps its elements), and the fields are transferred by the elements'
 own interpolation (:mod:`tpjb.mesh.transfer`, exact for quadratics):
 
@@ -22,7 +23,6 @@ balance is that of the energy mesh's own discrete problem.
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass, replace
 
 import scipy.sparse as sp
@@ -56,12 +56,18 @@ class EnergyMesh:
                        T_wall_c=self.to_model @ sol.T_wall_c)
 
 
+#: the default energy mesh: the film mesh's element counts capped at these (circumferential,
+#: axial, radial). On the paper bearing (film mesh 50 × 16 × 4) this energy mesh changes the pad
+#: metal peak by −0.07 K, the film peak by +0.2 K, h_min by +0.04 µm and K_yy by −0.03 % against
+#: the energy equation on the film mesh (9000 rpm, 20 bar; docs/theory/energy.md §11).
+ENERGY_MESH_CAP = (25, 8, 2)
+
+
 def default_energy_counts(bearing: Bearing) -> tuple[int, int, int]:
-    """The energy mesh of ``thermal.energy_mesh: null``: half the film mesh's elements in each
-    in-plane direction (the hole keeps its own minimum) and half the pad's radial elements."""
-    m = bearing.mesh
-    return (max(4, math.ceil(m.circumferential / 2)), max(2, math.ceil(m.axial / 2)),
-            max(1, math.ceil(m.radial / 2)))
+    """The energy mesh of ``thermal.energy_mesh: null``: the film mesh's element counts capped at
+    :data:`ENERGY_MESH_CAP` (the hole keeps its own minimum of elements)."""
+    m, (c, a, r) = bearing.mesh, ENERGY_MESH_CAP
+    return min(m.circumferential, c), min(m.axial, a), min(m.radial, r)
 
 
 def energy_mesh_for(bearing: Bearing, model_film: FilmMesh) -> EnergyMesh | None:

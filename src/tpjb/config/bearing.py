@@ -111,7 +111,7 @@ class Thermal:
     cross_film_layers: int = 8                     # elements across the film (cross_film)
     cross_film_order: int = 1                      # their polynomial order (1 = linear layers)
     energy_mesh: tuple[int, int, int] | None = None   # (circumferential, axial, radial) elements of
-    #   the cross-film energy mesh; None = half the film mesh's (bearing.energy_mesh.default_energy_counts)
+    #   the cross-film energy mesh; None = the film mesh's capped at 25 x 8 x 2 (bearing.energy_mesh)
     inflow_streams: str = "two_where_entering"     # leading-edge inflow of the averaged film energy
     #   equation: "two_where_entering" | "two" (Couette and Poiseuille streams) | "one" (net flow)
 
