@@ -2,6 +2,7 @@
 factorised pad (what ``tpjb solve`` does), and the map's NetCDF round trip."""
 
 import warnings
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -20,7 +21,8 @@ MESH = {"circumferential": 20, "axial": 6, "radial": 2}
 
 @pytest.fixture(scope="module")
 def bearing():
-    return load_bearing(BEARING, mesh=MESH)
+    b = load_bearing(BEARING, mesh=MESH)       # the influence map serves the paper's adiabatic film
+    return replace(b, thermal=replace(b.thermal, film_walls="adiabatic"))
 
 
 @pytest.fixture(scope="module")

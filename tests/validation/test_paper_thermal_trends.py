@@ -66,9 +66,14 @@ def _solve(bearing, rpm: float, p_bar: float, physics: str = "ethd", cavitation:
                            modes_per_pad=2 if physics == "ethd" else 1, cavitation=cavitation)
 
 
+def _paper_film(bearing):
+    """The paper's thickness-averaged adiabatic film (``thermal.film_walls: adiabatic``)."""
+    return replace(bearing, thermal=replace(bearing.thermal, film_walls="adiabatic"))
+
+
 def solve_grid(mesh: dict | None, physics: str = "ethd") -> dict:
-    """{(rpm, p_bar | "passive"): BearingResult} on the paper bearing."""
-    b = load_bearing(BEARING, mesh=mesh)
+    """{(rpm, p_bar | "passive"): BearingResult} on the paper bearing with the paper's film model."""
+    b = _paper_film(load_bearing(BEARING, mesh=mesh))
     passive = replace(b, injection=None)
     out = {}
     for rpm in SPEEDS:
@@ -201,7 +206,7 @@ def test_energy_balance_thd_without_injection(balance_thd_without_injection):
 
 @pytest.fixture(scope="module")
 def balance_ethd():
-    return _solve(load_bearing(BEARING, mesh=MESHES["medium"]), 4500.0, 20.0, "ethd")
+    return _solve(_paper_film(load_bearing(BEARING, mesh=MESHES["medium"])), 4500.0, 20.0, "ethd")
 
 
 @pytest.mark.slow
@@ -286,7 +291,8 @@ if __name__ == "__main__":      # the tables of docs/validation.md
     print(f"{physics}, mesh {name} ({MESHES[name] or 'bearing file'})")
     print(trends_table(g))
     for label, r in (("thd", _solve(load_bearing(BEARING, mesh=MESHES["medium"]), 4500.0, 20.0, "thd")),
-                     ("ethd", _solve(load_bearing(BEARING, mesh=MESHES["medium"]), 4500.0, 20.0, "ethd"))):
+                     ("ethd", _solve(_paper_film(load_bearing(BEARING, mesh=MESHES["medium"])), 4500.0, 20.0,
+                                     "ethd"))):
         per_pad, total = _balance(r)
         print(f"energy balance {label} 4500 rpm 20 bar (30 x 9): film residuals "
               f"{np.round(r.thermal['energy_residual'], 4).tolist()}, with heat into pads "

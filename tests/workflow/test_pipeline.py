@@ -112,9 +112,10 @@ def test_resume_recomputes_only_the_missing_point(workdir):
     assert proc.returncode == 0, proc.stderr[-4000:]
 
 
-def test_default_ethd_run_builds_the_thermal_influence_map_once(tmp_path):
-    """The default configuration (the paper's ETHD case): one ``thermal_influence`` job per bearing,
-    on which every grid point waits, so that no point factorises the pad's elasticity (dry run)."""
+def test_default_ethd_run_solves_the_cross_film_model_without_the_influence_map(tmp_path):
+    """The default configuration (the paper's ETHD case, with the default film model resolved across
+    the film): no ``thermal_influence`` job (it serves only the paper's adiabatic film), every grid
+    point an ``ethd_point`` job (dry run)."""
     exe = str(SNAKEMAKE) if SNAKEMAKE.exists() else shutil.which("snakemake")
     cmd = [exe, "--snakefile", str(REPO / "Snakefile"), "--configfile", str(REPO / "config" / "config.yaml"),
            "--directory", str(tmp_path), "--cores", "2", "-n", "--quiet", "rules"]
@@ -124,9 +125,8 @@ def test_default_ethd_run_builds_the_thermal_influence_map_once(tmp_path):
     assert proc.returncode == 0, out[-2000:]
     counts = {line.split()[0]: int(line.split()[-1]) for line in out.splitlines()
               if line.strip() and line.split()[-1].isdigit() and not line.startswith("total")}
-    assert counts.get("thermal_influence") == 1, out
+    assert counts.get("thermal_influence", 0) == 0, out
     assert counts.get("ethd_point", 0) > 30, out
-
 
 
 def _k_reduced(workdir: Path) -> xr.DataArray:

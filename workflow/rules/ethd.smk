@@ -1,3 +1,13 @@
+def needs_thermal_influence(bearing):
+    """True where the bearing's ETHD points use the pad's thermal influence map: ETHD physics with
+    the paper's thickness-averaged adiabatic film (``thermal.film_walls: adiabatic``)."""
+    if config["solver"]["physics"] != "ethd":
+        return False
+    from tpjb.config import load_bearing
+
+    return load_bearing(repo_file(config["bearings"][bearing]["file"])).thermal.film_walls == "adiabatic"
+
+
 rule start_states:
     """Isothermal continuation over all of a bearing's operating points (speed sweeps per injection
     pressure), one cheap job: every ETHD point then starts from its state on one branch."""
@@ -34,8 +44,9 @@ rule ethd_point:
         loads=f"{RESULTS}/rotor/static_loads.json",
         # the pad basis only matters (and is only waited for) with flexible pads
         modal=lambda wc: [f"{RESULTS}/modal/{wc.bearing}.nc"] if config["solver"]["modes_per_pad"] > 1 else [],
-        # ETHD: the pad's thermal influence map spares every point the elastic factorisation
-        influence=lambda wc: [f"{RESULTS}/thermal/{wc.bearing}.nc"] if config["solver"]["physics"] == "ethd" else [],
+        # ETHD with the paper's adiabatic film: the pad's thermal influence map spares every point
+        # the elastic factorisation (the cross-film and conductive models solve their own pads)
+        influence=lambda wc: [f"{RESULTS}/thermal/{wc.bearing}.nc"] if needs_thermal_influence(wc.bearing) else [],
     output:
         f"{RESULTS}/ethd/{{bearing}}/rpm~{{rpm}}/pinj~{{kpa}}.nc",
     params:

@@ -105,7 +105,7 @@ class Thermal:
     shaft_expansion: float = 1.2e-5                # α_shaft [1/K]
     mixing: str = "supply"                         # "supply" | "carry_over"
     hot_oil_carry_over: float = 0.8                # λ for mixing = carry_over
-    film_walls: str = "adiabatic"                  # ETHD: "adiabatic" (paper) | "conductive" | "cross_film"
+    film_walls: str = "cross_film"                 # ETHD: "cross_film" | "adiabatic" (paper) | "conductive"
     pad_convection: float | None = None            # h [W/(m² K)] of convective pad faces; None = paper's
     pad_convection_faces: tuple[str, ...] = ("back", "trailing", "side")   # faces it applies to
     cross_film_layers: int = 8                     # elements across the film (cross_film)
@@ -419,7 +419,7 @@ def _parse_thermal(d: Any) -> Thermal:
                    mixing=choice(d, "mixing", p, ["supply", "carry_over"], default="supply"),
                    hot_oil_carry_over=number(d, "hot_oil_carry_over", p, lo=0.0, hi=1.0, default=0.8),
                    film_walls=choice(d, "film_walls", p, ["adiabatic", "conductive", "cross_film"],
-                                     default="adiabatic"),
+                                     default="cross_film"),
                    pad_convection=h_conv, pad_convection_faces=tuple(faces),
                    cross_film_layers=integer(d, "cross_film_layers", p, lo=1, hi=64, default=8),
                    cross_film_order=integer(d, "cross_film_order", p, lo=1, hi=8, default=1),
