@@ -14,10 +14,13 @@ Targets: THD ≤ 2 s and ETHD ≤ 5 s per point on one core.
     python benchmarks/bench_thermal.py                       # the issue's 8 points, 3 repeats
     python benchmarks/bench_thermal.py --pressures 0,20,40 --repeats 1   # also the 20 bar rows
     python benchmarks/bench_thermal.py --mesh 20,6,2 --repeats 1         # coarse test mesh
-    python benchmarks/bench_thermal.py --physics ethd --film-walls cross_film --repeats 1
+    python benchmarks/bench_thermal.py --physics ethd --repeats 1      # the default ETHD (cross-film)
+    python benchmarks/bench_thermal.py --physics ethd --energy-mesh 50,16,4 --repeats 1   # on the film mesh
+    python benchmarks/bench_thermal.py --physics ethd --film-walls adiabatic   # the paper's film
     python benchmarks/bench_thermal.py --physics ethd --film-walls cross_film --cross-film-layers 1 \
         --cross-film-order 3 --pressures 0,20,40 --repeats 1     # one cubic element across the film
-    python benchmarks/bench_thermal.py --physics ethd --influence            # as the pipeline runs ETHD
+    python benchmarks/bench_thermal.py --physics ethd --film-walls adiabatic --influence  # paper's film,
+        # with the pad's thermal influence map as the pipeline runs it
 """
 
 import os
@@ -67,8 +70,12 @@ def main() -> None:
     ap.add_argument("--repeats", type=int, default=3)
     ap.add_argument("--mesh", default=None, help="circumferential,axial,radial (default: the file's)")
     ap.add_argument("--json", default=None, help="write the rows to this JSON file")
-    ap.add_argument("--film-walls", default="adiabatic", choices=["adiabatic", "conductive", "cross_film"],
-                    help="thermal.film_walls of the ETHD solves (docs/theory/energy.md §10-11)")
+    ap.add_argument("--film-walls", default=None, choices=["adiabatic", "conductive", "cross_film"],
+                    help="thermal.film_walls of the ETHD solves (default: the bearing file's, i.e. "
+                         "cross_film; docs/theory/energy.md §10-11)")
+    ap.add_argument("--energy-mesh", default=None,
+                    help="thermal.energy_mesh as circumferential,axial,radial (default: the bearing "
+                         "file's; the film mesh's own counts solve the energy on the film mesh)")
     ap.add_argument("--cross-film-layers", type=int, default=None,
                     help="thermal.cross_film_layers (default: the bearing file's)")
     ap.add_argument("--cross-film-order", type=int, default=None,
@@ -82,7 +89,9 @@ def main() -> None:
         c, a, r = (int(v) for v in args.mesh.split(","))
         mesh = {"circumferential": c, "axial": a, "radial": r}
     bearing = load_bearing(BEARING, mesh=mesh)
-    th = {"film_walls": args.film_walls}
+    th = {} if args.film_walls is None else {"film_walls": args.film_walls}
+    if args.energy_mesh:
+        th["energy_mesh"] = tuple(int(v) for v in args.energy_mesh.split(","))
     if args.cross_film_layers is not None:
         th["cross_film_layers"] = args.cross_film_layers
     if args.cross_film_order is not None:
@@ -107,6 +116,8 @@ def main() -> None:
                 print(f"\nthermal influence map: {time.perf_counter() - t1:.1f} s (once per bearing, "
                       "the pipeline's thermal_influence job)")
                 thermal_growth_model(bearing).pads.use_influence(influence)
+            elif bearing.thermal.film_walls == "cross_film" and thermal_growth_model(bearing).energy_mesh():
+                _ = thermal_growth_model(bearing).energy_distortion()   # the energy mesh's pad
             else:
                 _ = thermal_growth_model(bearing).pads.distortion   # the elastic factorisation
         bearing_model(bearing, "fine", modes)
