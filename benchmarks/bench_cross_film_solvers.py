@@ -36,7 +36,6 @@ import scipy.sparse.linalg as spla  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 BEARING = ROOT / "config/bearings/cerda-varela-santos-2012.yaml"
-KEYS = ("f", "leading", "other", "journal")
 
 
 class _Captured(Exception):
@@ -88,6 +87,11 @@ def capture(args) -> None:
             print("captured")
 
 
+def _keys(d: dict) -> list[str]:
+    """The unit loads saved in a captured system (``f``, ``leading``[, ``other``], ``journal``)."""
+    return [k[2:] for k in d if k.startswith("b_")]
+
+
 def _load(path: str) -> dict:
     z = np.load(path)
     d = {k: z[k] for k in z.files}
@@ -135,7 +139,7 @@ def _run(d, name, setup, rtol=1e-10, maxiter=80, warm=True):
     prec = setup(A)
     t1 = time.process_time()
     its, err, fails = [], 0.0, 0
-    for key in KEYS:
+    for key in _keys(d):
         b = d[f"b_{key}"]
         if prec is None:
             continue
@@ -293,7 +297,7 @@ def compare(args) -> None:
         orders = _orderings(d)
         nd = orders.get("nd")
         solve = _direct(nd)(A)[0]
-        for key in KEYS:
+        for key in _keys(d):
             d[f"ref_{key}"] = solve(d[f"b_{key}"])
         if nd is not None:
             _run(d, "direct SuperLU, nested dissection", _direct(nd))

@@ -33,7 +33,8 @@ SUPG along the full velocity (u, w, dξ/dt = ω) with
 velocity vanishes, at the pad face), 3 × 3 × 2 Gauss points (composite rules in hole elements, as
 the averaged equation). The inlet, ambient and journal temperatures enter linearly, so
 one factorisation serves the mixing iteration and the journal balance (superposition of four
-back-substitutions; the supply temperature on the pad backs is part of the constant load).
+back-substitutions, three where the ambient is the inlet temperature; the supply temperature on the
+pad backs is part of the constant load).
 """
 
 from __future__ import annotations
@@ -253,6 +254,8 @@ class CrossFilmEnergy:
                "leading": self._b["leading"][free] - Kfd @ unit("leading"),
                "other": self._b["other"][free],
                "journal": -(Kfd @ unit("journal"))}
+        if T_ambient_c is None:      # ambient = inlet temperature: one unit load for both
+            rhs["leading"] = rhs["leading"] + rhs.pop("other")
         self._x = self._unit_responses(Kff, free, rhs, reuse)
         self._free, self._fixed, self._fixed_sets = free, fixed, fixed_sets
         self._unit, self._T_back = unit, T_back
@@ -279,7 +282,7 @@ class CrossFilmEnergy:
                 if not np.any(b):
                     out[key] = np.zeros_like(b)
                     continue
-                x, info = spla.gmres(Kc, b, x0=reuse._x[key], M=prec, rtol=self.KRYLOV_RTOL, atol=0.0,
+                x, info = spla.gmres(Kc, b, x0=reuse._x.get(key), M=prec, rtol=self.KRYLOV_RTOL, atol=0.0,
                                      restart=budget, maxiter=1, callback=count, callback_type="pr_norm")
                 self.krylov_iterations += its[0]
                 if info != 0:
@@ -485,8 +488,9 @@ class CrossFilmEnergy:
         T = np.empty(self.n_tot)
         T[self._fixed] = (self._unit("journal") * self.T_journal + self._unit("back") * self._T_back
                           + self._unit("leading") * T_inlet_c)
-        T[self._free] = (x["f"] + T_inlet_c * x["leading"] + T_amb * x["other"]
-                         + self.T_journal * x["journal"])
+        T[self._free] = x["f"] + T_inlet_c * x["leading"] + self.T_journal * x["journal"]
+        if "other" in x:
+            T[self._free] += T_amb * x["other"]
         # heat into journal and pad = −(reactions at their fixed dofs); the journal's slope in T_j
         rhs_full = self.f + self._b["hole"] + T_inlet_c * self._b["leading"] + T_amb * self._b["other"]
         r = self.K @ T - rhs_full
