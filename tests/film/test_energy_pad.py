@@ -74,7 +74,7 @@ def _solve(P_inj, hole=True, half=True, nc=30, na=8, T_in=55.0, **kw):
     p, p_raw = _reynolds(m, h, holes, P_inj)
     inj = Injection(holes, D0, L0, P_inj, MU_INJ, 50.0) if hole else None
     # the orifice law takes the unclipped pressure (FilmEnergy docstring, ``p_injection``)
-    fe = FilmEnergy(m, h, p, MU, U, OIL, inj, p_injection=p_raw, **kw)
+    fe = FilmEnergy.from_keywords(m, h, p, MU, U, OIL, inj, p_injection=p_raw, **kw)
     return m, p, fe, fe.solve(T_in)
 
 

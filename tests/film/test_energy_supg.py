@@ -91,7 +91,8 @@ def _mms_rate(k_factor, inflow="weak"):
     for n in ns:
         m = _mesh(n, n // 2)
         y, z = m.nodes.T
-        fe = FilmEnergy(m, case.h(y), case.p(y, z), MU, U, oil, source=case.source, inflow=inflow)
+        fe = FilmEnergy.from_keywords(m, case.h(y), case.p(y, z), MU, U, oil, source=case.source,
+                                      inflow=inflow)
         if inflow == "strong":
             assert set(fe.dirichlet) == set(m.leading)      # inflow only on the leading edge
         errs.append(_l2_error(m, fe.solve(case.T0).T_c, case.T))
@@ -124,7 +125,7 @@ def _skew(stabilisation, dc=0.0, kk=1.0, nc=40, na=12, inflow="weak"):
     def cancel_phi(y, z):
         return -(mu * U**2 / h0 + c * (2 * P0 * z / LH**2) ** 2)
 
-    fe = FilmEnergy(m, np.full(m.n_nodes, h0), P0 * (z / LH) ** 2, mu, U, oil,
+    fe = FilmEnergy.from_keywords(m, np.full(m.n_nodes, h0), P0 * (z / LH) ** 2, mu, U, oil,
                     stabilisation=stabilisation, source=cancel_phi, T_ambient_c=80.0,
                     discontinuity_capturing=dc, dc_iterations=80, inflow=inflow)
     return m, fe, fe.solve(50.0)

@@ -28,7 +28,8 @@ OIL = OilThermal(863.5, 1900.0, 0.13)
 
 
 def _coupling(fm, h):
-    fe = FilmEnergy(fm, h, np.zeros(fm.n_nodes), 0.02, 10.0, OIL, pad_nusselt=6.0, journal_nusselt=6.0)
+    fe = FilmEnergy.from_keywords(fm, h, np.zeros(fm.n_nodes), 0.02, 10.0, OIL, pad_nusselt=6.0,
+                                  journal_nusselt=6.0)
     return fe.pad_coupling_matrix()
 
 

@@ -345,7 +345,7 @@ def thermal_equilibrium(model: BearingModel, *, surface_speed: float, load: floa
                                       p_injection=st.p_raw[k], film_options=film_kw[k])
                     for k in range(P)]
         else:
-            pads = [FilmEnergy(mesh, st.h[k], st.p[k], mu_nodal[k], surface_speed, oil, inj,
+            pads = [FilmEnergy.from_keywords(mesh, st.h[k], st.p[k], mu_nodal[k], surface_speed, oil, inj,
                                p_injection=st.p_raw[k], **film_kw[k]) for k in range(P)]
         hints = [getattr(fe, "dirichlet_leading", None) for fe in pads]
         with warnings.catch_warnings():          # starvation is reported once, at the end

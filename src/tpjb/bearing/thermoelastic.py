@@ -142,7 +142,7 @@ class ConductiveWalls:
         """The averaged film energy problem of pad ``k`` with losses to pad face and journal."""
         from tpjb.film.energy import FilmEnergy
 
-        return FilmEnergy(mesh, h, p, mu, U, oil, injection, p_injection=p_injection,
+        return FilmEnergy.from_keywords(mesh, h, p, mu, U, oil, injection, p_injection=p_injection,
                           **film_options, **self.energy_options(k))
 
     def summary(self, energies: list) -> dict:

@@ -330,7 +330,7 @@ class CrossFilmEnergy:
         mu = np.exp(self.log_mu[conn] @ N.T)
         inj = self.injection
         if inj is not None:
-            w = (inj.pressure - self.p_inj[conn] @ N.T) * g["F"] / (4.0 * inj.viscosity * inj.length)
+            w = inj.state.velocity(self.p_inj[conn] @ N.T, g["F"])
         else:
             w = np.zeros_like(hq)
         return dict(h=hq, hy=gh[..., 0], G=-hq**2 * gp[..., 0] / (2 * mu),

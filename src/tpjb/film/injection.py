@@ -8,6 +8,10 @@ Hole i is the disc of diameter d0 centred at (ȳ_i, z̄_i) on the pad surface (t
 the Hagen–Poiseuille profile of the orifice of length l0. In the Reynolds equation the holes add the
 reaction term a p with a = 3 ΣF_i/(μ_inj l0) and the source a P_inj; the injection velocity into the
 film is w = (P_inj − p) ΣF_i/(4 μ_inj l0) (= −V_inj of eq. 4) and the injected flow is ∫ w dA.
+This module is the one home of that orifice law (:meth:`InjectionState.velocity`) and of the
+operating-state injection types: :class:`InjectionState` (P_inj, μ_inj, l0: what the Reynolds
+equation needs) and :class:`PadInjection` (that state plus one pad's holes and T_inj: what the
+film energy equations need).
 
 F has a kink on the rim, so elements that meet a hole are integrated with a composite Gauss rule
 (``sub`` × ``sub`` cells of 3 × 3 points); the integrals depend on the mesh only and are computed once.
@@ -24,6 +28,91 @@ from tpjb.fem import q8
 from tpjb.fem.assembly import Assembler, element_gradients
 from tpjb.fem.quadrature import composite_square
 from tpjb.mesh.film import FilmMesh
+
+
+@dataclass(frozen=True)
+class InjectionState:
+    """Injection state of an operating point, shared by the film equations.
+
+    Attributes
+    ----------
+    pressure : P_inj [Pa] (gauge, as the film pressure p).
+    viscosity : μ_inj [Pa s] of the oil in the orifice.
+    length : l0 [m], the orifice (hole) length.
+    """
+
+    pressure: float
+    viscosity: float
+    length: float
+
+    @property
+    def reaction(self) -> float:
+        """3/(μ_inj l0) [1/(Pa s m)], the factor of ΣF in the Reynolds reaction coefficient a."""
+        return 3.0 / (self.viscosity * self.length)
+
+    def velocity(self, p: np.ndarray | float, F: np.ndarray | float) -> np.ndarray:
+        """Orifice law (paper eq. 4): w = (P_inj − p) ΣF/(4 μ_inj l0) [m/s] into the film.
+
+        Parameters
+        ----------
+        p : film pressure [Pa] at the points.
+        F : hole function ΣF_i [m²] at the same points (:func:`hole_function`).
+        """
+        return (self.pressure - p) * F / (4.0 * self.viscosity * self.length)
+
+    def flow(self, F_total: np.ndarray | float, pF: np.ndarray | float) -> np.ndarray:
+        """∫ w dA [m³/s] of :meth:`velocity` from its two integrals (w is linear in p):
+        (P_inj ∫ΣF dA − ∫ p ΣF dA)/(4 μ_inj l0), with ``F_total`` = ∫ΣF dA [m⁴] and ``pF`` =
+        ∫ p ΣF dA [Pa m⁴]."""
+        return (self.pressure * F_total - pF) / (4.0 * self.viscosity * self.length)
+
+
+@dataclass(frozen=True)
+class PadInjection:
+    """The injection of one pad at an operating point: its holes, the orifice state and T_inj.
+
+    Attributes
+    ----------
+    centres : (n_holes, 2) hole centres (ȳ, z̄) [m] in the film-mesh frame.
+    diameter : d0 [m].
+    state : P_inj, μ_inj and l0 (:class:`InjectionState`).
+    temperature_c : T_inj [°C] of the injected oil.
+    """
+
+    centres: np.ndarray
+    diameter: float
+    state: InjectionState
+    temperature_c: float
+
+    @classmethod
+    def of(cls, centres: np.ndarray, diameter: float, length: float, pressure: float, viscosity: float,
+           temperature_c: float) -> PadInjection:
+        """From flat values: centres [m], d0 [m], l0 [m], P_inj [Pa], μ_inj [Pa s], T_inj [°C]."""
+        return cls(centres, diameter, InjectionState(pressure, viscosity, length), temperature_c)
+
+    @property
+    def pressure(self) -> float:
+        """P_inj [Pa]."""
+        return self.state.pressure
+
+    @property
+    def viscosity(self) -> float:
+        """μ_inj [Pa s]."""
+        return self.state.viscosity
+
+    @property
+    def length(self) -> float:
+        """l0 [m]."""
+        return self.state.length
+
+    def velocity(self, y: np.ndarray, z: np.ndarray, p: np.ndarray) -> np.ndarray:
+        """w [m/s] into the film at points (y, z) [m] with film pressure p [Pa] (the orifice law)."""
+        return self.state.velocity(p, hole_function(y, z, np.atleast_2d(self.centres), self.diameter))
+
+    def indicator(self, y: np.ndarray, z: np.ndarray) -> np.ndarray:
+        """χ: 1 inside a hole, 0 outside."""
+        F = hole_function(y, z, np.atleast_2d(self.centres), self.diameter)
+        return (F > 0.0).astype(float)
 
 
 def hole_function(y: np.ndarray, z: np.ndarray, centres: np.ndarray, d0: float) -> np.ndarray:
@@ -60,18 +149,25 @@ class HoleIntegrals:
     chi_load: np.ndarray
 
 
-def hole_integrals(mesh: FilmMesh, centres: np.ndarray, d0: float, sub: int = 8) -> HoleIntegrals:
-    """Integrate ΣF against the Q8 basis with a composite rule in the elements that meet a hole."""
-    centres = np.atleast_2d(np.asarray(centres, dtype=float))
+def hole_elements(mesh: FilmMesh, centres: np.ndarray, d0: float) -> np.ndarray:
+    """Boolean mask (n_elements,) of the elements whose bounding box meets a hole disc of
+    diameter ``d0`` [m] at ``centres`` (n, 2) [m]."""
     xe = mesh.nodes[mesh.conn]                                    # (ne, 8, 2)
     lo, hi = xe.min(axis=1), xe.max(axis=1)
     r0 = 0.5 * d0
     meets = np.zeros(mesh.n_elements, dtype=bool)
-    for yc, zc in centres:
+    for yc, zc in np.atleast_2d(np.asarray(centres, dtype=float)):
         dy = np.maximum(0.0, np.maximum(lo[:, 0] - yc, yc - hi[:, 0]))
         dz = np.maximum(0.0, np.maximum(lo[:, 1] - zc, zc - hi[:, 1]))
         meets |= dy * dy + dz * dz < r0 * r0
-    elems = np.nonzero(meets)[0]
+    return meets
+
+
+def hole_integrals(mesh: FilmMesh, centres: np.ndarray, d0: float, sub: int = 8) -> HoleIntegrals:
+    """Integrate ΣF against the Q8 basis with a composite rule in the elements that meet a hole."""
+    centres = np.atleast_2d(np.asarray(centres, dtype=float))
+    xe = mesh.nodes[mesh.conn]                                    # (ne, 8, 2)
+    elems = np.nonzero(hole_elements(mesh, centres, d0))[0]
     n = mesh.n_nodes
     if elems.size == 0:
         return HoleIntegrals(sp.csr_matrix((n, n)), np.zeros(n), 0.0, elems, np.zeros(n))

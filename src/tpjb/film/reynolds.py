@@ -34,24 +34,10 @@ from tpjb.fem import q8
 from tpjb.fem.assembly import Assembler, element_gradients
 from tpjb.fem.banded import BandedAssembler, BandedCholesky, band_matvec
 from tpjb.fem.quadrature import gauss_square
-from tpjb.film.injection import HoleIntegrals
+from tpjb.film.injection import HoleIntegrals, InjectionState
 from tpjb.mesh.film import FilmMesh
 
 CAVITATION_MODELS = ("gumbel", "reynolds", "none")
-
-
-@dataclass(frozen=True)
-class InjectionState:
-    """Injection data of an operating point: P_inj [Pa], μ_inj [Pa s], hole length l0 [m]."""
-
-    pressure: float
-    viscosity: float
-    length: float
-
-    @property
-    def reaction(self) -> float:
-        """3/(μ_inj l0) [1/(Pa s m)], the factor of ΣF in a."""
-        return 3.0 / (self.viscosity * self.length)
 
 
 @dataclass
@@ -268,9 +254,7 @@ class ReynoldsSystem:
         """∫ w dA per pad [m³/s] (P,), w = (P_inj − p) ΣF/(4 μ_inj l0) (paper eq. 4)."""
         if state.injection is None or self.holes is None:
             return np.zeros(self.n_pads)
-        inj = state.injection
-        Fp = state.p_raw @ self.holes.F_load
-        return (inj.pressure * self.holes.F_total - Fp) / (4.0 * inj.viscosity * inj.length)
+        return state.injection.flow(self.holes.F_total, state.p_raw @ self.holes.F_load)
 
     def shear_power(self, state: FilmState) -> np.ndarray:
         """Power to shear the film, ∫ τ U dA with τ = μU/h + (h/2) ∂ȳp [W] (P,), modelled part."""
