@@ -69,3 +69,21 @@ def test_errors_name_the_field(points, msg):
     with pytest.raises(ConfigError, match=msg) as info:
         viscosity_law(points)
     assert info.value.field == "oil.viscosity_points"
+
+
+def test_bearing_oil_delegates_to_the_law():
+    """Oil.viscosity and Oil.beta are the law's; with three points the least-squares β is the
+    closed-form slope of ln μ against T (normal equations written out here)."""
+    from tpjb.config.bearing import Oil
+
+    pts = ((30.0, 0.045), (60.0, 0.014), (90.0, 0.0062))
+    oil = Oil(viscosity_points=pts, density=860.0, specific_heat=1950.0, conductivity=0.13,
+              supply_temperature_c=50.0, supply_flow=0.0)
+    T = np.array([t for t, _ in pts])
+    y = np.log([m for _, m in pts])
+    slope = np.sum((T - T.mean()) * (y - y.mean())) / np.sum((T - T.mean()) ** 2)
+    assert abs(oil.beta + slope) < 1e-14 * abs(slope)
+    Ts = np.array([20.0, 55.0, 100.0])
+    expected = np.exp(y.mean() + slope * (Ts - T.mean()))
+    np.testing.assert_allclose(oil.viscosity(Ts), expected, rtol=1e-13)
+    assert oil.law == viscosity_law(pts)

@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field, replace
+from functools import cached_property
 from pathlib import Path
 from typing import Any
 
@@ -21,6 +22,7 @@ import numpy as np
 from tpjb.config.errors import ConfigError, check_keys, check_number, choice, integer, number
 from tpjb.config.ranges import EXTRAPOLATION_K, TEMPERATURE_C
 from tpjb.config.yamlfile import read_yaml
+from tpjb.film.viscosity import ViscosityLaw, viscosity_law
 
 MM = 1e-3
 UM = 1e-6
@@ -61,23 +63,26 @@ class Oil:
     extrapolation_margin_k: float = EXTRAPOLATION_K   # supply/injection temperatures allowed beyond the
     #   viscosity data [K] (oil.allow_extrapolation_k)
 
+    @cached_property
+    def law(self) -> ViscosityLaw:
+        """The viscosity–temperature law μ = μ* exp(−β (T − T*)) through (or fitted by least squares
+        in ln μ to) the bearing file's points (:func:`tpjb.film.viscosity.viscosity_law`)."""
+        return viscosity_law(self.viscosity_points, "oil.viscosity_points")
+
     @property
     def beta(self) -> float:
-        """Temperature coefficient β of μ = μ* exp(−β (T − T*)) [1/K], least squares in ln μ."""
-        T = np.array([p[0] for p in self.viscosity_points])
-        lnmu = np.log([p[1] for p in self.viscosity_points])
-        return float(-np.polyfit(T, lnmu, 1)[0])
+        """Temperature coefficient β of μ = μ* exp(−β (T − T*)) [1/K] (:attr:`law`)."""
+        return self.law.beta
 
-    def viscosity(self, temperature_c: float | np.ndarray) -> float | np.ndarray:
-        """μ(T) [Pa s] by the exponential law through the bearing file's points (paper eq. 5)."""
-        T = np.array([p[0] for p in self.viscosity_points])
-        lnmu = np.log([p[1] for p in self.viscosity_points])
-        slope, icpt = np.polyfit(T, lnmu, 1)
-        return np.exp(icpt + slope * np.asarray(temperature_c, dtype=float))
+    def viscosity(self, temperature_c: float | np.ndarray) -> np.ndarray:
+        """μ(T) [Pa s] at ``temperature_c`` [°C] by the oil's law (paper eq. 5; :attr:`law`)."""
+        return self.law(temperature_c)
 
 
 @dataclass(frozen=True)
-class Injection:
+class InjectionHoles:
+    """The bearing file's ``injection:`` block: the holes of every pad (SI)."""
+
     holes_per_pad: int
     diameter: float                # d0 [m]
     length: float                  # l0 [m]
@@ -139,7 +144,7 @@ class Bearing:
     pads: Pads
     pad_material: PadMaterial
     oil: Oil
-    injection: Injection | None
+    injection: InjectionHoles | None
     mesh: MeshSpec
     thermal: Thermal = field(default_factory=Thermal)
     source: str | None = None
@@ -344,7 +349,7 @@ def oil_temperature(value: Any, field: str, data_c: list[float], margin_k: float
     return T
 
 
-def _parse_injection(d: Any, pads: Pads, R: float, oil: Oil) -> Injection | None:
+def _parse_injection(d: Any, pads: Pads, R: float, oil: Oil) -> InjectionHoles | None:
     p = "injection"
     if d is None:
         return None
@@ -381,10 +386,10 @@ def _parse_injection(d: Any, pads: Pads, R: float, oil: Oil) -> Injection | None
     if T_inj is not None:
         T_inj = oil_temperature(T_inj, f"{p}.temperature_c", [t for t, _ in oil.viscosity_points],
                                 oil.extrapolation_margin_k)
-    return Injection(holes_per_pad=n, diameter=d0, length=l0, positions=tuple(out), temperature_c=T_inj)
+    return InjectionHoles(holes_per_pad=n, diameter=d0, length=l0, positions=tuple(out), temperature_c=T_inj)
 
 
-def _parse_mesh(d: Any, p: str, injection: Injection | None) -> MeshSpec:
+def _parse_mesh(d: Any, p: str, injection: InjectionHoles | None) -> MeshSpec:
     check_keys(d, p, [], ["circumferential", "axial", "radial", "half_symmetry"])
     half = d.get("half_symmetry", True)
     if not isinstance(half, bool):
