@@ -48,6 +48,7 @@ def test_pad_injection_carries_one_state():
     y = np.array([0.01, 0.0105, 0.02])
     z = np.zeros(3)
     p = np.array([1e5, 2e5, 0.0])
-    np.testing.assert_array_equal(inj.velocity(y, z, p), inj.state.velocity(p, hole_function(y, z, holes, D0)))
+    expected = inj.state.velocity(p, hole_function(y, z, holes, D0))
+    np.testing.assert_array_equal(inj.velocity(y, z, p), expected)
     np.testing.assert_array_equal(inj.indicator(y, z), [1.0, 1.0, 0.0])
     assert ReynoldsInjectionState is InjectionState          # one type, importable where it was
