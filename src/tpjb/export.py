@@ -25,12 +25,11 @@ import xarray as xr
 from tpjb import __version__
 from tpjb.rotor.sources import at_pressure as _at_pressure
 from tpjb.rotor.sources import load_sources, rotor_bearing_model, rotor_system
+from tpjb.units import RPM
 
 __all__ = ["campbell_dataset", "coefficient_table", "load_sources", "rotor_bearing_model", "rotor_system",
            "ross_tag", "sequence_str", "stability_dataset", "to_ross_bearing", "unbalance_dataset",
            "write_dataset"]
-
-RPM = 2.0 * np.pi / 60.0
 
 
 def ross_tag(dataset: xr.Dataset, node: int, p_inj_bar: float) -> str:

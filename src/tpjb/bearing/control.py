@@ -37,8 +37,6 @@ from tpjb.bearing.equilibrium import FilmConditions, film_state
 from tpjb.bearing.model import BearingModel
 from tpjb.film.reynolds import FilmState, InjectionState
 
-BAR = 1e5
-
 
 @dataclass(frozen=True)
 class ControlCoefficients:

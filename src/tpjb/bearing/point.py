@@ -26,9 +26,9 @@ from tpjb.bearing.model import BearingModel, PadModes, film_mesh_for
 from tpjb.coefficients import BearingCoefficients
 from tpjb.config.bearing import Bearing
 from tpjb.config.errors import check_number
+from tpjb.units import BAR
 
 PHYSICS_MODELS = ("isothermal", "thd", "ethd")
-BAR = 1e5
 CAPACITY_MESSAGE = "no equilibrium: the load exceeds the film's capacity at this speed"
 
 

@@ -23,9 +23,7 @@ from tpjb.config.errors import ConfigError, check_keys, check_number, choice, in
 from tpjb.config.ranges import EXTRAPOLATION_K, TEMPERATURE_C
 from tpjb.config.yamlfile import read_yaml
 from tpjb.film.viscosity import ViscosityLaw, viscosity_law
-
-MM = 1e-3
-UM = 1e-6
+from tpjb.units import GPA, MM, MPA, UM
 
 
 @dataclass(frozen=True)
@@ -284,7 +282,7 @@ def _parse_material(d: Any) -> PadMaterial:
     check_keys(d, p, ["youngs_modulus_gpa", "poisson_ratio", "density_kg_m3"],
                ["conductivity_w_mk", "expansion_1_k"])
     return PadMaterial(
-        youngs_modulus=number(d, "youngs_modulus_gpa", p, lo=0.0, hi=2000.0, lo_open=True) * 1e9,
+        youngs_modulus=number(d, "youngs_modulus_gpa", p, lo=0.0, hi=2000.0, lo_open=True) * GPA,
         poisson_ratio=number(d, "poisson_ratio", p, lo=-1.0, hi=0.5, lo_open=True, hi_open=True),
         density=number(d, "density_kg_m3", p, lo=0.0, hi=30_000.0, lo_open=True),
         conductivity=number(d, "conductivity_w_mk", p, lo=0.0, hi=5000.0, lo_open=True, default=45.0),
@@ -435,7 +433,7 @@ def _parse_limits(d: Any) -> Limits:
     check_keys(d, p, [], ["h_min_um", "p_max_mpa", "T_pad_max_c"])
     base = Limits()
     return Limits(h_min=number(d, "h_min_um", p, lo=0.0, default=base.h_min / UM) * UM,
-                  p_max=number(d, "p_max_mpa", p, lo=0.0, lo_open=True, default=base.p_max / 1e6) * 1e6,
+                  p_max=number(d, "p_max_mpa", p, lo=0.0, lo_open=True, default=base.p_max / MPA) * MPA,
                   T_pad_max_c=number(d, "T_pad_max_c", p, lo=-273.15, lo_open=True,
                                      default=base.T_pad_max_c))
 

@@ -40,8 +40,7 @@ import yaml
 from tpjb.config.errors import ConfigError, check_keys, choice, integer, number
 from tpjb.config.rotor import _yaml11_floats
 from tpjb.rotor.active import ServoValve
-
-BAR = 1e5
+from tpjb.units import BAR
 
 
 @dataclass(frozen=True)

@@ -41,9 +41,8 @@ from tpjb.config.yamlfile import read_yaml
 from tpjb.rotor.bearings import ConstantBearing, SolvedBearing, Support, TabulatedBearing
 from tpjb.rotor.model import Disk, Rotor, ShaftLayer
 from tpjb.rotor.unbalance import G_MM, Unbalance
+from tpjb.units import GPA, MM
 
-MM = 1e-3
-GPA = 1e9
 COEFS = ("kxx", "kxy", "kyx", "kyy", "cxx", "cxy", "cyx", "cyy")
 SOLVE_KEYS = ("physics", "viscosity_pa_s", "modes_per_pad", "cavitation")
 

@@ -33,8 +33,7 @@ from tpjb.rotor.model import (
     rayleigh_damping,
 )
 from tpjb.rotor.statics import StaticLoads, bearing_reactions
-
-RPM = 2 * np.pi / 60  # rad/s per rpm
+from tpjb.units import RPM
 
 
 @dataclass(frozen=True)
