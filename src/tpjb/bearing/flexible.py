@@ -13,13 +13,14 @@ from __future__ import annotations
 
 import numpy as np
 
-from tpjb.bearing.model import PadModes, film_mesh_for
+from tpjb.bearing.model import PadCoordinates, film_mesh_for
 from tpjb.cache import cached, pad_basis_inputs
 from tpjb.config.bearing import Bearing
 from tpjb.config.errors import ConfigError
 from tpjb.pad.basis import PadBasis, build_pad_basis
 
-_BASES: dict[tuple[Bearing, int], PadBasis] = {}
+_CACHE_SIZE = 16
+_BASES: dict[tuple[Bearing, int], PadBasis] = {}   # keyed on the bearing's content (frozen)
 
 
 def pad_basis_for(bearing: Bearing, n_modes: int) -> PadBasis:
@@ -46,34 +47,37 @@ def pad_basis_for(bearing: Bearing, n_modes: int) -> PadBasis:
                 raise ValueError("basis of another film mesh or mode count")
             return basis
 
-        _BASES[key] = cached("pad-basis", pad_basis_inputs(bearing, n_modes), build,
-                             lambda b, path: b.to_netcdf(path), load)
-        if len(_BASES) > 8:
+        basis = cached("pad-basis", pad_basis_inputs(bearing, n_modes), build,
+                       lambda b, path: b.to_netcdf(path), load)
+        if len(_BASES) >= _CACHE_SIZE // 2:
             _BASES.pop(next(iter(_BASES)))
+        _BASES[key] = basis
     return _BASES[key]
 
 
-_MODES: dict[tuple[Bearing, int, int], tuple[PadBasis, PadModes]] = {}
+_MODES: dict[tuple[Bearing, str, int], PadCoordinates] = {}
 
 
-def pad_modes_from_basis(bearing: Bearing, basis: PadBasis, n_modes: int | None = None) -> PadModes:
+def pad_modes_from_basis(bearing: Bearing, basis: PadBasis, n_modes: int | None = None) -> PadCoordinates:
     """Pad coordinates of a (possibly truncated) modal basis, checked against the bearing's mesh.
 
-    The same object is returned for the same (bearing, basis, n_modes), so that the discrete
-    models built on it are cached too.
+    The same object is returned for the same bearing, basis content
+    (:attr:`~tpjb.pad.basis.PadBasis.fingerprint`) and ``n_modes``, so that the discrete models
+    built on it are cached too (the last 16).
     """
     n = basis.n_modes if n_modes is None else int(n_modes)
-    key = (bearing, id(basis), n)
-    if key in _MODES and _MODES[key][0] is basis:
-        return _MODES[key][1]
+    key = (bearing, basis.fingerprint, n)
+    hit = _MODES.get(key)
+    if hit is not None:
+        return hit
     modes = _pad_modes(bearing, basis, n)
-    _MODES[key] = (basis, modes)
-    if len(_MODES) > 16:
+    if len(_MODES) >= _CACHE_SIZE:
         _MODES.pop(next(iter(_MODES)))
+    _MODES[key] = modes
     return modes
 
 
-def _pad_modes(bearing: Bearing, basis: PadBasis, n: int) -> PadModes:
+def _pad_modes(bearing: Bearing, basis: PadBasis, n: int) -> PadCoordinates:
     if not 1 <= n <= basis.n_modes:
         raise ConfigError("modes_per_pad", n, f"must lie in [1, {basis.n_modes}] for this modal basis")
     mesh = film_mesh_for(bearing)
@@ -83,5 +87,5 @@ def _pad_modes(bearing: Bearing, basis: PadBasis, n: int) -> PadModes:
     names = ("tilt",) + tuple(f"mode{k}" for k in range(1, n))
     stiffness = np.array(basis.modal_stiffness[:n], dtype=float)
     stiffness[0] = bearing.pads.pivot_stiffness
-    return PadModes(names=names, fields=np.array(basis.phi_r[:n], dtype=float), stiffness=stiffness,
+    return PadCoordinates(names=names, fields=np.array(basis.phi_r[:n], dtype=float), stiffness=stiffness,
                     mass=np.array(basis.modal_mass[:n], dtype=float))

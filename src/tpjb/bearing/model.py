@@ -21,7 +21,7 @@ from tpjb.mesh.film import FilmMesh, build_film_mesh
 
 
 @dataclass(frozen=True)
-class PadModes:
+class PadCoordinates:
     """Pad coordinates of one pad (identical for all pads of a bearing).
 
     Attributes
@@ -42,12 +42,12 @@ class PadModes:
         return len(self.names)
 
 
-def rigid_pad_modes(bearing: Bearing, mesh: FilmMesh) -> PadModes:
+def rigid_pad_modes(bearing: Bearing, mesh: FilmMesh) -> PadCoordinates:
     """The rigid tilting pad: one coordinate, the tilt angle (none for fixed pads)."""
     n = mesh.n_nodes
     if bearing.pads.type == "fixed":
-        return PadModes((), np.zeros((0, n)), np.zeros(0), np.zeros(0))
-    return PadModes(("tilt",), rigid_tilt_field(bearing, mesh)[None, :],
+        return PadCoordinates((), np.zeros((0, n)), np.zeros(0), np.zeros(0))
+    return PadCoordinates(("tilt",), rigid_tilt_field(bearing, mesh)[None, :],
                     np.array([bearing.pads.pivot_stiffness]),
                     np.array([pad_inertia_about_pivot(bearing)]))
 
@@ -69,7 +69,8 @@ def film_mesh_for(bearing: Bearing, *, circumferential: int | None = None, axial
 class BearingModel:
     """Discrete bearing: mesh, Reynolds system, pad coordinates and their sensitivity fields."""
 
-    def __init__(self, bearing: Bearing, mesh: FilmMesh | None = None, modes: PadModes | None = None) -> None:
+    def __init__(self, bearing: Bearing, mesh: FilmMesh | None = None,
+                 modes: PadCoordinates | None = None) -> None:
         self.bearing = bearing
         self.mesh = mesh if mesh is not None else film_mesh_for(bearing)
         self.geom = pad_geometry(bearing, self.mesh)

@@ -22,7 +22,7 @@ import numpy as np
 
 from tpjb.bearing.equilibrium import Equilibrium, FilmConditions, solve_equilibrium
 from tpjb.bearing.limits import capacity_exceeded
-from tpjb.bearing.model import BearingModel, PadModes, film_mesh_for
+from tpjb.bearing.model import BearingModel, PadCoordinates, film_mesh_for
 from tpjb.coefficients import BearingCoefficients
 from tpjb.config.bearing import Bearing
 from tpjb.config.errors import check_number
@@ -183,7 +183,7 @@ class BearingResult:
 _MODELS: dict[tuple[Any, ...], BearingModel] = {}
 
 
-def bearing_model(bearing: Bearing, level: str = "fine", modes: PadModes | None = None) -> BearingModel:
+def bearing_model(bearing: Bearing, level: str = "fine", modes: PadCoordinates | None = None) -> BearingModel:
     """Cached discrete model of ``bearing`` (``level`` "fine" = its mesh, "coarse" = a third)."""
     key = (bearing, level, id(modes) if modes is not None else None)
     if key not in _MODELS:
@@ -206,7 +206,7 @@ def mirrored(bearing: Bearing) -> Bearing:
 
 
 def two_level_equilibrium(bearing: Bearing, cond: FilmConditions, load: float, load_angle: float,
-                          modes: PadModes | None) -> Equilibrium:
+                          modes: PadCoordinates | None) -> Equilibrium:
     """Equilibrium on the coarse mesh (tilts bracketed), finished by Newton on the fine one."""
     fine = bearing_model(bearing, "fine", modes)
     coarse = bearing_model(bearing, "coarse")

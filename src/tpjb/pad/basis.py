@@ -20,12 +20,14 @@ from __future__ import annotations
 import logging
 import time
 from dataclasses import dataclass, fields
+from functools import cached_property
 from pathlib import Path
 from typing import TYPE_CHECKING
 
 import numpy as np
 
 import tpjb
+from tpjb.digest import content_digest
 from tpjb.fem import hex20
 from tpjb.mesh.film import FilmMesh
 from tpjb.mesh.pad import PadMesh, build_pad_mesh
@@ -121,6 +123,11 @@ class PadBasis:
                 and film_mesh.z_lines.shape == self.z_lines.shape
                 and np.allclose(film_mesh.y_lines, self.y_lines, rtol=rtol, atol=0)
                 and np.allclose(film_mesh.z_lines, self.z_lines, rtol=rtol, atol=0))
+
+    @cached_property
+    def fingerprint(self) -> str:
+        """Digest of every field (:func:`tpjb.digest.content_digest`): equal for equal bases."""
+        return content_digest(*(getattr(self, f.name) for f in fields(self)))
 
     # ------------------------------------------------------------------------------ NetCDF
     def to_dataset(self) -> xr.Dataset:

@@ -25,7 +25,7 @@ here (the rotor file is read by :mod:`tpjb.config.rotor`).
 """
 
 from tpjb.rotor.bearings import (
-    BearingModel,
+    CoefficientModel,
     ConstantBearing,
     ExtrapolationWarning,
     FullSetBearing,
@@ -68,7 +68,7 @@ from tpjb.rotor.unbalance import (
 )
 
 __all__ = [
-    "ApiReport", "BearingModel", "Campbell", "ConstantBearing", "Disk", "ExtrapolationWarning",
+    "ApiReport", "Campbell", "CoefficientModel", "ConstantBearing", "Disk", "ExtrapolationWarning",
     "FullSetBearing", "LevelOneMap", "Modes", "RPM", "RayleighDamping", "Rotor", "RotorMatrices",
     "RotorSystem", "ShaftLayer", "SolvedBearing", "StabilityMap", "StaticLoads", "Support",
     "SurrogateBearing", "SystemMatrices", "TabulatedBearing", "Unbalance", "UnbalanceResponse",

@@ -1,6 +1,6 @@
 """Bearings and other linear supports in the rotor model (docs/theory/coefficients.md, paper eq. 11).
 
-A support is a node plus a :class:`BearingModel`, anything with
+A support is a node plus a :class:`CoefficientModel`, anything with
 
     coefficients(speed_rpm, load_n, p_inj_bar) -> tpjb.coefficients.BearingCoefficients
 
@@ -40,7 +40,7 @@ class ExtrapolationWarning(UserWarning):
 
 
 @runtime_checkable
-class BearingModel(Protocol):
+class CoefficientModel(Protocol):
     """Anything that gives a bearing's linearised coefficients at an operating point."""
 
     def coefficients(self, speed_rpm: float, load_n: float, p_inj_bar: float) -> BearingCoefficients:
@@ -223,7 +223,7 @@ class Support:
     """
 
     node: int
-    model: BearingModel
+    model: CoefficientModel
     name: str = ""
     carries_load: bool = True
 

@@ -8,11 +8,11 @@ edges. They depend on the mesh and the hole layout only and are cached on their 
 
 from __future__ import annotations
 
-import hashlib
 from typing import Any
 
 import numpy as np
 
+from tpjb.digest import content_digest
 from tpjb.fem import q8
 from tpjb.fem.assembly import Assembler, element_gradients
 from tpjb.fem.quadrature import composite_square, gauss_line, gauss_square
@@ -42,13 +42,7 @@ def q8_second_derivatives(points: np.ndarray) -> np.ndarray:
 
 def mesh_fingerprint(mesh: FilmMesh) -> str:
     """Digest of everything of the film mesh that the quadrature data depend on."""
-    h = hashlib.blake2b(digest_size=16)
-    for arr in (mesh.nodes, mesh.conn, mesh.y_lines, mesh.z_lines):
-        a = np.ascontiguousarray(arr)
-        h.update(str((a.dtype.str, a.shape)).encode())
-        h.update(a.tobytes())
-    h.update(b"half" if mesh.half else b"full")
-    return h.hexdigest()
+    return content_digest(mesh.nodes, mesh.conn, mesh.y_lines, mesh.z_lines, bool(mesh.half))
 
 
 def mesh_geometry(mesh: FilmMesh, injection: Any | None, hole_subcells: int) -> dict:
