@@ -52,3 +52,25 @@ def test_pad_injection_carries_one_state():
     np.testing.assert_array_equal(inj.velocity(y, z, p), expected)
     np.testing.assert_array_equal(inj.indicator(y, z), [1.0, 1.0, 0.0])
     assert ReynoldsInjectionState is InjectionState          # one type, importable where it was
+
+
+def test_the_bearing_builds_the_state_once():
+    """Paper bearing (Table 1): μ(50 °C) = 0.028 · 4^(−1/4) = 0.019799 Pa s from its two points
+    μ(40) = 0.028, μ(80) = 0.007; l0 = d0 = 5 mm; one hole at 25 % of the arc on the centre line."""
+    from dataclasses import replace
+
+    from tpjb.config import load_bearing
+
+    b = load_bearing("config/bearings/cerda-varela-santos-2012.yaml")
+    st = b.injection_state(20e5)
+    assert st.pressure == 20e5 and st.length == 5e-3
+    assert abs(st.viscosity - 0.028 * 4.0 ** -0.25) < 1e-15
+    pad = b.pad_injection(20e5)
+    assert pad.state == st and pad.diameter == 5e-3 and pad.temperature_c == 50.0
+    np.testing.assert_allclose(pad.centres, [[0.25 * b.journal_radius * b.pads.arc, 0.0]], rtol=1e-15)
+    hot = replace(b, injection=replace(b.injection, temperature_c=None),
+                  oil=replace(b.oil, supply_temperature_c=80.0))
+    assert hot.injection_temperature_c == 80.0
+    assert abs(hot.injection_state(0.0).viscosity - 0.007) < 1e-15
+    passive = replace(b, injection=None)
+    assert passive.injection_state(20e5) is None and passive.pad_injection(20e5) is None

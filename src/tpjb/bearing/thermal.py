@@ -63,9 +63,8 @@ from tpjb.bearing.point import (
 )
 from tpjb.bearing.walls import WallModel
 from tpjb.config.bearing import INFLOW_STREAMS
-from tpjb.film.energy import EnergySolution, FilmEnergy, Injection, OilThermal
+from tpjb.film.energy import EnergySolution, FilmEnergy, OilThermal
 from tpjb.film.mixing import MixingResult, StarvationWarning, iterate_mixing
-from tpjb.film.reynolds import InjectionState
 from tpjb.film.viscosity import ViscosityLaw, viscosity_law
 
 log = logging.getLogger(__name__)
@@ -287,12 +286,8 @@ def thermal_equilibrium(model: BearingModel, *, surface_speed: float, load: floa
     law: ViscosityLaw = viscosity_law(b.oil.viscosity_points)
     oil = oil_thermal(model)
     Ts = float(b.oil.supply_temperature_c)
-    T_inj = injection_temperature(model)
-    mu_inj = float(law(T_inj))
-    has_holes = b.injection is not None and b.injection.holes_per_pad > 0
-    inj_state = InjectionState(injection_pressure, mu_inj, b.injection.length) if has_holes else None
-    inj = (Injection(b.hole_centres(), b.injection.diameter, b.injection.length, injection_pressure,
-                     mu_inj, T_inj) if has_holes else None)
+    inj = b.pad_injection(injection_pressure)           # holes, orifice state (μ_inj) and T_inj
+    inj_state = None if inj is None else inj.state
     Qg = b.oil.supply_flow / P
     mix_model = b.thermal.mixing
     lam = b.thermal.hot_oil_carry_over
@@ -480,10 +475,7 @@ def solve_point_thd(bearing, *, speed_rpm: float, load_n: float, load_angle_deg:
         options["growth"] = growth
     law = viscosity_law(bearing.oil.viscosity_points)
     Ts = bearing.oil.supply_temperature_c
-    inj = None
-    if bearing.injection is not None:
-        inj = InjectionState(op.injection_pressure, float(law(injection_temperature(model))),
-                             bearing.injection.length)
+    inj = bearing.injection_state(op.injection_pressure)
     U = op.speed * bearing.journal_radius
     cond0 = FilmConditions(surface_speed=U, viscosity=float(law(Ts)), injection=inj,
                            cavitation=cavitation)

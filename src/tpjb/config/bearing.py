@@ -22,6 +22,7 @@ import numpy as np
 from tpjb.config.errors import ConfigError, check_keys, check_number, choice, integer, number
 from tpjb.config.ranges import EXTRAPOLATION_K, TEMPERATURE_C
 from tpjb.config.yamlfile import read_yaml
+from tpjb.film.injection import InjectionState, PadInjection
 from tpjb.film.viscosity import ViscosityLaw, viscosity_law
 from tpjb.units import GPA, MM, MPA, UM
 
@@ -171,6 +172,28 @@ class Bearing:
     def leading_edges(self) -> np.ndarray:
         """θ_le of every pad [rad]."""
         return np.asarray(self.pads.pivot_angles) - self.pad_offset * self.pads.arc
+
+    @property
+    def injection_temperature_c(self) -> float:
+        """T_inj [°C]: ``injection.temperature_c`` of the file, else the oil supply temperature."""
+        T = self.injection.temperature_c if self.injection is not None else None
+        return float(self.oil.supply_temperature_c if T is None else T)
+
+    def injection_state(self, pressure: float) -> InjectionState | None:
+        """The orifice state at injection pressure ``pressure`` [Pa]: μ_inj from the oil's law at
+        :attr:`injection_temperature_c`, l0 from the file; None without holes."""
+        if self.injection is None:
+            return None
+        mu_inj = float(self.oil.viscosity(self.injection_temperature_c))
+        return InjectionState(float(pressure), mu_inj, self.injection.length)
+
+    def pad_injection(self, pressure: float) -> PadInjection | None:
+        """One pad's holes (:meth:`hole_centres`, d0) with :meth:`injection_state` and T_inj, for
+        the film energy equations; None without holes."""
+        state = self.injection_state(pressure)
+        if state is None:
+            return None
+        return PadInjection(self.hole_centres(), self.injection.diameter, state, self.injection_temperature_c)
 
     def hole_centres(self) -> np.ndarray:
         """Hole centres (n, 2) in pad-local film coordinates (ȳ = R(θ − θ_le), z̄) [m]."""
