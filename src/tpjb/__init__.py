@@ -9,6 +9,7 @@ key names), converted once in :mod:`tpjb.config`.
 module                     owns
 =========================  =====================================================================
 ``tpjb.config``            typed, validated input (frozen dataclasses), unit conversion
+``tpjb.units``             the unit factors (rpm, bar, kPa, mm, µm …) and the pipeline's point keys
 ``tpjb.fem``               Gauss rules, Q8 and Hex20 shape functions, vectorised sparse assembly
 ``tpjb.mesh``              structured film (Q8) and pad (Hex20) meshes, hole locations
 ``tpjb.film.reynolds``     modified Reynolds equation (injection, cavitation), linearisation
