@@ -97,7 +97,7 @@ class MeshSpec:
     half_symmetry: bool
 
 
-# thermal.inflow_streams → FilmEnergy(two_stream=...) (docs/theory/energy.md §4)
+# thermal.inflow_streams → tpjb.film.energy.EnergyOptions.two_stream (docs/theory/energy.md §4)
 INFLOW_STREAMS = {"two": True, "one": False, "two_where_entering": "inflow"}
 
 
