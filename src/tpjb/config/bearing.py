@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field, replace
+from functools import cached_property
 from pathlib import Path
 from typing import Any
 
@@ -21,9 +22,9 @@ import numpy as np
 from tpjb.config.errors import ConfigError, check_keys, check_number, choice, integer, number
 from tpjb.config.ranges import EXTRAPOLATION_K, TEMPERATURE_C
 from tpjb.config.yamlfile import read_yaml
-
-MM = 1e-3
-UM = 1e-6
+from tpjb.film.injection import InjectionState, PadInjection
+from tpjb.film.viscosity import ViscosityLaw, viscosity_law
+from tpjb.units import GPA, MM, MPA, UM
 
 
 @dataclass(frozen=True)
@@ -61,23 +62,26 @@ class Oil:
     extrapolation_margin_k: float = EXTRAPOLATION_K   # supply/injection temperatures allowed beyond the
     #   viscosity data [K] (oil.allow_extrapolation_k)
 
+    @cached_property
+    def law(self) -> ViscosityLaw:
+        """The viscosity–temperature law μ = μ* exp(−β (T − T*)) through (or fitted by least squares
+        in ln μ to) the bearing file's points (:func:`tpjb.film.viscosity.viscosity_law`)."""
+        return viscosity_law(self.viscosity_points, "oil.viscosity_points")
+
     @property
     def beta(self) -> float:
-        """Temperature coefficient β of μ = μ* exp(−β (T − T*)) [1/K], least squares in ln μ."""
-        T = np.array([p[0] for p in self.viscosity_points])
-        lnmu = np.log([p[1] for p in self.viscosity_points])
-        return float(-np.polyfit(T, lnmu, 1)[0])
+        """Temperature coefficient β of μ = μ* exp(−β (T − T*)) [1/K] (:attr:`law`)."""
+        return self.law.beta
 
-    def viscosity(self, temperature_c: float | np.ndarray) -> float | np.ndarray:
-        """μ(T) [Pa s] by the exponential law through the bearing file's points (paper eq. 5)."""
-        T = np.array([p[0] for p in self.viscosity_points])
-        lnmu = np.log([p[1] for p in self.viscosity_points])
-        slope, icpt = np.polyfit(T, lnmu, 1)
-        return np.exp(icpt + slope * np.asarray(temperature_c, dtype=float))
+    def viscosity(self, temperature_c: float | np.ndarray) -> np.ndarray:
+        """μ(T) [Pa s] at ``temperature_c`` [°C] by the oil's law (paper eq. 5; :attr:`law`)."""
+        return self.law(temperature_c)
 
 
 @dataclass(frozen=True)
-class Injection:
+class InjectionHoles:
+    """The bearing file's ``injection:`` block: the holes of every pad (SI)."""
+
     holes_per_pad: int
     diameter: float                # d0 [m]
     length: float                  # l0 [m]
@@ -93,7 +97,7 @@ class MeshSpec:
     half_symmetry: bool
 
 
-# thermal.inflow_streams → FilmEnergy(two_stream=...) (docs/theory/energy.md §4)
+# thermal.inflow_streams → tpjb.film.energy.EnergyOptions.two_stream (docs/theory/energy.md §4)
 INFLOW_STREAMS = {"two": True, "one": False, "two_where_entering": "inflow"}
 
 
@@ -141,7 +145,7 @@ class Bearing:
     pads: Pads
     pad_material: PadMaterial
     oil: Oil
-    injection: Injection | None
+    injection: InjectionHoles | None
     mesh: MeshSpec
     thermal: Thermal = field(default_factory=Thermal)
     source: str | None = None
@@ -170,6 +174,28 @@ class Bearing:
     def leading_edges(self) -> np.ndarray:
         """θ_le of every pad [rad]."""
         return np.asarray(self.pads.pivot_angles) - self.pad_offset * self.pads.arc
+
+    @property
+    def injection_temperature_c(self) -> float:
+        """T_inj [°C]: ``injection.temperature_c`` of the file, else the oil supply temperature."""
+        T = self.injection.temperature_c if self.injection is not None else None
+        return float(self.oil.supply_temperature_c if T is None else T)
+
+    def injection_state(self, pressure: float) -> InjectionState | None:
+        """The orifice state at injection pressure ``pressure`` [Pa]: μ_inj from the oil's law at
+        :attr:`injection_temperature_c`, l0 from the file; None without holes."""
+        if self.injection is None:
+            return None
+        mu_inj = float(self.oil.viscosity(self.injection_temperature_c))
+        return InjectionState(float(pressure), mu_inj, self.injection.length)
+
+    def pad_injection(self, pressure: float) -> PadInjection | None:
+        """One pad's holes (:meth:`hole_centres`, d0) with :meth:`injection_state` and T_inj, for
+        the film energy equations; None without holes."""
+        state = self.injection_state(pressure)
+        if state is None:
+            return None
+        return PadInjection(self.hole_centres(), self.injection.diameter, state, self.injection_temperature_c)
 
     def hole_centres(self) -> np.ndarray:
         """Hole centres (n, 2) in pad-local film coordinates (ȳ = R(θ − θ_le), z̄) [m]."""
@@ -281,7 +307,7 @@ def _parse_material(d: Any) -> PadMaterial:
     check_keys(d, p, ["youngs_modulus_gpa", "poisson_ratio", "density_kg_m3"],
                ["conductivity_w_mk", "expansion_1_k"])
     return PadMaterial(
-        youngs_modulus=number(d, "youngs_modulus_gpa", p, lo=0.0, hi=2000.0, lo_open=True) * 1e9,
+        youngs_modulus=number(d, "youngs_modulus_gpa", p, lo=0.0, hi=2000.0, lo_open=True) * GPA,
         poisson_ratio=number(d, "poisson_ratio", p, lo=-1.0, hi=0.5, lo_open=True, hi_open=True),
         density=number(d, "density_kg_m3", p, lo=0.0, hi=30_000.0, lo_open=True),
         conductivity=number(d, "conductivity_w_mk", p, lo=0.0, hi=5000.0, lo_open=True, default=45.0),
@@ -346,7 +372,7 @@ def oil_temperature(value: Any, field: str, data_c: list[float], margin_k: float
     return T
 
 
-def _parse_injection(d: Any, pads: Pads, R: float, oil: Oil) -> Injection | None:
+def _parse_injection(d: Any, pads: Pads, R: float, oil: Oil) -> InjectionHoles | None:
     p = "injection"
     if d is None:
         return None
@@ -383,10 +409,10 @@ def _parse_injection(d: Any, pads: Pads, R: float, oil: Oil) -> Injection | None
     if T_inj is not None:
         T_inj = oil_temperature(T_inj, f"{p}.temperature_c", [t for t, _ in oil.viscosity_points],
                                 oil.extrapolation_margin_k)
-    return Injection(holes_per_pad=n, diameter=d0, length=l0, positions=tuple(out), temperature_c=T_inj)
+    return InjectionHoles(holes_per_pad=n, diameter=d0, length=l0, positions=tuple(out), temperature_c=T_inj)
 
 
-def _parse_mesh(d: Any, p: str, injection: Injection | None) -> MeshSpec:
+def _parse_mesh(d: Any, p: str, injection: InjectionHoles | None) -> MeshSpec:
     check_keys(d, p, [], ["circumferential", "axial", "radial", "half_symmetry"])
     half = d.get("half_symmetry", True)
     if not isinstance(half, bool):
@@ -444,7 +470,7 @@ def _parse_limits(d: Any) -> Limits:
     check_keys(d, p, [], ["h_min_um", "p_max_mpa", "T_pad_max_c"])
     base = Limits()
     return Limits(h_min=number(d, "h_min_um", p, lo=0.0, default=base.h_min / UM) * UM,
-                  p_max=number(d, "p_max_mpa", p, lo=0.0, lo_open=True, default=base.p_max / 1e6) * 1e6,
+                  p_max=number(d, "p_max_mpa", p, lo=0.0, lo_open=True, default=base.p_max / MPA) * MPA,
                   T_pad_max_c=number(d, "T_pad_max_c", p, lo=-273.15, lo_open=True,
                                      default=base.T_pad_max_c))
 

@@ -336,7 +336,7 @@ class CrossFilmEnergy:
         hq, hy, py, pz, mu, pinj = self._sample(g["conn"], g["N"], g["dN"], g["xq"])
         inj = self.injection
         if inj is not None:
-            w = (inj.pressure - pinj) * g["F"] / (4.0 * inj.viscosity * inj.length)
+            w = inj.state.velocity(pinj, g["F"])
         else:
             w = np.zeros_like(hq)
         return dict(h=hq, hy=hy, G=-hq**2 * py / (2 * mu), Gz=-hq**2 * pz / (2 * mu), mu=mu, w=w)
