@@ -97,6 +97,7 @@ class ThermalState:
     message: str
     history: list[dict[str, float]] = field(default_factory=list)
     walls: dict[str, Any] = field(default_factory=dict)
+    criteria: dict[str, float] = field(default_factory=dict)   # the loop's tolerances
 
     @property
     def T_max_c(self) -> float:
@@ -134,6 +135,11 @@ class ThermalState:
             "mixing_sweeps": self.mixing.iterations,
             "converged": self.converged,
             "message": self.message,
+            # what convergence means here and where the last iteration stood (largest and RMS
+            # temperature change, scaled coordinate change, wall-state change)
+            "convergence": {**self.criteria,
+                            **({"last_" + k: float(v) for k, v in self.history[-1].items()
+                                if k in ("dT_k", "dT_rms_k", "dX", "dT_walls_k")} if self.history else {})},
             **self.walls,
         }
 
@@ -432,7 +438,11 @@ def thermal_equilibrium(model: BearingModel, *, surface_speed: float, load: floa
     wall_info = walls.summary(energies) if walls is not None else {"film_walls": "adiabatic"}
     return ThermalState(equilibrium=eq, T=T, T_mix=T_mix, energies=energies, mixing=mix, mu_g=mu_g,
                         converged=converged, iterations=it, message=message, history=history,
-                        walls=wall_info)
+                        walls=wall_info,
+                        criteria={"tol_temperature_rms_k": float(tol_temperature),
+                                  "tol_temperature_max_k": float(tol_temperature_max),
+                                  "tol_position": float(tol_position),
+                                  "tol_equilibrium": float(tol_equilibrium), "max_iter": int(max_iter)})
 
 
 def solve_point_thd(bearing, *, speed_rpm: float, load_n: float, load_angle_deg: float = 270.0,
