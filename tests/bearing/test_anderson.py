@@ -1,4 +1,4 @@
-"""Anderson mixing of the THD outer loop (:class:`tpjb.bearing.thermal._Anderson`).
+"""Anderson mixing of the THD outer loop (:class:`tpjb.bearing.accelerator.Anderson`).
 
 Reference: a linear fixed-point map G(x) = A x + b, whose fixed point x* = (I − A)⁻¹ b is known in
 closed form. With an eigenvalue of A above 1 the relaxed iteration x ← x + ω (G(x) − x) diverges
@@ -9,7 +9,7 @@ in at most n + 1 steps in exact arithmetic: asserted to 1e-9 after n + 3 steps.
 
 import numpy as np
 
-from tpjb.bearing.thermal import _Anderson
+from tpjb.bearing.accelerator import Anderson as _Anderson
 
 
 def _linear_map(n: int = 6, seed: int = 3):

@@ -80,9 +80,11 @@ def test_energy_mesh_converges_to_the_film_mesh_solution_and_conserves_heat():
         assert np.all(np.abs(np.array(th["energy_residual"]) - res_ref) < 0.005)
         # the result states its convergence criteria, and the last iteration meets them
         cv = th["convergence"]
-        assert cv["last_dT_rms_k"] < cv["tol_temperature_rms_k"]
-        assert cv["last_dT_k"] < cv["tol_temperature_max_k"]
-        assert cv["last_dX"] < cv["tol_position"] and cv["last_dT_walls_k"] < cv["tol_temperature_max_k"]
+        last = cv["last_iteration"]
+        assert cv["reason"].startswith("converged")
+        assert last["temperature_rms_k"] < cv["tol_temperature_rms_k"]
+        assert last["temperature_max_k"] < cv["tol_temperature_max_k"]
+        assert last["position"] < cv["tol_position"] and last["walls_k"] < cv["tol_temperature_max_k"]
         # the journal temperature is relaxed with the film's: no net heat to the loop's tolerance
         assert abs(sum(th["heat_film_to_journal_w"])) < 1e-4 * sum(th["dissipation_w"])
     coarse, fine = errs

@@ -17,7 +17,8 @@ One outer iteration:
    each energy solve is an implicit pseudo-time step of two transit times from the current
    temperature (``pseudo_time_transits``), which settles the slow
    stagnation zone an injection hole makes at a leading edge;
-5. from the third iteration on, Anderson mixing (depth 5, :class:`_Anderson`) of the film, groove
+5. from the third iteration on, Anderson mixing (depth 5, :class:`~tpjb.bearing.accelerator.Anderson`)
+   of the film, groove
    and shaft temperatures replaces the relaxed update: the least-squares combination of the last
    five residuals, a multisecant quasi-Newton step that settles the slow stagnation-zone mode in
    10–25 iterations where the relaxed loop needed 30–130 at 40 bar (docs/theory/energy.md §9).
@@ -51,6 +52,7 @@ from typing import Any
 
 import numpy as np
 
+from tpjb.bearing.accelerator import ANDERSON_DEPTH, Anderson, ConvergenceMonitor, Relaxation
 from tpjb.bearing.equilibrium import Equilibrium, FilmConditions, solve_equilibrium
 from tpjb.bearing.model import BearingModel
 from tpjb.bearing.point import (
@@ -97,7 +99,7 @@ class ThermalState:
     message: str
     history: list[dict[str, float]] = field(default_factory=list)
     walls: dict[str, Any] = field(default_factory=dict)
-    criteria: dict[str, float] = field(default_factory=dict)   # the loop's tolerances
+    convergence: dict[str, Any] = field(default_factory=dict)   # ConvergenceMonitor.summary()
 
     @property
     def T_max_c(self) -> float:
@@ -137,58 +139,9 @@ class ThermalState:
             "message": self.message,
             # what convergence means here and where the last iteration stood (largest and RMS
             # temperature change, scaled coordinate change, wall-state change)
-            "convergence": {**self.criteria,
-                            **({"last_" + k: float(v) for k, v in self.history[-1].items()
-                                if k in ("dT_k", "dT_rms_k", "dX", "dT_walls_k")} if self.history else {})},
+            "convergence": self.convergence,
             **self.walls,
         }
-
-
-#: default depth of the outer loop's Anderson mixing (docs/theory/energy.md §9)
-ANDERSON_DEPTH = 5
-
-
-class _Anderson:
-    """Anderson mixing (type II, Walker & Ni 2011) of the fixed-point map T ↦ G(T).
-
-    With the residuals f_k = G(x_k) − x_k and the differences ΔX, ΔF of the last ``depth`` iterates,
-    γ = argmin ‖f_k − ΔF γ‖ and x_{k+1} = x_k + ω f_k − (ΔX + ω ΔF) γ: a multisecant quasi-Newton
-    step, which can settle a fixed point whose slow mode the relaxed iteration circles around (it
-    needs no contraction). A step larger than ``bound`` [K] anywhere, or a residual that grew by
-    half since the last iterate, restarts the history with the plain relaxed step.
-    """
-
-    def __init__(self, depth: int) -> None:
-        self.depth = int(depth)
-        self.prev: tuple[np.ndarray, np.ndarray] | None = None
-        self.dX: list[np.ndarray] = []
-        self.dF: list[np.ndarray] = []
-
-    def reset(self) -> None:
-        self.prev = None
-        self.dX.clear()
-        self.dF.clear()
-
-    def step(self, x: np.ndarray, f: np.ndarray, omega: float, bound: float) -> np.ndarray:
-        xv, fv = x.ravel(), f.ravel()
-        relaxed = omega * f
-        if self.prev is not None and np.linalg.norm(fv) > 1.5 * np.linalg.norm(self.prev[1]):
-            self.reset()
-        if self.prev is not None:
-            self.dX.append(xv - self.prev[0])
-            self.dF.append(fv - self.prev[1])
-            del self.dX[:-self.depth], self.dF[:-self.depth]
-        self.prev = (xv.copy(), fv.copy())
-        if not self.dF:
-            return relaxed
-        dF, dX = np.column_stack(self.dF), np.column_stack(self.dX)
-        gamma = np.linalg.lstsq(dF, fv, rcond=1e-8)[0]
-        s = omega * fv - (dX + omega * dF) @ gamma
-        if not np.all(np.isfinite(s)) or np.max(np.abs(s)) > bound:
-            self.reset()
-            self.prev = (xv.copy(), fv.copy())
-            return relaxed
-        return s.reshape(x.shape)
 
 
 def oil_thermal(model: BearingModel) -> OilThermal:
@@ -310,10 +263,13 @@ def thermal_equilibrium(model: BearingModel, *, surface_speed: float, load: floa
     energies: list[EnergySolution] = []
     mix: MixingResult | None = None
     mu_g = law(rs.at_gauss(T))
-    it, k_w, n_w, n_shrink = 0, 0, 0, 0
-    acc = _Anderson(anderson) if anderson and (walls is None or walls.anderson) else None
+    it, k_w, n_w = 0, 0, 0
+    acc = Anderson(anderson) if anderson and (walls is None or walls.anderson) else None
     x_mix, x_shaft = T_mix.copy(), float(np.mean(T))
-    omega = float(relaxation)
+    relax = Relaxation(relaxation, min_relaxation)
+    omega = relax.omega
+    monitor = ConvergenceMonitor(float(tol_temperature), float(tol_temperature_max), float(tol_position),
+                                 float(tol_equilibrium), int(max_iter))
     dt_pseudo = (None if not pseudo_time_transits
                  else float(pseudo_time_transits) * mesh.arc_length / abs(surface_speed))
     for it in range(1, max_iter + 1):
@@ -365,19 +321,7 @@ def thermal_equilibrium(model: BearingModel, *, surface_speed: float, load: floa
             g_walls = walls.state()
         else:
             dW = 0.0
-        # adaptive relaxation on the RMS update: halve ω when it grows by half (the loop
-        # oscillates); let ω recover once it has shrunk three times in a row (a spike early on
-        # must not leave the loop creeping at the smallest ω for the rest of the run)
-        if history and dT_rms > 1.5 * history[-1]["dT_rms_k"]:
-            omega = max(0.5 * omega, min_relaxation)
-            n_shrink = 0
-        elif history and dT_rms < history[-1]["dT_rms_k"]:
-            n_shrink += 1
-            if n_shrink >= 3 and omega < relaxation:
-                omega = min(1.5 * omega, float(relaxation))
-                n_shrink = 0
-        else:
-            n_shrink = 0
+        omega = relax.update(dT_rms)      # adaptive, on the RMS update (Relaxation)
         T_shaft = (walls.T_journal if walls is not None
                    else float(np.mean([e.T_mean_c for e in energies])))
         n_w = x_walls.size if walls is not None else 0
@@ -406,8 +350,7 @@ def thermal_equilibrium(model: BearingModel, *, surface_speed: float, load: floa
                         "dT_walls_k": dW, "dT_rms_k": dT_rms})
         log.info("THD iteration %d: max|dT| = %.3g K (rms %.3g K), dX = %.3g, T_max = %.2f C, ω = %.2g",
                  it, dT, dT_rms, dX, T_new.max(), omega)
-        if (dT_rms < tol_temperature and dT < tol_temperature_max and dX < tol_position
-                and dW < tol_temperature_max):
+        if monitor.check(it, dT=dT, dT_rms=dT_rms, dX=dX, dW=dW):
             converged, message = True, "converged"
             if dT >= tol_temperature:
                 y, z = mesh.nodes[n_w]
@@ -429,6 +372,7 @@ def thermal_equilibrium(model: BearingModel, *, surface_speed: float, load: floa
         y, z = mesh.nodes[n_w]
         message += (f" (last max |dT| = {history[-1]['dT_k']:.3g} K at pad {k_w + 1}, "
                     f"y = {y * 1e3:.2f} mm, z = {z * 1e3:.2f} mm; relaxation {omega:.2g})")
+    monitor.reason = message
     if not mix.converged:
         message += "; groove mixing not converged"
     starved = [k + 1 for k, g in enumerate(mix.grooves) if g.starved]
@@ -438,11 +382,7 @@ def thermal_equilibrium(model: BearingModel, *, surface_speed: float, load: floa
     wall_info = walls.summary(energies) if walls is not None else {"film_walls": "adiabatic"}
     return ThermalState(equilibrium=eq, T=T, T_mix=T_mix, energies=energies, mixing=mix, mu_g=mu_g,
                         converged=converged, iterations=it, message=message, history=history,
-                        walls=wall_info,
-                        criteria={"tol_temperature_rms_k": float(tol_temperature),
-                                  "tol_temperature_max_k": float(tol_temperature_max),
-                                  "tol_position": float(tol_position),
-                                  "tol_equilibrium": float(tol_equilibrium), "max_iter": int(max_iter)})
+                         walls=wall_info, convergence=monitor.summary())
 
 
 def solve_point_thd(bearing, *, speed_rpm: float, load_n: float, load_angle_deg: float = 270.0,
