@@ -75,5 +75,6 @@ def test_the_map_is_refused_where_it_does_not_apply(bearing, influence_file):
     with pytest.raises(ConfigError, match="thermal_influence"):
         solve_point(bearing, speed_rpm=4500, load_n=1918, physics="isothermal", thermal_influence=inf)
     other = load_bearing(BEARING, mesh={"circumferential": 16, "axial": 4, "radial": 1})
+    other = replace(other, thermal=replace(other.thermal, film_walls="adiabatic"))
     with pytest.raises(ValueError, match="built for another pad model"):
         _solve(other, thermal_influence=inf)
