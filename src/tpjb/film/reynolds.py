@@ -125,7 +125,10 @@ class ReynoldsSystem:
         self._grad_pairs = np.einsum("eqad,eqbd->eqab", self.dN, self.dN).reshape(
             mesh.n_elements, len(wts), 64)
         self._couette = self.wdet[..., None] * self.dN[..., 0]         # (ne, nq, 8)
-        self._dN_t = np.ascontiguousarray(self.dN.transpose(0, 1, 3, 2))  # (ne, nq, 2, 8)
+        ne, nq = mesh.n_elements, len(wts)
+        # element-batched operators: (ne, nq·2, 8) nodal → gradient, (ne, nq·8, 8) nodal → ∇N_a·∇p
+        self._dN_rows = np.ascontiguousarray(self.dN.transpose(0, 1, 3, 2)).reshape(ne, nq * 2, 8)
+        self._pairs_rows = self._grad_pairs.reshape(ne, nq * 8, 8)
         self.holes = holes if holes is not None and holes.hole_elements.size else None
         if self.holes is not None:
             import scipy.sparse as sp
@@ -147,8 +150,12 @@ class ReynoldsSystem:
 
     def gradient_at_gauss(self, nodal: np.ndarray) -> np.ndarray:
         """Nodal fields (P, n) → gradients (P, ne, nq, 2) [per m]."""
-        x = nodal[:, self.mesh.conn][:, :, None, :, None]                    # (P, ne, 1, 8, 1)
-        return (self._dN_t[None] @ x)[..., 0]
+        return self._per_element(self._dN_rows, nodal).reshape(nodal.shape[0], self.mesh.n_elements, -1, 2)
+
+    def _per_element(self, rows: np.ndarray, nodal: np.ndarray) -> np.ndarray:
+        """(P, ne, r) = rows[e] (r, 8) @ nodal[p, conn[e]]: one batched product over the elements."""
+        pe = nodal[:, self.mesh.conn].transpose(1, 2, 0)                      # (ne, 8, P)
+        return np.matmul(rows, pe).transpose(2, 0, 1)
 
     def integrate(self, nodal_a: np.ndarray, nodal_b: np.ndarray) -> np.ndarray:
         """∫ a b dA over each pad's modelled film, both nodal (P, n) → (P,) [no area factor]."""
@@ -216,13 +223,16 @@ class ReynoldsSystem:
         film forces.
         """
         g_g = self.at_gauss(g)                                            # (k, P, ne, nq)
+        k, P, ne, nq = g_g.shape
         if velocity:
-            fe = -12.0 * ((g_g * self.wdet) @ self.N)                      # (k, P, ne, 8)
+            fe = np.moveaxis(-12.0 * ((g_g * self.wdet) @ self.N), 0, -1)  # (P, ne, 8, k)
         else:
-            fe = (6.0 * state.U) * (g_g[..., None, :] @ self._couette[None, None])[..., 0, :]
-            fe -= ((g_g * self._p0_term(state))[..., None, :] @ self._p0_grad(state)[None])[..., 0, :]
-        k = g.shape[0]
-        fe = np.moveaxis(fe, 0, -1).reshape(-1, 8, k)                      # (P*ne, 8, k)
+            # batched over the elements: (ne, k·P, nq) @ (ne, nq, 8), then over (pad, element)
+            couette = np.matmul(g_g.transpose(2, 0, 1, 3).reshape(ne, k * P, nq), self._couette)
+            fe = (6.0 * state.U) * couette.reshape(ne, k, P, 8).transpose(2, 0, 3, 1)
+            gc = (g_g * self._p0_term(state)).transpose(1, 2, 0, 3)          # (P, ne, k, nq)
+            fe -= np.matmul(gc, self._p0_grad(state)).transpose(0, 1, 3, 2)
+        fe = np.ascontiguousarray(fe).reshape(-1, 8, k)                    # (P*ne, 8, k)
         rhs = self.band.vector(fe)                                         # (n_red, k)
         rhs[~state.free] = 0.0
         x = state.factor.solve(rhs)
@@ -238,8 +248,8 @@ class ReynoldsSystem:
     def _p0_grad(self, state: FilmState) -> np.ndarray:
         """∇N_a·∇p0 at the Gauss points (P, ne, nq, 8), cached on the state."""
         if state.cache.get("gp0") is None:
-            grad_p0 = self.gradient_at_gauss(state.p_raw)                 # (P, ne, nq, 2)
-            state.cache["gp0"] = (self.dN[None] @ grad_p0[..., None])[..., 0]
+            P, ne = state.p_raw.shape[0], self.mesh.n_elements
+            state.cache["gp0"] = self._per_element(self._pairs_rows, state.p_raw).reshape(P, ne, -1, 8)
         return state.cache["gp0"]
 
     # -- post-processing -----------------------------------------------------------------------
