@@ -313,7 +313,8 @@ def solve_equilibrium(model: BearingModel, cond: FilmConditions, *, load: float,
     rescans = 0
     small = 0
     it = 0
-    K_at: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None   # (K, X, mask) of the last stiffness
+    K_at: tuple | None = None           # (K, X, mask, state) of the last stiffness
+    tried = np.zeros(model.n_pads, dtype=bool)   # near-onset pads already tried unloaded
     for it in range(1, max_iter + 1 if state is not None else 1):
         changed = None
         if has_tilt:
@@ -336,9 +337,9 @@ def solve_equilibrium(model: BearingModel, cond: FilmConditions, *, load: float,
             break
         if it == 1 and jacobian is not None and rescans == 0 and changed is None:
             K = jacobian
-        else:
+        elif not (K_at is not None and K_at[3] is state):       # (a pad crossed: same state again)
             K = model.film_stiffness(state)
-            K_at = (K, X.copy(), state.mask)
+            K_at = (K, X.copy(), state.mask, state)
         J = pads.jacobian(X, K + Ks)
         # minimum-norm step of the scaled system: a direction without stiffness (a continuum of
         # equilibria) is left where it is instead of being thrown out by a near-zero pivot
@@ -351,6 +352,16 @@ def solve_equilibrium(model: BearingModel, cond: FilmConditions, *, load: float,
         dX = y * scale_x
         step_norm = float(np.max(np.abs(dX / scale_x)))
         lam = min(1.0, 0.5 / step_norm) if step_norm > 0 else 1.0   # at most half a clearance
+        if has_tilt:
+            cross = _crossing(model, X, X + lam * dX, pads, scale_x[tilt_idx])
+            if cross.any():
+                # a lightly loaded pad whose step takes it below δ₀ unloads here (continuously: its
+                # film pressure vanishes at δ₀); the next step follows its rule instead
+                pads.unloaded |= cross
+                Re = pads.residual(X, R)
+                rnorm = float(np.max(np.abs(Re / scale_r)))
+                log.debug("newton %d: pad(s) %s unload", it, np.nonzero(cross)[0] + 1)
+                continue
         accepted = False
         for _ in range(12):
             Xn = X + lam * dX
@@ -367,6 +378,18 @@ def solve_equilibrium(model: BearingModel, cond: FilmConditions, *, load: float,
             lam *= 0.5
         # two tiny accepted steps in a row: a tilt root is drifting towards a fold — re-bracket
         small = small + 1 if (accepted and lam < 0.07) else 0
+        if not accepted and has_tilt:
+            # a loaded pad just above δ₀ has almost no tilt stiffness (its film barely carries
+            # pressure) and can throw the step out: try it unloaded before re-bracketing the tilts
+            near = _near_onset(model, X, pads, scale_x[tilt_idx]) & ~tried
+            if near.any():
+                tried |= near
+                pads.unloaded |= near
+                Re = pads.residual(X, R)
+                rnorm = float(np.max(np.abs(Re / scale_r)))
+                log.debug("newton %d: line search failed, pad(s) %s near onset unloaded", it,
+                          np.nonzero(near)[0] + 1)
+                continue
         if not accepted or (small >= 2 and has_tilt and rescans < max_rescans):
             small = 0
             if has_tilt and rescans < max_rescans:
@@ -405,6 +428,35 @@ def solve_equilibrium(model: BearingModel, cond: FilmConditions, *, load: float,
         message += f"; unloaded pad(s) {names}: no film pressure, tilt at which the film stops converging"
     return Equilibrium(X=X, state=state, converged=converged, iterations=it, residual=rnorm,
                        message=message, K_film=K, C_film=C, unloaded=unloaded.copy())
+
+
+def tangent(model: BearingModel, cond: FilmConditions, eq: Equilibrium, load_angle: float) -> dict[str, np.ndarray]:
+    """Exact derivatives of a converged equilibrium along its operating quantities (continuation).
+
+    From R(X, q) = 0: dX/dq = J⁻¹ ∂R/∂q, J the Newton Jacobian at the solution (unloaded pads on their
+    rule δ₀(e), which does not depend on q). ∂R/∂q at fixed X: the film's load sensitivities
+    (:meth:`~tpjb.film.reynolds.ReynoldsSystem.load_sensitivity`) for the surface speed U [m/s] and
+    the injection pressure [Pa], the load direction for the load W [N]. Isothermal films only (a
+    constant viscosity). Returns {"speed", "injection", "load"}: (n_coords,) [coordinate per unit].
+    """
+    scale_x = model.coordinate_scales()
+    m = model.modes.count
+    tilt_idx = 2 + m * np.arange(model.n_pads)
+    unloaded = eq.unloaded if eq.unloaded is not None else np.zeros(model.n_pads, dtype=bool)
+    pads = _PadSet(model, tilt_idx, unloaded, np.ones(model.n_pads))
+    J = pads.jacobian(eq.X, eq.K_film + np.diag(model.structural_stiffness)) * scale_x[None, :]
+    rows = np.max(np.abs(J), axis=1)
+    rows[rows == 0.0] = 1.0
+    rhs = {q: model.forces_of(model.reynolds.load_sensitivity(eq.state, q)) for q in ("speed", "injection")}
+    rhs["load"] = load_vector(model, 1.0, load_angle)
+    out = {}
+    for q, dR in rhs.items():
+        dR = dR.copy()
+        if m and model.modes.names[0] == "tilt":
+            dR[tilt_idx[unloaded]] = 0.0
+        y, *_ = np.linalg.lstsq(J / rows[:, None], dR / rows, rcond=1e-10)
+        out[q] = y * scale_x
+    return out
 
 
 def _check_solution(model: BearingModel, X: np.ndarray, Kt: np.ndarray, unloaded: np.ndarray,
@@ -458,6 +510,24 @@ def _reexamine(model: BearingModel, X: np.ndarray, cond: FilmConditions, state: 
     releases[still] = max_releases            # no stable root above δ₀: do not probe it again
     pads.unloaded = (pads.unloaded & ~release) | still
     return Xn
+
+
+def _near_onset(model: BearingModel, X: np.ndarray, pads: _PadSet, scale: np.ndarray,
+                near: float = 0.01) -> np.ndarray:
+    """Loaded pads (P,) bool whose tilt lies less than ``near`` tilt scales above δ₀ at X."""
+    d0, _ = unloaded_tilt(model, X)
+    return ~pads.unloaded & (X[pads.tilt_idx] - d0 < near * scale)
+
+
+def _crossing(model: BearingModel, X: np.ndarray, Xn: np.ndarray, pads: _PadSet,
+              scale: np.ndarray) -> np.ndarray:
+    """Loaded pads (P,) bool near onset at X (:func:`_near_onset`) that a step to Xn takes below δ₀.
+
+    A loaded root that reaches δ₀ as the operating point moves is the onset of unloading: the pad's
+    pressure vanishes there continuously, and its moment balance hands over to the rule δ₀(e).
+    """
+    d0n, _ = unloaded_tilt(model, Xn)
+    return _near_onset(model, X, pads, scale) & (Xn[pads.tilt_idx] < d0n)
 
 
 def _onset_pads(model: BearingModel, X: np.ndarray, unloaded: np.ndarray) -> list[int]:

@@ -145,7 +145,11 @@ class BearingModel:
     # -- film forces and coefficients ----------------------------------------------------------
     def forces(self, state: FilmState) -> np.ndarray:
         """Generalised film forces Q (n_coords,): journal [N], tilt [N m], bending [N]."""
-        Q = np.einsum("kpn,pn->kp", self._weighted, state.p)           # (2+m, P)
+        return self.forces_of(state.p)
+
+    def forces_of(self, p: np.ndarray) -> np.ndarray:
+        """Generalised forces (n_coords,) of a nodal pressure field p (P, n) [Pa] (or of ∂p/∂q)."""
+        Q = np.einsum("kpn,pn->kp", self._weighted, p)                 # (2+m, P)
         return np.concatenate([Q[:2].sum(axis=1), Q[2:].T.ravel()])
 
     def film_coefficients(self, state: FilmState) -> tuple[np.ndarray, np.ndarray]:

@@ -42,11 +42,15 @@ class StartState:
     K : optional film stiffness at X (n_coords × n_coords) [N/m, N/rad, N m/rad] in the same frame;
         isothermal Newton takes its first step with it (a modified Newton step), saving one
         perturbation solve per continued point.
+    dX : optional exact derivatives of X along the operating quantities, keyed like
+        :class:`~tpjb.bearing.continuation.Point` (``speed_rpm``, ``load_n``, ``p_inj_bar``) [X per
+        rpm, N, bar]: continuation extrapolates with them (isothermal points fill them in).
     """
 
     X: np.ndarray
     thermal: Any = None
     K: np.ndarray | None = None
+    dX: dict[str, np.ndarray] | None = None
 
 
 @dataclass(frozen=True)

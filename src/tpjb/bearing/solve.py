@@ -10,10 +10,11 @@ from __future__ import annotations
 
 import math
 import time
+from dataclasses import replace
 
 import numpy as np
 
-from tpjb.bearing.equilibrium import FilmConditions, solve_equilibrium
+from tpjb.bearing.equilibrium import FilmConditions, solve_equilibrium, tangent
 from tpjb.bearing.ethd import solve_point_ethd
 from tpjb.bearing.flexible import pad_basis_for, pad_modes_from_basis
 from tpjb.bearing.limits import limit_warnings, result_beyond_capacity
@@ -156,6 +157,11 @@ def solve_point(bearing: Bearing, *, speed_rpm: float, load_n: float, load_angle
     if eq is None:
         eq = two_level_equilibrium(solved, cond, op.load, load_angle, modes)
     result = result_from_equilibrium(solved, model, eq, op, physics, cavitation, sign)
+    if result.start_state is not None:
+        d = tangent(model, cond, eq, load_angle)
+        result.start_state = replace(result.start_state, dX={
+            "speed_rpm": d["speed"] * bearing.journal_radius * math.pi / 30.0,
+            "p_inj_bar": d["injection"] * BAR, "load_n": d["load"]})
     if closed and not fallback:              # continuation asked for the start's own answer
         result.converged, result.start_state = False, None
         if result.message != CAPACITY_MESSAGE:

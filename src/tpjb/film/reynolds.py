@@ -239,6 +239,21 @@ class ReynoldsSystem:
         out = np.stack([self._expand(x[:, j]) for j in range(k)])
         return out * state.mask[None]
 
+    def load_sensitivity(self, state: FilmState, quantity: str) -> np.ndarray:
+        """∂p/∂q (P, n) at fixed film thickness for q = ``"speed"`` (U [m/s]) or ``"injection"``
+        (P_inj [Pa]): the static problem is linear in its loads, so each is one solve with the
+        factorised operator (masked like :meth:`perturb`; zero without holes for the injection)."""
+        if quantity == "speed":
+            f = self.band.vector(state.fe) / state.U
+        elif quantity == "injection":
+            if state.injection is None or self.holes is None:
+                return np.zeros_like(state.p)
+            f = state.injection.reaction * self._F_load_free
+        else:
+            raise ValueError(f"quantity must be 'speed' or 'injection', got {quantity!r}")
+        f = np.where(state.free, f, 0.0)
+        return self._expand(state.factor.solve(f)) * state.mask
+
     def _p0_term(self, state: FilmState) -> np.ndarray:
         """3h²/μ · |J|w at the Gauss points (P, ne, nq), cached on the state."""
         if state.cache.get("c3") is None:
