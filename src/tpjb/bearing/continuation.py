@@ -90,7 +90,9 @@ def continuation(bearing: Bearing, points: Sequence[Point], *, physics: str = "i
     solve_options : passed on to :func:`tpjb.bearing.solve.solve_point` (viscosity, cavitation...).
     """
     solved = mirrored(bearing) if bearing.rotation == "cw" else bearing
-    scale = bearing_model(solved, "fine").coordinate_scales()
+    fine = bearing_model(solved, "fine")
+    scale = fine.coordinate_scales()
+    pad_coords = fine.modes.count if bearing.pads.type == "tilting" else 0
 
     def solve(p: Point, st: StartState | None) -> BearingResult:
         return solve_point(bearing, **p.kwargs(), physics=physics, start=st, fallback=False, **solve_options)
@@ -99,36 +101,76 @@ def continuation(bearing: Bearing, points: Sequence[Point], *, physics: str = "i
     if not first.converged and start is not None:
         first = solve(points[0], None)
     results = [first]
-    history: list[tuple[float, StartState]] = [] if first.start_state is None else [(0.0, first.start_state)]
+    history: list[tuple] = [] if first.start_state is None else [(0.0, first.start_state, points[0])]
     for i in range(1, len(points)):
         results.append(_advance(points[i - 1], points[i], float(i - 1), history, solve, scale,
-                                jump_tol, min_step))
+                                jump_tol, min_step, pad_coords))
         _check_stiffness_sign(results[-2], results[-1])
     return results
 
 
-def _predict(history: list[tuple[float, StartState]], s: float, order: int = 2) -> StartState:
-    """Polynomial extrapolation of X to parameter ``s`` through the last ``order`` + 1 states
-    (fewer at the start of a chain; thermal data and stiffness: the last state's)."""
-    pts = history[-(order + 1):]
-    s_last, st_last = pts[-1]
-    X = np.zeros_like(st_last.X)
-    for i, (si, sti) in enumerate(pts):
-        w = 1.0
-        for j, (sj, _) in enumerate(pts):
-            if j != i:
-                w *= (s - sj) / (si - sj)
-        X = X + w * sti.X
+def _predict(history: list[tuple], s: float, order: int = 2, target: Point | None = None) -> StartState:
+    """Extrapolation of X to parameter ``s`` (thermal data and stiffness: the last state's).
+
+    History entries are (s, state) or (s, state, point). When the last two (or the only) states
+    carry their exact derivatives (``StartState.dX``) and lie with ``target`` on one line of
+    operating points, the prediction is the cubic Hermite extrapolation through them along that
+    line (the tangent alone from one state); otherwise the polynomial through the last
+    ``order`` + 1 states in s.
+    """
+    s_last, st_last = history[-1][:2]
+    X = _hermite(history[-2:], target)
+    if X is None:
+        pts = [h[:2] for h in history[-(order + 1):]]
+        X = np.zeros_like(st_last.X)
+        for i, (si, sti) in enumerate(pts):
+            w = 1.0
+            for j, (sj, _) in enumerate(pts):
+                if j != i:
+                    w *= (s - sj) / (si - sj)
+            X = X + w * sti.X
     return StartState(X=X, thermal=st_last.thermal, K=st_last.K)
 
 
-def _advance(a: Point, b: Point, s_a: float, history: list[tuple[float, StartState]], solve: Any,
-             scale: np.ndarray, jump_tol: float, min_step: float) -> BearingResult:
-    """Go from point ``a`` (parameter s_a, already solved) to ``b`` with step halving."""
+def _hermite(last: list[tuple], target: Point | None) -> np.ndarray | None:
+    """Cubic Hermite extrapolation of X to ``target`` through states with exact derivatives, or None."""
+    if target is None or any(len(h) < 3 or h[1].dX is None for h in last):
+        return None
+    q1 = np.array(last[-1][2].values())
+    d = np.array(target.values()) - q1                       # the line of the sweep
+    if not np.any(d):
+        return last[-1][1].X.copy()
+    keys = ("speed_rpm", "load_n", None, "p_inj_bar")       # load angle: no derivative
+    if d[2] != 0.0:
+        return None
+    sig, Xs, Ds = [], [], []
+    for _, st, pt in last:
+        off = np.array(pt.values()) - q1
+        t = float(off @ d / (d @ d))
+        if np.max(np.abs(off - t * d)) > 1e-9 * np.max(np.abs(d)):
+            return None                                      # not on the line through the target
+        sig.append(t)
+        Xs.append(st.X)
+        Ds.append(sum(st.dX[k] * dk for k, dk in zip(keys, d, strict=True) if k is not None))
+    if len(sig) == 1 or abs(sig[1] - sig[0]) < 1e-12:
+        return Xs[-1] + Ds[-1]                                # the tangent, to t = 1
+    # Hermite basis on [σ0, σ1] (σ1 = 0 is the last state), evaluated at σ = 1
+    s0, s1 = sig
+    L = s1 - s0
+    u = (1.0 - s0) / L
+    h00, h10 = 2 * u**3 - 3 * u**2 + 1, u**3 - 2 * u**2 + u
+    h01, h11 = -2 * u**3 + 3 * u**2, u**3 - u**2
+    return h00 * Xs[0] + h10 * L * Ds[0] + h01 * Xs[1] + h11 * L * Ds[1]
+
+
+def _advance(a: Point, b: Point, s_a: float, history: list[tuple], solve: Any,
+             scale: np.ndarray, jump_tol: float, min_step: float, pad_coords: int = 0) -> BearingResult:
+    """Go from point ``a`` (parameter s_a, already solved) to ``b`` with step halving (``pad_coords``:
+    coordinates per tilting pad, to name the pads of a branch switch; 0 for none)."""
     if not history:                         # the neighbour did not converge: start b afresh
         r = solve(b, None)
         if r.start_state is not None:
-            history.append((s_a + 1.0, r.start_state))
+            history.append((s_a + 1.0, r.start_state, b))
         return r
     t, h = 0.0, 1.0
     notes: list[str] = []
@@ -138,7 +180,7 @@ def _advance(a: Point, b: Point, s_a: float, history: list[tuple[float, StartSta
     while t < 1.0 - 1e-12:
         h = min(h, 1.0 - t)
         p = a.towards(b, t + h)
-        pred = _predict(history, s_a + t + h)
+        pred = _predict(history, s_a + t + h, target=p)
         r = solve(p, pred)
         jump = (np.inf if r.start_state is None
                 else float(np.max(np.abs((r.start_state.X - pred.X) / scale))))
@@ -150,7 +192,7 @@ def _advance(a: Point, b: Point, s_a: float, history: list[tuple[float, StartSta
         smooth = r.converged and bool(finite) and jump < 0.6 * finite[-1]
         if r.converged and (jump <= jump_tol or (smooth and h <= min_step * (1.0 + 1e-9))):
             t += h
-            history.append((s_a + t, r.start_state))
+            history.append((s_a + t, r.start_state, p))
             last, h, jumps = r, min(1.0, 2.0 * h), []
             continue
         jumps.append(jump)
@@ -160,10 +202,11 @@ def _advance(a: Point, b: Point, s_a: float, history: list[tuple[float, StartSta
         where = _describe(a, b, t, h)
         if r.converged:
             why = f"; on the continued branch: {failed}" if failed else ""
+            moved = _moved_pads(history[-1][1].X, r.start_state.X, scale, jump_tol, pad_coords)
             notes.append(f"branch switch {where}: the state jumped by {jump:.3g} clearances from the "
-                         f"continued branch even at the smallest step{why}")
+                         f"continued branch even at the smallest step{moved}{why}")
             t += h
-            history[:] = [(s_a + t, r.start_state)]      # no extrapolation across the switch
+            history[:] = [(s_a + t, r.start_state, p)]   # no extrapolation across the switch
             last, h, jumps = r, min(1.0, 2.0 * h), []
             continue
         notes.append(f"fold or end of the branch {where}: no converged state at the smallest step "
@@ -177,6 +220,21 @@ def _advance(a: Point, b: Point, s_a: float, history: list[tuple[float, StartSta
         if not last.message.startswith("no equilibrium"):
             last.message = f"{last.message} ({tag})"
     return last
+
+
+def _moved_pads(X_old: np.ndarray, X_new: np.ndarray, scale: np.ndarray, tol: float, per_pad: int) -> str:
+    """'' or '; the tilt jumped on pad(s) 2 (-0.000322 → 0.000445 rad)': the pads whose first
+    coordinate (``per_pad`` coordinates each after the journal's two; 0: not described) moved by
+    more than ``tol`` of its scale between two states."""
+    if per_pad <= 0:
+        return ""
+    idx = np.arange(2, X_old.size, per_pad)
+    jumped = np.nonzero(np.abs(X_new[idx] - X_old[idx]) > tol * scale[idx])[0]
+    if not jumped.size:
+        return ""
+    parts = [f"{k + 1} ({X_old[i]:.3g} → {X_new[i]:.3g} rad)"
+             for k, i in zip(jumped, idx[jumped], strict=True)]
+    return "; the tilt jumped on pad(s) " + ", ".join(parts)
 
 
 def _describe(a: Point, b: Point, t: float, h: float) -> str:

@@ -354,6 +354,11 @@ def solve_equilibrium(model: BearingModel, cond: FilmConditions, *, load: float,
         lam = min(1.0, 0.5 / step_norm) if step_norm > 0 else 1.0   # at most half a clearance
         if has_tilt:
             cross = _crossing(model, X, X + lam * dX, pads, scale_x[tilt_idx])
+            if lam < 1.0 and not scan_tilts:
+                # a restart (a neighbour's state) whose Newton step exceeds half a clearance: a pad
+                # near onset has lost its tilt stiffness; try it unloaded before any line search
+                cross |= _near_onset(model, X, pads, scale_x[tilt_idx]) & ~tried
+                tried |= cross
             if cross.any():
                 # a lightly loaded pad whose step takes it below δ₀ unloads here (continuously: its
                 # film pressure vanishes at δ₀); the next step follows its rule instead
@@ -430,7 +435,7 @@ def solve_equilibrium(model: BearingModel, cond: FilmConditions, *, load: float,
                        message=message, K_film=K, C_film=C, unloaded=unloaded.copy())
 
 
-def tangent(model: BearingModel, cond: FilmConditions, eq: Equilibrium, load_angle: float) -> dict[str, np.ndarray]:
+def tangent(model: BearingModel, eq: Equilibrium, load_angle: float) -> dict[str, np.ndarray]:
     """Exact derivatives of a converged equilibrium along its operating quantities (continuation).
 
     From R(X, q) = 0: dX/dq = J⁻¹ ∂R/∂q, J the Newton Jacobian at the solution (unloaded pads on their

@@ -158,7 +158,7 @@ def solve_point(bearing: Bearing, *, speed_rpm: float, load_n: float, load_angle
         eq = two_level_equilibrium(solved, cond, op.load, load_angle, modes)
     result = result_from_equilibrium(solved, model, eq, op, physics, cavitation, sign)
     if result.start_state is not None:
-        d = tangent(model, cond, eq, load_angle)
+        d = tangent(model, eq, load_angle)
         result.start_state = replace(result.start_state, dX={
             "speed_rpm": d["speed"] * bearing.journal_radius * math.pi / 30.0,
             "p_inj_bar": d["injection"] * BAR, "load_n": d["load"]})
