@@ -112,14 +112,14 @@ def continuation(bearing: Bearing, points: Sequence[Point], *, physics: str = "i
 def _predict(history: list[tuple], s: float, order: int = 2, target: Point | None = None) -> StartState:
     """Extrapolation of X to parameter ``s`` (thermal data and stiffness: the last state's).
 
-    History entries are (s, state) or (s, state, point). When the last two (or the only) states
-    carry their exact derivatives (``StartState.dX``) and lie with ``target`` on one line of
-    operating points, the prediction is the cubic Hermite extrapolation through them along that
-    line (the tangent alone from one state); otherwise the polynomial through the last
-    ``order`` + 1 states in s.
+    History entries are (s, state) or (s, state, point). When the last states carry their exact
+    derivatives (``StartState.dX``, isothermal points) and lie with ``target`` on one line of
+    operating points, the prediction is the Hermite extrapolation along that line through up to
+    three of them (values and slopes: degree 5; the tangent alone from one state). Otherwise it is
+    the polynomial through the last ``order`` + 1 states in s.
     """
-    s_last, st_last = history[-1][:2]
-    X = _hermite(history[-2:], target)
+    st_last = history[-1][1]
+    X = _hermite(history[-3:], target)
     if X is None:
         pts = [h[:2] for h in history[-(order + 1):]]
         X = np.zeros_like(st_last.X)
@@ -132,35 +132,40 @@ def _predict(history: list[tuple], s: float, order: int = 2, target: Point | Non
     return StartState(X=X, thermal=st_last.thermal, K=st_last.K)
 
 
+_DERIVATIVE_KEYS = ("speed_rpm", "load_n", None, "p_inj_bar")   # as Point.values(); angle: none
+
+
 def _hermite(last: list[tuple], target: Point | None) -> np.ndarray | None:
-    """Cubic Hermite extrapolation of X to ``target`` through states with exact derivatives, or None."""
-    if target is None or any(len(h) < 3 or h[1].dX is None for h in last):
+    """Hermite extrapolation of X to ``target`` through the trailing states of ``last`` that carry
+    derivatives and lie on the line from the last state's point to ``target``; None if none can."""
+    if target is None or len(last[-1]) < 3 or last[-1][1].dX is None:
         return None
     q1 = np.array(last[-1][2].values())
-    d = np.array(target.values()) - q1                       # the line of the sweep
-    if not np.any(d):
-        return last[-1][1].X.copy()
-    keys = ("speed_rpm", "load_n", None, "p_inj_bar")       # load angle: no derivative
+    d = np.array(target.values()) - q1                        # the line of the sweep, σ = 1 at target
     if d[2] != 0.0:
         return None
+    if not np.any(d):
+        return last[-1][1].X.copy()
     sig, Xs, Ds = [], [], []
-    for _, st, pt in last:
-        off = np.array(pt.values()) - q1
+    for entry in reversed(last):
+        if len(entry) < 3 or entry[1].dX is None:
+            break
+        off = np.array(entry[2].values()) - q1
         t = float(off @ d / (d @ d))
-        if np.max(np.abs(off - t * d)) > 1e-9 * np.max(np.abs(d)):
-            return None                                      # not on the line through the target
+        if np.max(np.abs(off - t * d)) > 1e-9 * np.max(np.abs(d)) or any(abs(t - u) < 1e-9 for u in sig):
+            break
         sig.append(t)
-        Xs.append(st.X)
-        Ds.append(sum(st.dX[k] * dk for k, dk in zip(keys, d, strict=True) if k is not None))
-    if len(sig) == 1 or abs(sig[1] - sig[0]) < 1e-12:
-        return Xs[-1] + Ds[-1]                                # the tangent, to t = 1
-    # Hermite basis on [σ0, σ1] (σ1 = 0 is the last state), evaluated at σ = 1
-    s0, s1 = sig
-    L = s1 - s0
-    u = (1.0 - s0) / L
-    h00, h10 = 2 * u**3 - 3 * u**2 + 1, u**3 - 2 * u**2 + u
-    h01, h11 = -2 * u**3 + 3 * u**2, u**3 - u**2
-    return h00 * Xs[0] + h10 * L * Ds[0] + h01 * Xs[1] + h11 * L * Ds[1]
+        Xs.append(entry[1].X)
+        Ds.append(sum(entry[1].dX[k] * dk for k, dk in zip(_DERIVATIVE_KEYS, d, strict=True) if k))
+    if len(sig) == 1:
+        return Xs[0] + Ds[0]                                  # the tangent
+    # the polynomial of degree 2n − 1 through the n values and slopes, evaluated at σ = 1
+    sig_a = np.array(sig)
+    powers = np.arange(2 * len(sig))
+    V = np.vstack([sig_a[:, None] ** powers,
+                   powers * np.where(powers > 0, sig_a[:, None], 1.0) ** np.maximum(powers - 1, 0)])
+    coef = np.linalg.solve(V, np.vstack([np.array(Xs), np.array(Ds)]))
+    return coef.sum(axis=0)
 
 
 def _advance(a: Point, b: Point, s_a: float, history: list[tuple], solve: Any,

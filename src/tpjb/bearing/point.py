@@ -39,9 +39,9 @@ class StartState:
     X : journal position and pad coordinates in the solver's frame (as ``Equilibrium.X``: a
         clockwise bearing is solved mirrored, so these are the mirrored coordinates) [m, rad].
     thermal : opaque data of the THD/ETHD driver (temperatures), filled and read only by it.
-    K : optional film stiffness at X (n_coords × n_coords) [N/m, N/rad, N m/rad] in the same frame;
-        isothermal Newton takes its first step with it (a modified Newton step), saving one
-        perturbation solve per continued point.
+    K : optional film stiffness at X (n_coords × n_coords) [N/m, N/rad, N m/rad] in the same frame
+        (kept for callers; the isothermal restart evaluates the stiffness at its start instead,
+        which converges in fewer steps from continuation's predictor).
     dX : optional exact derivatives of X along the operating quantities, keyed like
         :class:`~tpjb.bearing.continuation.Point` (``speed_rpm``, ``load_n``, ``p_inj_bar``) [X per
         rpm, N, bar]: continuation extrapolates with them (isothermal points fill them in).

@@ -147,9 +147,9 @@ def solve_point(bearing: Bearing, *, speed_rpm: float, load_n: float, load_angle
         if X0.shape != (model.n_coords,):
             raise ConfigError("start", f"X of shape {X0.shape}", f"must have shape ({model.n_coords},) "
                               f"for this bearing and modes_per_pad")
-        K0 = start.K if start.K is not None and np.shape(start.K) == (X0.size, X0.size) else None
-        eq = solve_equilibrium(model, cond, load=op.load, load_angle=load_angle, X0=X0,
-                               scan_tilts=False, jacobian=K0)
+        # Newton evaluates the stiffness at the start: from continuation's Hermite predictor one
+        # exact step usually converges, where a step with the neighbour's stiffness (start.K) did not
+        eq = solve_equilibrium(model, cond, load=op.load, load_angle=load_angle, X0=X0, scan_tilts=False)
         if eq.state is None or (not eq.converged and fallback):
             # a start whose film closes has no state to report: always solve from the default start
             notes.append(f"the start state did not converge ({eq.message}); solved from the default start")
