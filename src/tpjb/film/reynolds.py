@@ -75,7 +75,7 @@ class FilmState:
     U: float
     free: np.ndarray              # (n_red,) bool, unknowns not held at p = 0 by cavitation
     factor: BandedCholesky        # of the static operator with the cavitated unknowns decoupled
-    Ke: np.ndarray                # (P*ne, 8, 8) diffusion element matrices
+    Ke: np.ndarray | None         # (P*ne, 8, 8) diffusion element matrices (None: from h_g, mu_g)
     fe: np.ndarray                # (P*ne, 8) Couette element vectors
     injection: InjectionState | None
     active_set_iterations: int = 0
@@ -129,6 +129,15 @@ class ReynoldsSystem:
         # element-batched operators: (ne, nq·2, 8) nodal → gradient, (ne, nq·8, 8) nodal → ∇N_a·∇p
         self._dN_rows = np.ascontiguousarray(self.dN.transpose(0, 1, 3, 2)).reshape(ne, nq * 2, 8)
         self._pairs_rows = self._grad_pairs.reshape(ne, nq * 8, 8)
+        # the operator's upper band straight from the 36 element pairs a ≤ b (a symmetric Ke has
+        # each off-diagonal pair twice, and the band keeps one): slots, with a dump for Dirichlet
+        a_up, b_up = np.triu_indices(8)
+        self._pairs_upper = np.ascontiguousarray(self._grad_pairs.reshape(ne, nq, 8, 8)[:, :, a_up, b_up])
+        sys_conn = self.global_map[conn_all]
+        r, c = sys_conn[:, a_up], sys_conn[:, b_up]
+        lo, hi = np.minimum(r, c), np.maximum(r, c)
+        kd, n_sys = self.band.kd, P * nf
+        self._upper_slot = np.where((lo >= 0), (kd + lo - hi) * n_sys + hi, (kd + 1) * n_sys).ravel()
         self.holes = holes if holes is not None and holes.hole_elements.size else None
         if self.holes is not None:
             import scipy.sparse as sp
@@ -142,6 +151,9 @@ class ReynoldsSystem:
             F_load = np.zeros(nf)
             F_load[local_map[self.free]] = self.holes.F_load[self.free]
             self._F_load_free = np.tile(F_load, P)
+            # the columns the holes touch (a few elements per pad): the operator adds only these
+            self._F_cols = np.nonzero(np.any(self._F_band != 0.0, axis=0))[0]
+            self._F_band_cols = self._F_band[:, self._F_cols]
 
     # -- interpolation -------------------------------------------------------------------------
     def at_gauss(self, nodal: np.ndarray) -> np.ndarray:
@@ -184,15 +196,14 @@ class ReynoldsSystem:
         h_g = self.at_gauss(h)
         mu_g = np.broadcast_to(np.asarray(mu_g, dtype=float), h_g.shape)
         coef = h_g**3 / mu_g * self.wdet                                   # (P, ne, nq)
-        Ke = np.matmul(coef[:, :, None, :], self._grad_pairs[None]).reshape(-1, 8, 8)
         fe = (6.0 * U) * np.matmul(h_g[:, :, None, :], self._couette[None]).reshape(-1, 8)
         if dhdt is not None:
             fe = fe - 12.0 * np.einsum("peq,eq,qa->pea", self.at_gauss(dhdt), self.wdet,
                                        self.N).reshape(-1, 8)
-        ab = self.band.matrix(Ke)
+        ab = self._operator_band(coef)
         f = self.band.vector(fe)
         if injection is not None and self.holes is not None:
-            ab = ab + injection.reaction * self._F_band
+            ab[:, self._F_cols] += injection.reaction * self._F_band_cols
             f = f + injection.reaction * injection.pressure * self._F_load_free
         if cavitation in ("gumbel", "none"):
             free = np.ones(f.size, dtype=bool)
@@ -212,7 +223,21 @@ class ReynoldsSystem:
             p = p_raw
             mask = self._expand(free.astype(float))
         return FilmState(p=p, p_raw=p_raw, mask=mask, h=h, h_g=h_g, mu_g=mu_g, U=U, free=free,
-                         factor=factor, Ke=Ke, fe=fe, injection=injection, active_set_iterations=iters)
+                         factor=factor, Ke=None, fe=fe, injection=injection, active_set_iterations=iters)
+
+    def _operator_band(self, coef: np.ndarray) -> np.ndarray:
+        """Upper band (kd+1, n) of ∫ h³/μ ∇w·∇p from ``coef`` = h³/μ |J| w at the Gauss points (P, ne, nq)."""
+        up = np.matmul(coef[:, :, None, :], self._pairs_upper[None])        # (P, ne, 1, 36)
+        size = (self.band.kd + 1) * self.band.n
+        return np.bincount(self._upper_slot, weights=up.ravel(), minlength=size + 1)[:size].reshape(
+            self.band.kd + 1, self.band.n)
+
+    def element_matrices(self, state: FilmState) -> np.ndarray:
+        """(P*ne, 8, 8) diffusion element matrices ∫ h³/μ ∇N_a·∇N_b of a state (computed once)."""
+        if state.Ke is None:
+            coef = state.h_g**3 / state.mu_g * self.wdet
+            state.Ke = np.matmul(coef[:, :, None, :], self._grad_pairs[None]).reshape(-1, 8, 8)
+        return state.Ke
 
     # -- perturbations -------------------------------------------------------------------------
     def perturb(self, state: FilmState, g: np.ndarray, velocity: bool = False) -> np.ndarray:
@@ -278,7 +303,7 @@ class ReynoldsSystem:
         """
         P, n = self.n_pads, self.mesh.n_nodes
         pe = state.p_raw.reshape(-1)[self.conn_all]                         # (P*ne, 8)
-        re = np.einsum("eab,eb->ea", state.Ke, pe) - state.fe
+        re = np.einsum("eab,eb->ea", self.element_matrices(state), pe) - state.fe
         r = self.asm_full.vector(re).reshape(P, n)
         if state.injection is not None and self.holes is not None:
             r += state.injection.reaction * (
