@@ -5,7 +5,10 @@
   branch": every point lies within 0.5 % of its direct term of the cubic in log speed through two
   neighbours on each side (K, C reduced synchronously; h_min relative). Where the continued branch
   ends the point must say so (a branch switch or fold in ``warnings`` and ``message``), and only
-  the points before it are held to the smoothness test.
+  the points before it are held to the smoothness test. The upward branch ends because its lightly
+  loaded pad 2 runs into its unloaded tilt δ₀ (its margin above δ₀ falls monotonically to under a
+  tenth of its 3000 rpm value, and the pad's unloaded state is unstable there): the switch note
+  must name pad 2.
 * The passive bearing (no holes) has one branch over the whole range.
 * The algorithm itself on a manufactured problem with two branches whose fold is known: the step
   is halved where the full step fails, and the jump past the fold is reported.
@@ -23,7 +26,8 @@ import numpy as np
 import pytest
 
 from tpjb.bearing.continuation import Point, _advance, curve_deviation, speed_sweep
-from tpjb.bearing.point import StartState, mirrored
+from tpjb.bearing.equilibrium import unloaded_tilt
+from tpjb.bearing.point import StartState, bearing_model, mirrored
 from tpjb.bearing.solve import solve_point
 from tpjb.config import load_bearing
 
@@ -48,6 +52,14 @@ def test_open_holes_speed_chain_one_branch(paper) -> None:
     assert max(dev.values()) <= 5e-3, dev
     unloaded = {tuple(r.unloaded_pads) for r in rs[:n]}
     assert len(unloaded) == 1, unloaded          # one branch: the same pads unloaded throughout
+    if ends:
+        # why the branch ends: its lightly loaded pad 2 approaches its unloaded tilt δ₀ (its film
+        # just stops converging) linearly in speed, and the note names it among the pads that jump
+        model = bearing_model(paper, "fine")
+        margin = [float(r.start_state.X[3] - unloaded_tilt(model, r.start_state.X)[0][1]) for r in rs[:n]]
+        assert all(m > 0.0 for m in margin) and np.all(np.diff(margin) < 0.0), margin
+        assert margin[-1] < 0.1 * margin[0], margin
+        assert re.search(r"tilt jumped on pad\(s\) .*\b2 \(", rs[ends[0]].warnings[0]), rs[ends[0]].warnings
 
 
 def test_passive_speed_chain(paper) -> None:
