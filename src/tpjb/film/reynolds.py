@@ -138,6 +138,7 @@ class ReynoldsSystem:
         lo, hi = np.minimum(r, c), np.maximum(r, c)
         kd, n_sys = self.band.kd, P * nf
         self._upper_slot = np.where((lo >= 0), (kd + lo - hi) * n_sys + hi, (kd + 1) * n_sys).ravel()
+        self._loads: tuple | None = None                                 # see _sensitivity_loads
         self.holes = holes if holes is not None and holes.hole_elements.size else None
         if self.holes is not None:
             import scipy.sparse as sp
@@ -247,22 +248,35 @@ class ReynoldsSystem:
         multiplied by the cavitation mask, so that integrals of them are exact derivatives of the
         film forces.
         """
-        g_g = self.at_gauss(g)                                            # (k, P, ne, nq)
-        k, P, ne, nq = g_g.shape
+        g_g, couette, squeeze = self._sensitivity_loads(g)
+        k = g_g.shape[0]
         if velocity:
-            fe = np.moveaxis(-12.0 * ((g_g * self.wdet) @ self.N), 0, -1)  # (P, ne, 8, k)
+            rhs = squeeze.copy()
         else:
-            # batched over the elements: (ne, k·P, nq) @ (ne, nq, 8), then over (pad, element)
-            couette = np.matmul(g_g.transpose(2, 0, 1, 3).reshape(ne, k * P, nq), self._couette)
-            fe = (6.0 * state.U) * couette.reshape(ne, k, P, 8).transpose(2, 0, 3, 1)
             gc = (g_g * self._p0_term(state)).transpose(1, 2, 0, 3)          # (P, ne, k, nq)
-            fe -= np.matmul(gc, self._p0_grad(state)).transpose(0, 1, 3, 2)
-        fe = np.ascontiguousarray(fe).reshape(-1, 8, k)                    # (P*ne, 8, k)
-        rhs = self.band.vector(fe)                                         # (n_red, k)
+            fe = np.matmul(gc, self._p0_grad(state)).transpose(0, 1, 3, 2)   # (P, ne, 8, k)
+            rhs = (6.0 * state.U) * couette - self.band.vector(np.ascontiguousarray(fe).reshape(-1, 8, k))
         rhs[~state.free] = 0.0
         x = state.factor.solve(rhs)
         out = np.stack([self._expand(x[:, j]) for j in range(k)])
         return out * state.mask[None]
+
+    def _sensitivity_loads(self, g: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """For fields g (k, P, n): their Gauss values (k, P, ne, nq) and the two right-hand sides that
+        do not depend on the film, ∫ g ∂ȳw and −∫ 12 w g (n_red, k). Kept for the last ``g`` (a
+        model's sensitivity fields, fixed), recomputed for any other array."""
+        hit = self._loads
+        if hit is not None and hit[0] is g and hit[1].shape[0] == g.shape[0]:
+            return hit[1:]
+        g_g = self.at_gauss(g)                                            # (k, P, ne, nq)
+        k, P, ne, nq = g_g.shape
+        # batched over the elements: (ne, k·P, nq) @ (ne, nq, 8)
+        couette = np.matmul(g_g.transpose(2, 0, 1, 3).reshape(ne, k * P, nq), self._couette)
+        couette = couette.reshape(ne, k, P, 8).transpose(2, 0, 3, 1)        # (P, ne, 8, k)
+        squeeze = np.moveaxis(-12.0 * ((g_g * self.wdet) @ self.N), 0, -1)
+        loads = [self.band.vector(np.ascontiguousarray(fe).reshape(-1, 8, k)) for fe in (couette, squeeze)]
+        self._loads = (g, g_g, *loads)
+        return self._loads[1:]
 
     def load_sensitivity(self, state: FilmState, quantity: str) -> np.ndarray:
         """∂p/∂q (P, n) at fixed film thickness for q = ``"speed"`` (U [m/s]) or ``"injection"``
