@@ -1,6 +1,7 @@
-"""THD continuation along speed (docs/theory/equilibrium.md §3), on a coarse mesh.
+"""THD and ETHD continuation along speed (docs/theory/equilibrium.md §3), on a coarse mesh.
 
-The paper's bearing at 20 bar, THD (adiabatic pads), film mesh 20 × 6 × 2 layers, 6000–9000 rpm.
+The paper's bearing at 20 bar, film mesh 20 × 6 × 2 layers: THD (adiabatic pads) at 6000–9000 rpm,
+ETHD (conducting, flexible pads) at 7500 and 9000 rpm (marked slow: it builds the pad model).
 Every continued point starts from its neighbour's converged state, temperatures included
 (``StartState.thermal``). Reference: the same points solved independently from the default start —
 the THD fixed point does not depend on where its iteration starts, so both must agree to the loop's
@@ -20,7 +21,7 @@ from tpjb.bearing.solve import solve_point
 from tpjb.config import load_bearing
 
 ROOT = Path(__file__).resolve().parents[2]
-SPEEDS = (6000.0, 7500.0, 9000.0)
+SPEEDS = {"thd": (6000.0, 7500.0, 9000.0), "ethd": (7500.0, 9000.0)}
 
 
 @pytest.fixture(scope="module")
@@ -29,7 +30,8 @@ def coarse():
     return dataclasses.replace(b, mesh=dataclasses.replace(b.mesh, circumferential=20, axial=6, radial=2))
 
 
-def test_thd_speed_sweep_carries_temperatures(coarse, monkeypatch) -> None:
+@pytest.mark.parametrize("physics", ["thd", pytest.param("ethd", marks=pytest.mark.slow)])
+def test_thermal_speed_sweep_carries_temperatures(coarse, monkeypatch, physics) -> None:
     starts = []
     solve = continuation.solve_point
 
@@ -38,18 +40,17 @@ def test_thd_speed_sweep_carries_temperatures(coarse, monkeypatch) -> None:
         return solve(*args, **kwargs)
 
     monkeypatch.setattr(continuation, "solve_point", spy)
-    rs = continuation.speed_sweep(coarse, SPEEDS, load_n=1918, p_inj_bar=20.0, physics="thd")
+    rs = continuation.speed_sweep(coarse, SPEEDS[physics], load_n=1918, p_inj_bar=20.0, physics=physics)
     assert all(r.converged and not r.warnings for r in rs), [(r.message, r.warnings) for r in rs]
-    continued = [s for s in starts[1:]]
-    assert continued and all(s is not None and s.thermal is not None and s.thermal.get("T") is not None
-                             for s in continued)
-    for n, r in zip(SPEEDS, rs, strict=True):
-        d = solve_point(coarse, speed_rpm=n, load_n=1918, p_inj_bar=20.0, physics="thd")
+    assert starts[1:] and all(s is not None and s.thermal is not None and s.thermal.get("T") is not None
+                              for s in starts[1:])
+    for n, r in zip(SPEEDS[physics], rs, strict=True):
+        d = solve_point(coarse, speed_rpm=n, load_n=1918, p_inj_bar=20.0, physics=physics)
         assert d.converged
         (K, C), (Kd, Cd) = r.reduced(), d.reduced()
         assert np.max(np.abs(K - Kd) / np.abs(np.diag(Kd))[:, None]) < 1e-3
         assert np.max(np.abs(C - Cd) / np.abs(np.diag(Cd))[:, None]) < 1e-3
         assert abs(r.h_min - d.h_min) < 1e-3 * d.h_min
         assert abs(r.T_max_c - d.T_max_c) < 0.1 and abs(r.T_mean_c - d.T_mean_c) < 0.1
-        if n != SPEEDS[0]:
+        if n != SPEEDS[physics][0]:
             assert r.iterations <= d.iterations      # the neighbour's temperatures are a better start
