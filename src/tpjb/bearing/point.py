@@ -221,7 +221,11 @@ def two_level_equilibrium(bearing: Bearing, cond: FilmConditions, load: float, l
         mc, mf = coarse.modes.count, fine.modes.count
         if mc:
             X0[2:].reshape(fine.n_pads, mf)[:, 0] = eq_c.X[2:].reshape(coarse.n_pads, mc)[:, 0]
-        eq = solve_equilibrium(fine, cond, load=load, load_angle=load_angle, X0=X0, scan_tilts=False)
+        # the coarse film stiffness (a mesh-independent quantity, off by the discretisation error)
+        # takes the first fine step: one fine stiffness evaluation fewer, the same steps
+        K0 = eq_c.K_film if eq_c.K_film is not None and mc == mf else None
+        eq = solve_equilibrium(fine, cond, load=load, load_angle=load_angle, X0=X0, scan_tilts=False,
+                               jacobian=K0)
         if eq.converged:
             eq.iterations += eq_c.iterations
             return eq
