@@ -318,9 +318,10 @@ def solve_equilibrium(model: BearingModel, cond: FilmConditions, *, load: float,
     for it in range(1, max_iter + 1 if state is not None else 1):
         changed = None
         if has_tilt:
-            # release probes (pad films alone) at the start and where Newton would stop; the
-            # loaded → unloaded test is every step
-            probe = it == 1 or rnorm < tol
+            # release probes (pad films alone) at the start of a scanned solve and where Newton
+            # would stop (a restart from a neighbour's state only there); the loaded → unloaded
+            # test is every step
+            probe = (it == 1 and scan_tilts) or rnorm < tol
             changed = _reexamine(model, X, cond, state, pads, releases, tiny, probe=probe)
             if changed is not None:
                 X = changed
