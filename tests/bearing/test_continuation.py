@@ -13,6 +13,8 @@
 * The algorithm itself on a manufactured problem with two branches whose fold is known: the step
   is halved where the full step fails, and the jump past the fold is reported.
 * A clockwise bearing is solved mirrored: its start state restarts Newton at its own solution.
+* The predictor: the exact tangents dX/dq against central differences of neighbouring
+  equilibria, and the Hermite extrapolation exact for a quintic.
 """
 
 from __future__ import annotations
@@ -25,7 +27,7 @@ from types import SimpleNamespace
 import numpy as np
 import pytest
 
-from tpjb.bearing.continuation import Point, _advance, curve_deviation, speed_sweep
+from tpjb.bearing.continuation import Point, _advance, _predict, curve_deviation, speed_sweep
 from tpjb.bearing.equilibrium import unloaded_tilt
 from tpjb.bearing.point import StartState, bearing_model, mirrored
 from tpjb.bearing.solve import solve_point
@@ -112,3 +114,35 @@ def test_step_halving_and_fold_report() -> None:
     assert folds and not r2.converged, r2.warnings
     lo, hi = (float(v) for v in re.findall(r"load_n ([0-9.]+) and ([0-9.]+)", folds[0])[0])
     assert lo <= 2.0 <= hi and hi - lo <= 0.4 / 64 + 1e-12, folds[0]
+
+
+@pytest.mark.parametrize(("key", "step"), [("speed_rpm", 5.0), ("load_n", 5.0), ("p_inj_bar", 0.05)])
+def test_start_state_tangent_matches_finite_differences(paper, key, step) -> None:
+    # the exact derivative dX/dq that the Hermite predictor uses, against central differences of two
+    # neighbouring equilibria (second order: the difference is ~ step² X''' ≪ 1e-4 of dX/dq here)
+    base = {"speed_rpm": 6000.0, "load_n": 1918.0, "p_inj_bar": 10.0}
+    r0 = solve_point(paper, **base, viscosity_pa_s=0.014)
+    X = []
+    for sign in (1.0, -1.0):
+        kw = dict(base, **{key: base[key] + sign * step})
+        r = solve_point(paper, **kw, viscosity_pa_s=0.014, start=r0.start_state)
+        assert r.converged and r.unloaded_pads == r0.unloaded_pads
+        X.append(r.start_state.X)
+    fd = (X[0] - X[1]) / (2.0 * step)
+    exact = r0.start_state.dX[key]
+    assert np.max(np.abs(fd - exact)) <= 1e-4 * np.max(np.abs(exact))
+
+
+def test_hermite_predictor_is_exact_for_quintics() -> None:
+    # values and slopes at three speeds determine a degree-5 polynomial: its extrapolation is exact
+    coef = np.array([[0.3, -1.2, 0.5, 2.0, -0.7, 0.25], [1.0, 0.0, -0.4, 0.1, 0.3, -0.05]])  # per power
+
+    def state(rpm: float) -> StartState:
+        x = rpm / 1000.0
+        X = coef @ x ** np.arange(6)
+        dX = coef @ (np.arange(6) * x ** np.maximum(np.arange(6) - 1, 0)) / 1000.0    # per rpm
+        return StartState(X=X, dX={"speed_rpm": dX, "load_n": 0 * dX, "p_inj_bar": 0 * dX})
+
+    history = [(float(i), state(n), Point(n, 1918.0)) for i, n in enumerate((3000.0, 3750.0, 4125.0))]
+    pred = _predict(history, 3.0, target=Point(5250.0, 1918.0))
+    np.testing.assert_allclose(pred.X, state(5250.0).X, rtol=1e-10)
