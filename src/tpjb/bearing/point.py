@@ -39,14 +39,18 @@ class StartState:
     X : journal position and pad coordinates in the solver's frame (as ``Equilibrium.X``: a
         clockwise bearing is solved mirrored, so these are the mirrored coordinates) [m, rad].
     thermal : opaque data of the THD/ETHD driver (temperatures), filled and read only by it.
-    K : optional film stiffness at X (n_coords × n_coords) [N/m, N/rad, N m/rad] in the same frame;
-        isothermal Newton takes its first step with it (a modified Newton step), saving one
-        perturbation solve per continued point.
+    K : optional film stiffness at X (n_coords × n_coords) [N/m, N/rad, N m/rad] in the same frame
+        (kept for callers; the isothermal restart evaluates the stiffness at its start instead,
+        which converges in fewer steps from continuation's predictor).
+    dX : optional exact derivatives of X along the operating quantities, keyed like
+        :class:`~tpjb.bearing.continuation.Point` (``speed_rpm``, ``load_n``, ``p_inj_bar``) [X per
+        rpm, N, bar]: continuation extrapolates with them (isothermal points fill them in).
     """
 
     X: np.ndarray
     thermal: Any = None
     K: np.ndarray | None = None
+    dX: dict[str, np.ndarray] | None = None
 
 
 @dataclass(frozen=True)
@@ -217,7 +221,11 @@ def two_level_equilibrium(bearing: Bearing, cond: FilmConditions, load: float, l
         mc, mf = coarse.modes.count, fine.modes.count
         if mc:
             X0[2:].reshape(fine.n_pads, mf)[:, 0] = eq_c.X[2:].reshape(coarse.n_pads, mc)[:, 0]
-        eq = solve_equilibrium(fine, cond, load=load, load_angle=load_angle, X0=X0, scan_tilts=False)
+        # the coarse film stiffness (a mesh-independent quantity, off by the discretisation error)
+        # takes the first fine step: one fine stiffness evaluation fewer, the same steps
+        K0 = eq_c.K_film if eq_c.K_film is not None and mc == mf else None
+        eq = solve_equilibrium(fine, cond, load=load, load_angle=load_angle, X0=X0, scan_tilts=False,
+                               jacobian=K0)
         if eq.converged:
             eq.iterations += eq_c.iterations
             return eq

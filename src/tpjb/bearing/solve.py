@@ -10,10 +10,11 @@ from __future__ import annotations
 
 import math
 import time
+from dataclasses import replace
 
 import numpy as np
 
-from tpjb.bearing.equilibrium import FilmConditions, solve_equilibrium
+from tpjb.bearing.equilibrium import FilmConditions, solve_equilibrium, tangent
 from tpjb.bearing.ethd import solve_point_ethd
 from tpjb.bearing.flexible import pad_basis_for, pad_modes_from_basis
 from tpjb.bearing.limits import limit_warnings, result_beyond_capacity
@@ -146,9 +147,9 @@ def solve_point(bearing: Bearing, *, speed_rpm: float, load_n: float, load_angle
         if X0.shape != (model.n_coords,):
             raise ConfigError("start", f"X of shape {X0.shape}", f"must have shape ({model.n_coords},) "
                               f"for this bearing and modes_per_pad")
-        K0 = start.K if start.K is not None and np.shape(start.K) == (X0.size, X0.size) else None
-        eq = solve_equilibrium(model, cond, load=op.load, load_angle=load_angle, X0=X0,
-                               scan_tilts=False, jacobian=K0)
+        # Newton evaluates the stiffness at the start: from continuation's Hermite predictor one
+        # exact step usually converges, where a step with the neighbour's stiffness (start.K) did not
+        eq = solve_equilibrium(model, cond, load=op.load, load_angle=load_angle, X0=X0, scan_tilts=False)
         if eq.state is None or (not eq.converged and fallback):
             # a start whose film closes has no state to report: always solve from the default start
             notes.append(f"the start state did not converge ({eq.message}); solved from the default start")
@@ -156,6 +157,11 @@ def solve_point(bearing: Bearing, *, speed_rpm: float, load_n: float, load_angle
     if eq is None:
         eq = two_level_equilibrium(solved, cond, op.load, load_angle, modes)
     result = result_from_equilibrium(solved, model, eq, op, physics, cavitation, sign)
+    if result.start_state is not None:
+        d = tangent(model, eq, load_angle)
+        result.start_state = replace(result.start_state, dX={
+            "speed_rpm": d["speed"] * bearing.journal_radius * math.pi / 30.0,
+            "p_inj_bar": d["injection"] * BAR, "load_n": d["load"]})
     if closed and not fallback:              # continuation asked for the start's own answer
         result.converged, result.start_state = False, None
         if result.message != CAPACITY_MESSAGE:

@@ -61,7 +61,7 @@ class FilmState:
     U: float
     free: np.ndarray              # (n_red,) bool, unknowns not held at p = 0 by cavitation
     factor: BandedCholesky        # of the static operator with the cavitated unknowns decoupled
-    Ke: np.ndarray                # (P*ne, 8, 8) diffusion element matrices
+    Ke: np.ndarray | None         # (P*ne, 8, 8) diffusion element matrices (None: from h_g, mu_g)
     fe: np.ndarray                # (P*ne, 8) Couette element vectors
     injection: InjectionState | None
     active_set_iterations: int = 0
@@ -111,7 +111,20 @@ class ReynoldsSystem:
         self._grad_pairs = np.einsum("eqad,eqbd->eqab", self.dN, self.dN).reshape(
             mesh.n_elements, len(wts), 64)
         self._couette = self.wdet[..., None] * self.dN[..., 0]         # (ne, nq, 8)
-        self._dN_t = np.ascontiguousarray(self.dN.transpose(0, 1, 3, 2))  # (ne, nq, 2, 8)
+        ne, nq = mesh.n_elements, len(wts)
+        # element-batched operators: (ne, nq·2, 8) nodal → gradient, (ne, nq·8, 8) nodal → ∇N_a·∇p
+        self._dN_rows = np.ascontiguousarray(self.dN.transpose(0, 1, 3, 2)).reshape(ne, nq * 2, 8)
+        self._pairs_rows = self._grad_pairs.reshape(ne, nq * 8, 8)
+        # the operator's upper band straight from the 36 element pairs a ≤ b (a symmetric Ke has
+        # each off-diagonal pair twice, and the band keeps one): slots, with a dump for Dirichlet
+        a_up, b_up = np.triu_indices(8)
+        self._pairs_upper = np.ascontiguousarray(self._grad_pairs.reshape(ne, nq, 8, 8)[:, :, a_up, b_up])
+        sys_conn = self.global_map[conn_all]
+        r, c = sys_conn[:, a_up], sys_conn[:, b_up]
+        lo, hi = np.minimum(r, c), np.maximum(r, c)
+        kd, n_sys = self.band.kd, P * nf
+        self._upper_slot = np.where((lo >= 0), (kd + lo - hi) * n_sys + hi, (kd + 1) * n_sys).ravel()
+        self._loads: tuple | None = None                                 # see _sensitivity_loads
         self.holes = holes if holes is not None and holes.hole_elements.size else None
         if self.holes is not None:
             import scipy.sparse as sp
@@ -125,6 +138,9 @@ class ReynoldsSystem:
             F_load = np.zeros(nf)
             F_load[local_map[self.free]] = self.holes.F_load[self.free]
             self._F_load_free = np.tile(F_load, P)
+            # the columns the holes touch (a few elements per pad): the operator adds only these
+            self._F_cols = np.nonzero(np.any(self._F_band != 0.0, axis=0))[0]
+            self._F_band_cols = self._F_band[:, self._F_cols]
 
     # -- interpolation -------------------------------------------------------------------------
     def at_gauss(self, nodal: np.ndarray) -> np.ndarray:
@@ -133,8 +149,12 @@ class ReynoldsSystem:
 
     def gradient_at_gauss(self, nodal: np.ndarray) -> np.ndarray:
         """Nodal fields (P, n) → gradients (P, ne, nq, 2) [per m]."""
-        x = nodal[:, self.mesh.conn][:, :, None, :, None]                    # (P, ne, 1, 8, 1)
-        return (self._dN_t[None] @ x)[..., 0]
+        return self._per_element(self._dN_rows, nodal).reshape(nodal.shape[0], self.mesh.n_elements, -1, 2)
+
+    def _per_element(self, rows: np.ndarray, nodal: np.ndarray) -> np.ndarray:
+        """(P, ne, r) = rows[e] (r, 8) @ nodal[p, conn[e]]: one batched product over the elements."""
+        pe = nodal[:, self.mesh.conn].transpose(1, 2, 0)                      # (ne, 8, P)
+        return np.matmul(rows, pe).transpose(2, 0, 1)
 
     def integrate(self, nodal_a: np.ndarray, nodal_b: np.ndarray) -> np.ndarray:
         """∫ a b dA over each pad's modelled film, both nodal (P, n) → (P,) [no area factor]."""
@@ -163,15 +183,14 @@ class ReynoldsSystem:
         h_g = self.at_gauss(h)
         mu_g = np.broadcast_to(np.asarray(mu_g, dtype=float), h_g.shape)
         coef = h_g**3 / mu_g * self.wdet                                   # (P, ne, nq)
-        Ke = np.matmul(coef[:, :, None, :], self._grad_pairs[None]).reshape(-1, 8, 8)
         fe = (6.0 * U) * np.matmul(h_g[:, :, None, :], self._couette[None]).reshape(-1, 8)
         if dhdt is not None:
             fe = fe - 12.0 * np.einsum("peq,eq,qa->pea", self.at_gauss(dhdt), self.wdet,
                                        self.N).reshape(-1, 8)
-        ab = self.band.matrix(Ke)
+        ab = self._operator_band(coef)
         f = self.band.vector(fe)
         if injection is not None and self.holes is not None:
-            ab = ab + injection.reaction * self._F_band
+            ab[:, self._F_cols] += injection.reaction * self._F_band_cols
             f = f + injection.reaction * injection.pressure * self._F_load_free
         if cavitation in ("gumbel", "none"):
             free = np.ones(f.size, dtype=bool)
@@ -191,7 +210,21 @@ class ReynoldsSystem:
             p = p_raw
             mask = self._expand(free.astype(float))
         return FilmState(p=p, p_raw=p_raw, mask=mask, h=h, h_g=h_g, mu_g=mu_g, U=U, free=free,
-                         factor=factor, Ke=Ke, fe=fe, injection=injection, active_set_iterations=iters)
+                         factor=factor, Ke=None, fe=fe, injection=injection, active_set_iterations=iters)
+
+    def _operator_band(self, coef: np.ndarray) -> np.ndarray:
+        """Upper band (kd+1, n) of ∫ h³/μ ∇w·∇p from ``coef`` = h³/μ |J| w at the Gauss points (P, ne, nq)."""
+        up = np.matmul(coef[:, :, None, :], self._pairs_upper[None])        # (P, ne, 1, 36)
+        size = (self.band.kd + 1) * self.band.n
+        return np.bincount(self._upper_slot, weights=up.ravel(), minlength=size + 1)[:size].reshape(
+            self.band.kd + 1, self.band.n)
+
+    def element_matrices(self, state: FilmState) -> np.ndarray:
+        """(P*ne, 8, 8) diffusion element matrices ∫ h³/μ ∇N_a·∇N_b of a state (computed once)."""
+        if state.Ke is None:
+            coef = state.h_g**3 / state.mu_g * self.wdet
+            state.Ke = np.matmul(coef[:, :, None, :], self._grad_pairs[None]).reshape(-1, 8, 8)
+        return state.Ke
 
     # -- perturbations -------------------------------------------------------------------------
     def perturb(self, state: FilmState, g: np.ndarray, velocity: bool = False) -> np.ndarray:
@@ -201,19 +234,50 @@ class ReynoldsSystem:
         multiplied by the cavitation mask, so that integrals of them are exact derivatives of the
         film forces.
         """
-        g_g = self.at_gauss(g)                                            # (k, P, ne, nq)
+        g_g, couette, squeeze = self._sensitivity_loads(g)
+        k = g_g.shape[0]
         if velocity:
-            fe = -12.0 * ((g_g * self.wdet) @ self.N)                      # (k, P, ne, 8)
+            rhs = squeeze.copy()
         else:
-            fe = (6.0 * state.U) * (g_g[..., None, :] @ self._couette[None, None])[..., 0, :]
-            fe -= ((g_g * self._p0_term(state))[..., None, :] @ self._p0_grad(state)[None])[..., 0, :]
-        k = g.shape[0]
-        fe = np.moveaxis(fe, 0, -1).reshape(-1, 8, k)                      # (P*ne, 8, k)
-        rhs = self.band.vector(fe)                                         # (n_red, k)
+            gc = (g_g * self._p0_term(state)).transpose(1, 2, 0, 3)          # (P, ne, k, nq)
+            fe = np.matmul(gc, self._p0_grad(state)).transpose(0, 1, 3, 2)   # (P, ne, 8, k)
+            rhs = (6.0 * state.U) * couette - self.band.vector(np.ascontiguousarray(fe).reshape(-1, 8, k))
         rhs[~state.free] = 0.0
         x = state.factor.solve(rhs)
         out = np.stack([self._expand(x[:, j]) for j in range(k)])
         return out * state.mask[None]
+
+    def _sensitivity_loads(self, g: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """For fields g (k, P, n): their Gauss values (k, P, ne, nq) and the two right-hand sides that
+        do not depend on the film, ∫ g ∂ȳw and −∫ 12 w g (n_red, k). Kept for the last ``g`` (a
+        model's sensitivity fields, fixed), recomputed for any other array."""
+        hit = self._loads
+        if hit is not None and hit[0] is g and hit[1].shape[0] == g.shape[0]:
+            return hit[1:]
+        g_g = self.at_gauss(g)                                            # (k, P, ne, nq)
+        k, P, ne, nq = g_g.shape
+        # batched over the elements: (ne, k·P, nq) @ (ne, nq, 8)
+        couette = np.matmul(g_g.transpose(2, 0, 1, 3).reshape(ne, k * P, nq), self._couette)
+        couette = couette.reshape(ne, k, P, 8).transpose(2, 0, 3, 1)        # (P, ne, 8, k)
+        squeeze = np.moveaxis(-12.0 * ((g_g * self.wdet) @ self.N), 0, -1)
+        loads = [self.band.vector(np.ascontiguousarray(fe).reshape(-1, 8, k)) for fe in (couette, squeeze)]
+        self._loads = (g, g_g, *loads)
+        return self._loads[1:]
+
+    def load_sensitivity(self, state: FilmState, quantity: str) -> np.ndarray:
+        """∂p/∂q (P, n) at fixed film thickness for q = ``"speed"`` (U [m/s]) or ``"injection"``
+        (P_inj [Pa]): the static problem is linear in its loads, so each is one solve with the
+        factorised operator (masked like :meth:`perturb`; zero without holes for the injection)."""
+        if quantity == "speed":
+            f = self.band.vector(state.fe) / state.U
+        elif quantity == "injection":
+            if state.injection is None or self.holes is None:
+                return np.zeros_like(state.p)
+            f = state.injection.reaction * self._F_load_free
+        else:
+            raise ValueError(f"quantity must be 'speed' or 'injection', got {quantity!r}")
+        f = np.where(state.free, f, 0.0)
+        return self._expand(state.factor.solve(f)) * state.mask
 
     def _p0_term(self, state: FilmState) -> np.ndarray:
         """3h²/μ · |J|w at the Gauss points (P, ne, nq), cached on the state."""
@@ -224,8 +288,8 @@ class ReynoldsSystem:
     def _p0_grad(self, state: FilmState) -> np.ndarray:
         """∇N_a·∇p0 at the Gauss points (P, ne, nq, 8), cached on the state."""
         if state.cache.get("gp0") is None:
-            grad_p0 = self.gradient_at_gauss(state.p_raw)                 # (P, ne, nq, 2)
-            state.cache["gp0"] = (self.dN[None] @ grad_p0[..., None])[..., 0]
+            P, ne = state.p_raw.shape[0], self.mesh.n_elements
+            state.cache["gp0"] = self._per_element(self._pairs_rows, state.p_raw).reshape(P, ne, -1, 8)
         return state.cache["gp0"]
 
     # -- post-processing -----------------------------------------------------------------------
@@ -239,7 +303,7 @@ class ReynoldsSystem:
         """
         P, n = self.n_pads, self.mesh.n_nodes
         pe = state.p_raw.reshape(-1)[self.conn_all]                         # (P*ne, 8)
-        re = np.einsum("eab,eb->ea", state.Ke, pe) - state.fe
+        re = np.einsum("eab,eb->ea", self.element_matrices(state), pe) - state.fe
         r = self.asm_full.vector(re).reshape(P, n)
         if state.injection is not None and self.holes is not None:
             r += state.injection.reaction * (
