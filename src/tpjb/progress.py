@@ -11,7 +11,8 @@ from __future__ import annotations
 import logging
 import sys
 from collections.abc import Iterable, Iterator
-from typing import TypeVar
+from contextlib import contextmanager
+from typing import Any, TypeVar
 
 T = TypeVar("T")
 
@@ -45,3 +46,26 @@ def progress(items: Iterable[T], *, total: int | None = None, desc: str = "") ->
 
     with tqdm(items, total=total, desc=desc, file=sys.stderr, leave=False, dynamic_ncols=True) as bar:
         yield from bar
+
+
+class _NoBar:
+    """What :func:`bar` gives when no bar is drawn: ``update`` does nothing."""
+
+    def update(self, n: int = 1) -> None:
+        """Count ``n`` more items done (nothing to draw)."""
+
+    def set_postfix_str(self, text: str) -> None:
+        """Show ``text`` beside the bar (nothing to draw)."""
+
+
+@contextmanager
+def bar(total: int, *, desc: str = "", unit: str = "it") -> Iterator[Any]:
+    """A progress bar to ``update(n)`` by hand (work that finishes in batches, e.g. a sweep's
+    chains in parallel processes); a do-nothing object where :func:`bars_enabled` is false."""
+    if not bars_enabled():
+        yield _NoBar()
+        return
+    from tqdm import tqdm
+
+    with tqdm(total=total, desc=desc, unit=unit, file=sys.stderr, leave=False, dynamic_ncols=True) as b:
+        yield b

@@ -31,13 +31,14 @@ EXIT_FAILED = 1
 
 
 def build_parser() -> OneLineParser:
-    from tpjb.cli import check, rotor, solve
+    from tpjb.cli import check, rotor, solve, sweep
 
     parser = OneLineParser(prog="tpjb", description=__doc__.splitlines()[0])
     parser.add_argument("--version", action="version", version=f"tpjb {__version__}")
     _add_verbosity(parser, count=0, flag=False)
     sub = parser.add_subparsers(dest="command", required=True)
     solve.add_parser(sub)
+    sweep.add_parser(sub)
     rotor.add_parser(sub)
     check.add_parser(sub)
     for p in _subparsers(parser):

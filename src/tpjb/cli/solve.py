@@ -25,6 +25,35 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
                    help="direction the load acts in, from +x counter-clockwise [deg] (270 = -y)")
     p.add_argument("--p-inj-bar", type=number_arg(*ranges.P_INJ_BAR), default=0.0,
                    help="injection pressure [bar], [0, 2000]")
+    add_solver_options(p)
+    p.add_argument("--out", type=Path, default=None, help="write the JSON here instead of stdout")
+    p.add_argument("--summary", action="store_true",
+                   help="also print a short table on stderr (also for a result that did not converge): "
+                        "position, film, temperatures, power, flows, coefficients, warnings")
+    p.set_defaults(func=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    from tpjb.bearing.solve import solve_point
+
+    check_output(args.out)
+    bearing, options, extra = solver_setup(args)
+    point = {"speed_rpm": args.speed_rpm, "load_n": args.load_n, "load_angle_deg": args.load_angle_deg,
+             "p_inj_bar": args.p_inj_bar}
+    result = guarded(lambda: solve_point(bearing, **point, **options, **extra), args.out,
+                     {"bearing": bearing.name, **point, **options})
+    data = result.to_json_dict()
+    emit_json(data, args.out)
+    if args.summary:
+        print(summary_table(data), file=sys.stderr)
+    if not data["converged"]:
+        print(f"tpjb: solve did not converge: {one_line(str(data.get('message', '')))}", file=sys.stderr)
+        return 1
+    return 0
+
+
+def add_solver_options(p: argparse.ArgumentParser) -> None:
+    """The solver options shared by ``tpjb solve`` and ``tpjb sweep`` (read by :func:`solver_setup`)."""
     p.add_argument("--physics", choices=["isothermal", "thd", "ethd"], default="isothermal")
     p.add_argument("--viscosity-pa-s", type=number_arg(*ranges.VISCOSITY_PA_S, lo_open=True), default=None,
                    help="constant viscosity for isothermal [Pa s], (0, 100] (default: at the supply "
@@ -46,23 +75,16 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--no-cache", action="store_true",
                    help="neither read nor write the user cache of pad data (the pad modal basis), "
                         "kept in $XDG_CACHE_HOME/tpjb (default ~/.cache/tpjb)")
-    p.add_argument("--out", type=Path, default=None, help="write the JSON here instead of stdout")
-    p.add_argument("--summary", action="store_true",
-                   help="also print a short table on stderr (also for a result that did not converge): "
-                        "position, film, temperatures, power, flows, coefficients, warnings")
-    p.set_defaults(func=run)
 
 
-def run(args: argparse.Namespace) -> int:
+def solver_setup(args: argparse.Namespace) -> tuple[Any, dict[str, Any], dict[str, Any]]:
+    """The bearing (mesh overrides applied), the solver options and the extra inputs (pad basis,
+    thermal influence map) of :func:`add_solver_options`' arguments; bad input is a ConfigError."""
     from tpjb import cache
-    from tpjb.bearing.solve import solve_point
     from tpjb.config import load_bearing
 
-    check_output(args.out)
     cache.enable(not args.no_cache)
-    mesh = {k: v for k, v in (("circumferential", args.mesh_circumferential),
-                              ("axial", args.mesh_axial), ("radial", args.mesh_radial)) if v is not None}
-    bearing = load_bearing(args.bearing, mesh=mesh or None)
+    bearing = load_bearing(args.bearing, mesh=mesh_override(args))
     extra: dict[str, Any] = {}
     if args.thermal_influence is not None and args.physics != "ethd":
         raise ConfigError("--thermal-influence", str(args.thermal_influence), "only used with --physics ethd")
@@ -75,22 +97,22 @@ def run(args: argparse.Namespace) -> int:
 
         extra["thermal_influence"] = read_pipeline_file(args.thermal_influence, "--thermal-influence",
                                                         thermal_influence, "thermal influence map (NetCDF)")
-    point = {"speed_rpm": args.speed_rpm, "load_n": args.load_n, "load_angle_deg": args.load_angle_deg,
-             "p_inj_bar": args.p_inj_bar}
-    options = {"physics": args.physics, "viscosity_pa_s": args.viscosity_pa_s,
-               "modes_per_pad": (args.modes_per_pad if args.modes_per_pad is not None
-                                 else 2 if args.physics == "ethd" else 1),
-               "cavitation": args.cavitation}
-    result = guarded(lambda: solve_point(bearing, **point, **options, **extra), args.out,
-                     {"bearing": bearing.name, **point, **options})
-    data = result.to_json_dict()
-    emit_json(data, args.out)
-    if args.summary:
-        print(summary_table(data), file=sys.stderr)
-    if not data["converged"]:
-        print(f"tpjb: solve did not converge: {one_line(str(data.get('message', '')))}", file=sys.stderr)
-        return 1
-    return 0
+    return bearing, solver_options(args), extra
+
+
+def mesh_override(args: argparse.Namespace) -> dict[str, int] | None:
+    """The ``--mesh-*`` overrides as a ``mesh`` mapping (``None`` when none is given)."""
+    mesh = {k: v for k, v in (("circumferential", args.mesh_circumferential),
+                              ("axial", args.mesh_axial), ("radial", args.mesh_radial)) if v is not None}
+    return mesh or None
+
+
+def solver_options(args: argparse.Namespace) -> dict[str, Any]:
+    """``physics``, ``viscosity_pa_s``, ``modes_per_pad`` (default 2 for ethd, else 1), ``cavitation``."""
+    return {"physics": args.physics, "viscosity_pa_s": args.viscosity_pa_s,
+            "modes_per_pad": (args.modes_per_pad if args.modes_per_pad is not None
+                              else 2 if args.physics == "ethd" else 1),
+            "cavitation": args.cavitation}
 
 
 def _num(value: Any, fmt: str, scale: float = 1.0, unit: str = "") -> str:
