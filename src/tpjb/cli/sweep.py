@@ -390,8 +390,11 @@ def run(args: argparse.Namespace) -> int:
         solve_runs(job, runs, args.jobs)
     except BadPointInput as err:
         raise ConfigError(*err.args) from None
-    results = [json.loads((points_dir / point_name(*pt)).read_text(encoding="utf-8"))
-               for c in chains for pt in c]
+    results = []
+    for pt in (pt for c in chains for pt in c):
+        data = json.loads((points_dir / point_name(*pt)).read_text(encoding="utf-8"))
+        # the planned values: the result's own went through rad/s and back (3999.9999999999995)
+        results.append({**data, "speed_rpm": pt[0], "p_inj_bar": pt[1], "load_n": pt[2]})
     write_outputs(results, plan, args, mesh, options)
     return _finish(args, results, len(done), t0, points_dir)
 
