@@ -103,6 +103,8 @@ def add_parser(subparsers: Any) -> None:
     m.add_argument("--p-inj-bar", type=number_arg(*ranges.P_INJ_BAR), default=0.0,
                    help="injection pressure [bar], [0, 2000]")
     m.add_argument("--n-modes", type=int_arg(*ranges.N_MODES), default=8, help="modes reported, [1, 500]")
+    m.add_argument("--plot-modes", default=None, metavar="FILE",
+                   help="also draw the mode shapes at the critical speeds (png, pdf, svg)")
     m.set_defaults(func=run_modes)
 
     u = sub.add_parser("unbalance", help="synchronous unbalance response and API 617 figures")
@@ -220,6 +222,7 @@ def run_modes(args: argparse.Namespace) -> int:
 
     speeds = parse_speeds(args.speeds_rpm)
     _check_outputs(args)
+    check_output(args.plot_modes, "--plot-modes")
     rf, system = _system(args)
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
@@ -260,6 +263,12 @@ def run_modes(args: argparse.Namespace) -> int:
 
         save_figure(campbell_figure(cm, None, rf.speed_range_rpm,
                                     title=f"{rf.name}: Campbell diagram, {args.p_inj_bar:g} bar"), args.plot)
+    if args.plot_modes:
+        from tpjb.plots.rotor import critical_mode_shapes_figure
+
+        save_figure(critical_mode_shapes_figure(system, cm, args.p_inj_bar, reduced=args.reduced,
+                                                title=f"{rf.name}: mode shapes at the critical speeds, "
+                                                      f"{args.p_inj_bar:g} bar"), args.plot_modes)
     return 0
 
 

@@ -3,14 +3,16 @@
 * Figs 6, 7 — :func:`fields_figure`: pressure and temperature on the pads at one speed, one row per
   injection pressure;
 * Fig 8 — :func:`performance_figure`: h_min, T_max and T_mean against speed per pressure;
-* Fig 9 — :func:`unbalance_figure`: unbalance response amplitude at the probe node per case;
+* Fig 9 — :func:`unbalance_figure`: unbalance response at the probe node per case (Bode:
+  amplitude and unwrapped phase);
 * Fig 10 — :func:`stability_figure`: least logarithmic decrement against speed, onset speeds;
 * Fig 11 — :func:`damping_figure`: damping ratios of two rotor modes against speed;
 * :func:`campbell_figure`, :func:`coefficients_figure` (reduced K, C against speed, with the
   surrogate's mean ± 2σ when given).
 
 Inputs are the Datasets of :mod:`tpjb.database` and :mod:`tpjb.export`; every function returns a
-``matplotlib.figure.Figure`` without touching pyplot state.
+``matplotlib.figure.Figure`` without touching pyplot state. Points that did not converge are drawn
+as hollow markers (:func:`mark_failed`).
 """
 
 from __future__ import annotations
@@ -30,6 +32,33 @@ COLORS = ("tab:blue", "tab:orange", "tab:green", "tab:red", "tab:purple", "tab:b
 def _shade_range(ax: Any, speed_range_rpm: Sequence[float] | None) -> None:
     if speed_range_rpm is not None:
         ax.axvspan(speed_range_rpm[0], speed_range_rpm[1], color="0.9", zorder=0, label="operating range")
+
+
+def failed(db: xr.Dataset, **sel: Any) -> np.ndarray:
+    """Mask of the points that did not converge (``converged == 0``) along the remaining dim."""
+    if "converged" not in db:
+        return np.zeros(db.sizes.get("speed_rpm", 0), dtype=bool)
+    return np.asarray(db["converged"].sel(**sel).values == 0)
+
+
+def mark_failed(ax: Any, x: np.ndarray, mask: np.ndarray, color: str, raw: np.ndarray | None = None,
+                label: bool = True) -> None:
+    """Hollow markers at the points that did not converge: at their unconverged value where the
+    data keeps one (``raw_*`` variables of point files), else on the panel's bottom edge (a grid
+    database holds no value for them; the line through the converged points has a gap there)."""
+    if not mask.any():
+        return
+    kw = {"marker": "o", "ms": 6, "mfc": "none", "mec": color, "ls": "none",
+          "label": "not converged (hollow)" if label else None}
+    if raw is not None and np.isfinite(raw[mask]).any():
+        ax.plot(x[mask], raw[mask], **kw)
+    else:
+        ax.plot(x[mask], np.full(int(mask.sum()), 0.02), transform=ax.get_xaxis_transform(),
+                clip_on=False, **kw)
+
+
+def _raw(db: xr.Dataset, name: str, **sel: Any) -> np.ndarray | None:
+    return db[f"raw_{name}"].sel(**sel).values if f"raw_{name}" in db else None
 
 
 def fields_figure(points: Mapping[float, xr.Dataset], speed_rpm: float,
@@ -94,10 +123,13 @@ def performance_figure(db: xr.Dataset) -> Figure:
             ax.text(0.5, 0.5, f"{name}: not computed\n(physics = {db.attrs.get('physics', '?')})",
                     ha="center", va="center", transform=ax.transAxes)
         else:
+            x = db["speed_rpm"].values
             for k, p in enumerate(db["p_inj_bar"].values):
-                y = db[name].sel(p_inj_bar=p).values * sc
-                ax.plot(db["speed_rpm"].values, y, "o-", ms=3, color=COLORS[k % len(COLORS)],
-                        label=f"{p:g} bar")
+                col = COLORS[k % len(COLORS)]
+                ax.plot(x, db[name].sel(p_inj_bar=p).values * sc, "o-", ms=3, color=col, label=f"{p:g} bar")
+                raw = _raw(db, name, p_inj_bar=p)
+                mark_failed(ax, x, failed(db, p_inj_bar=p), col, None if raw is None else raw * sc,
+                            label=not any(failed(db, p_inj_bar=q).any() for q in db["p_inj_bar"].values[:k]))
             ax.legend(fontsize=8)
         ax.set_xlabel("speed [rpm]")
         ax.set_ylabel(label)
@@ -124,6 +156,9 @@ def coefficients_figure(db: xr.Dataset, surrogate: Any = None) -> Figure:
                 col = COLORS[k % len(COLORS)]
                 ax.plot(s, db[name].sel(p_inj_bar=p, row=a, col=b).values * sc, "o", ms=3, color=col,
                         label=f"{p:g} bar")
+                raw = _raw(db, name, p_inj_bar=p, row=a, col=b)
+                mark_failed(ax, s, failed(db, p_inj_bar=p), col, None if raw is None else raw * sc,
+                            label=not any(failed(db, p_inj_bar=q).any() for q in db["p_inj_bar"].values[:k]))
                 if pred is not None and name in pred:
                     m = pred[name].sel(p_inj_bar=p, row=a, col=b).values * sc
                     sd = pred[name + "_std"].sel(p_inj_bar=p, row=a, col=b).values * sc
@@ -134,7 +169,8 @@ def coefficients_figure(db: xr.Dataset, surrogate: Any = None) -> Figure:
             ax.grid(alpha=0.3)
     axes[0, 0].legend(fontsize=7)
     fig.suptitle("Synchronously reduced coefficients: database (dots)"
-                 + (", surrogate mean ± 2σ (lines, bands)" if surrogate is not None else ""))
+                 + (", surrogate mean ± 2σ (lines, bands)" if surrogate is not None else "")
+                 + ("; hollow: not converged" if failed(db).any() else ""))
     return fig
 
 
@@ -187,23 +223,40 @@ def stability_figure(datasets: Sequence[xr.Dataset], speed_range_rpm: Sequence[f
 
 def unbalance_figure(datasets: Sequence[xr.Dataset], speed_range_rpm: Sequence[float] | None = None
                      ) -> Figure:
-    """Unbalance response amplitude at the probe, one panel per case, one curve per pressure (Fig. 9)."""
+    """Bode plots at the probe (Fig. 9): per unbalance case, the amplitude (top) and the unwrapped
+    phase (bottom), one curve per injection pressure."""
     cases = [str(c) for c in datasets[0]["case"].values]
-    fig = Figure(figsize=(6 * len(cases), 4.2), layout="constrained")
-    axes = np.atleast_1d(fig.subplots(1, len(cases), squeeze=False)[0])
-    for ax, case in zip(axes, cases, strict=True):
+    fig = Figure(figsize=(6 * len(cases), 6.0), layout="constrained")
+    axes = fig.subplots(2, len(cases), squeeze=False, sharex="col", height_ratios=[2, 1])
+    for c, case in enumerate(cases):
+        ax, axp = axes[0, c], axes[1, c]
         _shade_range(ax, speed_range_rpm)
+        _shade_range(axp, None)
         for k, ds in enumerate(datasets):
+            col = COLORS[k % len(COLORS)]
             amp = ds["amplitude_pkpk"].sel(case=case).values * 1e6
-            ax.semilogy(ds["speed_rpm"].values, amp, "-", color=COLORS[k % len(COLORS)],
+            ax.semilogy(ds["speed_rpm"].values, amp, "-", color=col,
                         label=f"{ds.attrs.get('p_inj_bar', 0):g} bar")
+            if "phase" in ds:
+                axp.plot(ds["speed_rpm"].values, unwrapped_deg(ds["phase"].sel(case=case).values), "-",
+                         color=col)
         ax.axhline(float(datasets[0]["api_limit"]) * 1e6, color="k", ls="--", lw=0.8, label="API 617 limit")
-        ax.set_xlabel("speed [rpm]")
         ax.set_ylabel(f"amplitude at node {datasets[0].attrs.get('probe_node', '?')} [µm pk-pk]")
         ax.set_title(f"unbalance case {case}")
         ax.grid(alpha=0.3, which="both")
         ax.legend(fontsize=8)
+        axp.set_xlabel("speed [rpm]")
+        axp.set_ylabel("phase [deg]")
+        axp.grid(alpha=0.3)
     return fig
+
+
+def unwrapped_deg(phase_deg: np.ndarray) -> np.ndarray:
+    """A phase [deg] without its ±360° jumps (``numpy.unwrap``), NaN kept where it is NaN."""
+    out = np.array(phase_deg, dtype=float)
+    ok = np.isfinite(out)
+    out[ok] = np.degrees(np.unwrap(np.radians(out[ok])))
+    return out
 
 
 def pick_modes(ds: xr.Dataset) -> tuple[int, int]:

@@ -1,4 +1,5 @@
-"""Rotor figures: Campbell diagram with the 1× line, stability map, Level-I map, unbalance Bode plot.
+"""Rotor figures: Campbell diagram with the 1× line, stability map, Level-I map, unbalance Bode plot,
+mode shapes at the critical speeds.
 
 Each function takes result objects of :mod:`tpjb.rotor` and returns a matplotlib Figure; with
 ``path`` the figure is also saved there (format from the suffix). The Agg backend is used, so no
@@ -114,7 +115,94 @@ def unbalance_figure(resp: UnbalanceResponse, report: ApiReport | None = None,
     ax.set_ylabel("amplitude, major axis [µm pk-pk]")
     ax.set_title(title or "Unbalance response")
     ax.legend(fontsize=8)
-    ax2.plot(s, resp.phase_deg, "-")
-    ax2.set_ylabel("phase [deg]")
+    from tpjb.plots.paper import unwrapped_deg
+
+    ax2.plot(s, unwrapped_deg(resp.phase_deg), "-")
+    ax2.set_ylabel("phase, unwrapped [deg]")
     ax2.set_xlabel("speed [rpm]")
     return _finish(fig, path)
+
+
+def display_shape(shape: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The x and y deflections along the shaft of a complex rotor mode shape (DOFs x, y, α, β per
+    node), rotated in phase so that the largest translation is real and positive, then scaled to a
+    largest |translation| of 1: the shape at the instant of its largest deflection."""
+    X, Y = shape[0::4], shape[1::4]
+    both = np.concatenate([X, Y])
+    k = int(np.argmax(np.abs(both)))
+    rot = np.exp(-1j * np.angle(both[k])) / max(float(np.abs(both[k])), np.finfo(float).tiny)
+    return (X * rot).real, (Y * rot).real
+
+
+def critical_modes(system, cm: Campbell, p_inj_bar: float = 0.0, *, reduced: bool = False,
+                   max_damping_ratio: float | None = None) -> list[tuple[object, object, int]]:
+    """For each critical speed of ``cm`` (forward and mixed 1× crossings): the damped modes of
+    ``system`` solved at that speed and the index of the mode whose damped frequency is nearest to
+    the speed (the 1× crossing). Returns ``[(Critical, Modes, index)]``."""
+    from tpjb.rotor.modal import damped_modes
+
+    out = []
+    n = cm.frequencies_hz.shape[1] + 4
+    for c in cm.criticals():
+        if c.whirl == "backward" or (max_damping_ratio is not None and c.damping_ratio > max_damping_ratio):
+            continue
+        md = damped_modes(system.matrices(c.speed_rpm, p_inj_bar, reduced=reduced), n)
+        same = [i for i in range(len(md)) if md.whirl[i] != "backward"] or list(range(len(md)))
+        i = min(same, key=lambda j: abs(md.frequencies_hz[j] * 60.0 - c.speed_rpm))
+        out.append((c, md, i))
+    return out
+
+
+def mode_shapes_figure(rotor, shapes: list[tuple[str, np.ndarray]], path: str | Path | None = None,
+                       bearing_nodes: tuple[int, ...] = (), title: str = "") -> Figure:
+    """Mode shapes along the shaft, one panel each: x (solid) and y (dashed) deflection from
+    :func:`display_shape` against the axial position, bearings (triangles) and disks (squares)
+    marked at their nodes.
+
+    Parameters
+    ----------
+    rotor : :class:`tpjb.rotor.model.Rotor` (node positions, disks).
+    shapes : ``(label, complex shape over rotor.n_dofs)`` per panel, e.g. from :func:`critical_modes`.
+    bearing_nodes : nodes of the supports to mark.
+    """
+    z = rotor.positions
+    n = max(1, len(shapes))
+    fig, axes = plt.subplots(n, 1, figsize=(7, 1.9 * n + 0.8), sharex=True, squeeze=False)
+    for ax, (label, shape) in zip(axes[:, 0], shapes, strict=False):
+        x, y = display_shape(np.asarray(shape))
+        ax.axhline(0.0, color="0.6", lw=0.6)
+        ax.plot(z, x, "-", color="C0", label="x")
+        ax.plot(z, y, "--", color="C1", label="y")
+        for node in bearing_nodes:
+            ax.plot([z[rotor.index(node)]], [-1.15], "k^", ms=7, clip_on=False)
+        for d in rotor.disks:
+            ax.plot([z[rotor.index(d.node)]], [0.0], "s", color="0.3", ms=5, mfc="none")
+        ax.set_ylim(-1.25, 1.25)
+        ax.set_ylabel("deflection [-]")
+        ax.set_title(label, fontsize=9)
+        ax.grid(alpha=0.3)
+    axes[0, 0].legend(fontsize=7, loc="upper right")
+    axes[-1, 0].set_xlabel("axial position z [m] (triangles: bearings, squares: disks)")
+    if title:
+        fig.suptitle(title)
+    return _finish(fig, path)
+
+
+def critical_mode_shapes_figure(system, cm: Campbell, p_inj_bar: float = 0.0, path: str | Path | None = None,
+                                *, reduced: bool = False, title: str = "") -> Figure:
+    """:func:`mode_shapes_figure` of the modes at the critical speeds of ``cm`` (:func:`critical_modes`);
+    a diagram without a critical speed gives one panel saying so."""
+    from tpjb.rotor.modal import API_MAX_DAMPING_RATIO
+
+    found = critical_modes(system, cm, p_inj_bar, reduced=reduced, max_damping_ratio=API_MAX_DAMPING_RATIO)
+    shapes = [(f"critical {c.speed_rpm:.0f} rpm: {md.frequencies_hz[i] * 60:.0f} cpm, {md.whirl[i]}, "
+               f"ζ = {md.damping_ratios[i]:.3f}", md.shapes[i]) for c, md, i in found]
+    nodes = tuple(s.node for s in system.supports)
+    if not shapes:
+        fig, ax = plt.subplots(figsize=(7, 2))
+        ax.text(0.5, 0.5, "no critical speed in the speed range (no forward 1x crossing with "
+                f"ζ ≤ {API_MAX_DAMPING_RATIO:g})", ha="center", va="center", transform=ax.transAxes)
+        ax.set_axis_off()
+        return _finish(fig, path)
+    return mode_shapes_figure(system.rotor, shapes, path, nodes,
+                              title or "Mode shapes at the critical speeds")
