@@ -5,6 +5,9 @@ from snakemake.utils import min_version, validate
 min_version("8.20")
 
 
+report: "workflow/report/workflow.rst"
+
+
 # config/config.yaml is the paper case; `--configfile X` replaces it (no merge with the paper case).
 if not workflow.overwrite_configfiles:
 

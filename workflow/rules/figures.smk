@@ -3,7 +3,9 @@ rule paper_figures:
     input:
         unpack(paper_figure_inputs),
     output:
-        directory(f"{RESULTS}/figures"),
+        report(directory(f"{RESULTS}/figures"), patterns=[f"{{name}}.{FMT}"],
+               caption="../report/paper_figures.rst", category="4 Paper figures",
+               labels={"figure": "{name}"}),
     params:
         field_speeds_rpm=config["figures"]["field_speeds_rpm"],
         p_inj_bar=[p / 100.0 for p in PRESSURES_KPA],

@@ -4,7 +4,9 @@ rule surrogate:
         f"{RESULTS}/database/{{bearing}}_points.nc",
     output:
         model=f"{RESULTS}/surrogate/{{bearing}}.nc",
-        validation=f"{RESULTS}/surrogate/{{bearing}}_validation.csv",
+        validation=report(f"{RESULTS}/surrogate/{{bearing}}_validation.csv",
+                          caption="../report/surrogate_validation.rst", category="2 Surrogate",
+                          labels={"bearing": "{bearing}", "table": "held-out errors"}),
     params:
         outputs=config["surrogate"]["outputs"],
         n_restarts=config["surrogate"]["n_restarts"],

@@ -7,9 +7,12 @@ rule validation:
         datasets=[str(p) for p in LITERATURE],
         provenance=[str(p.with_suffix(".yaml")) for p in LITERATURE if p.with_suffix(".yaml").exists()],
     output:
-        table=f"{RESULTS}/validation/summary.csv",
+        table=report(f"{RESULTS}/validation/summary.csv", caption="../report/validation_table.rst",
+                     category="5 Validation", subcategory="Summary", labels={"table": "summary"}),
         markdown=f"{RESULTS}/validation/summary.md",
-        figdir=directory(f"{RESULTS}/validation/figures"),
+        figdir=report(directory(f"{RESULTS}/validation/figures"), patterns=[f"{{name}}.{FMT}"],
+                      caption="../report/validation_figures.rst", category="5 Validation",
+                      subcategory="Datasets", labels={"dataset": "{name}"}),
     params:
         solver=config["solver"],
         fmt=FMT,
