@@ -73,7 +73,15 @@ def test_documented_python_runs(page, k, code, sandbox):
     assert out.returncode == 0, f"{page} block {k + 1}:\n{out.stderr[-3000:]}"
 
 
+def test_the_rotor_template_is_a_valid_rotor_file(capsys):
+    from tpjb.cli import main
+
+    assert main(["check", str(ROOT / "docs/examples/rotor_template.yaml")]) == 0
+    out = capsys.readouterr().out
+    assert "valid" in out and "bearing drive_end" in out and "seal eye_seal" in out
+
+
 def test_every_example_is_named_in_the_docs():
     text = "".join(p.read_text(encoding="utf-8") for p in [ROOT / "README.md", *ROOT.glob("docs/*.md")])
-    for script in EXAMPLES:
+    for script in [*EXAMPLES, ROOT / "docs/examples/rotor_template.yaml"]:
         assert f"docs/examples/{script.name}" in text, script.name
