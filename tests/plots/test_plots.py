@@ -112,3 +112,16 @@ def test_mode_shapes_at_the_critical_speeds_of_an_orthotropic_jeffcott(tmp_path)
         assert np.abs(still).max() < 1e-4                       # measured 6e-6
     fig = critical_mode_shapes_figure(sysm, cm, path=tmp_path / "modes.png")
     assert len(fig.axes) == 2 and (tmp_path / "modes.png").stat().st_size > 0
+
+
+def test_validation_figure_draws_an_unconverged_row_hollow():
+    from tpjb.plots.validation import dataset_figure
+
+    table = {"S": np.array([0.1, 0.2, 0.4]), "eps": np.array([0.8, 0.6, 0.4])}
+    rows = [{"quantity": "eps", "x": s, "computed": e, "converged": s != 0.2}
+            for s, e in zip(table["S"], [0.79, 0.9, 0.41], strict=True)]
+    ax = dataset_figure("demo", table, rows).axes[0]
+    hollow = _hollow(ax)
+    assert len(hollow) == 1 and list(hollow[0].get_xdata()) == [0.2] and list(hollow[0].get_ydata()) == [0.9]
+    line = [ln for ln in ax.get_lines() if ln.get_label() == "tpjb"][0]
+    assert np.isnan(line.get_ydata()[1]) and line.get_ydata()[0] == 0.79

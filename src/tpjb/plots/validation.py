@@ -36,7 +36,7 @@ def read_csv_columns(path: str) -> dict[str, np.ndarray]:
 def dataset_figure(name: str, table: Mapping[str, np.ndarray], rows: Sequence[Mapping[str, Any]] = (),
                    max_panels: int = 12) -> Figure:
     """The compared quantities (else every numeric column) of a literature table against its
-    abscissa, tpjb's values overlaid."""
+    abscissa, tpjb's values overlaid (a row with ``converged`` false: a hollow marker, off the line)."""
     xname = next((a for a in ABSCISSAE if a in table), next(iter(table)))
     x = table[xname]
     compared = [q for q in dict.fromkeys(str(r["quantity"]) for r in rows) if q in table]
@@ -57,8 +57,12 @@ def dataset_figure(name: str, table: Mapping[str, np.ndarray], rows: Sequence[Ma
         if comp:
             cx = np.array([float(r["x"]) for r in comp])
             cy = np.array([float(r["computed"]) for r in comp])
+            ok = np.array([bool(r.get("converged", True)) for r in comp])
             order = np.argsort(cx)
-            ax.plot(cx[order], cy[order], "r.-", ms=4, label="tpjb")
+            ax.plot(cx[order], np.where(ok, cy, np.nan)[order], "r.-", ms=4, label="tpjb")
+            if not ok.all():                      # the unconverged solve's value, hollow
+                ax.plot(cx[~ok], cy[~ok], "o", ms=6, mfc="none", mec="r", ls="none",
+                        label="tpjb, not converged (hollow)")
         if xname == "S":
             ax.set_xscale("log")
         ax.set_xlabel(xname)
@@ -88,5 +92,6 @@ def two_axial_groove_rows(results: Sequence[Mapping[str, Any]], tolerances: Mapp
             comp = float(r["tpjb"][q])
             rows.append({"quantity": q, "x": float(r["S"]), "reference": float(ref), "computed": comp,
                          "abs_error": comp - float(ref), "rel_error": err, "tolerance": tol,
-                         "passes": bool(abs(err) <= tol and r.get("converged", True))})
+                         "passes": bool(abs(err) <= tol and r.get("converged", True)),
+                         "converged": bool(r.get("converged", True))})
     return rows
