@@ -136,22 +136,36 @@ def settings_hash(bearing_file: str | Path, settings: dict[str, Any]) -> str:
     return hashlib.sha256(text.encode()).hexdigest()[:16]
 
 
-def read_point_file(path: Path, key: str, where: tuple[float, float, float]) -> dict[str, Any] | None:
-    """The stored result at ``path`` if it is whole, of these settings and of this point, else None."""
+def read_point_file(path: Path, key: str, where: tuple[float, float, float]) -> tuple[dict | None, str]:
+    """The stored result at ``path`` if it is whole, of these settings and of this point, else
+    ``None`` and why not (``""``: no file)."""
     if not path.is_file():
-        return None
+        return None, ""
     try:
         data = json.loads(path.read_text(encoding="utf-8"))
         found = (float(data["speed_rpm"]), float(data["p_inj_bar"]), float(data["load_n"]))
         same = data.get("sweep_settings") == key and all(
             math.isclose(a, b, rel_tol=1e-9, abs_tol=1e-9) for a, b in zip(found, where, strict=True))
     except (OSError, ValueError, KeyError, TypeError) as err:
-        log.warning("point file %s is unreadable (%s); it is solved again", path, one_line(str(err), 120))
-        return None
-    if not same:
-        log.warning("point file %s was made with other settings or for another point; solved again", path)
-        return None
-    return data
+        return None, f"unreadable ({one_line(str(err), 80)})"
+    return (data, "") if same else (None, "made with other settings")
+
+
+def stored_points(chains: list[list[tuple[float, float, float]]], points_dir: Path, key: str,
+                  retry_failed: bool) -> dict[tuple[float, float, float], dict]:
+    """The reusable point files of ``chains``; one warning line per reason a file is not reused."""
+    done: dict[tuple[float, float, float], dict] = {}
+    dropped: dict[str, list[str]] = {}
+    for pt in (pt for c in chains for pt in c):
+        data, why = read_point_file(points_dir / point_name(*pt), key, pt)
+        if data is not None and (data.get("converged") or not retry_failed):
+            done[pt] = data
+        elif why:
+            dropped.setdefault(why.split(" (")[0], []).append(point_name(*pt))
+    for why, names in dropped.items():
+        log.warning("%d point file(s) in %s %s, solved again (e.g. %s)", len(names), points_dir, why,
+                    names[0])
+    return done
 
 
 # ----------------------------------------------------------------------------------------------
@@ -373,11 +387,7 @@ def run(args: argparse.Namespace) -> int:
                 **options}
     key = settings_hash(args.bearing, settings)
     chains = plan.chains()
-    done: dict[tuple[float, float, float], dict] = {}
-    for pt in (pt for c in chains for pt in c):
-        data = read_point_file(points_dir / point_name(*pt), key, pt)
-        if data is not None and (data.get("converged") or not args.retry_failed):
-            done[pt] = data
+    done = stored_points(chains, points_dir, key, args.retry_failed)
     runs = spread(pending_runs(chains, done, not args.no_continuation), args.jobs)
     job = Job(bearing_file=str(args.bearing), mesh=mesh, options=options, load_angle_deg=plan.load_angle_deg,
               points_dir=str(points_dir), key=key, continuation=not args.no_continuation,
