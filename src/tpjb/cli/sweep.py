@@ -50,7 +50,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
                     "pipeline's coefficient database (NetCDF, dims speed_rpm x p_inj_bar), optionally a "
                     "CSV table. Every point is kept as a JSON file in the points directory: a rerun "
                     "solves only what is missing. Exit 1 if a point did not converge (it is kept, "
-                    "converged = 0), 2 for bad input.")
+                    "converged = 0), 2 for bad input. docs/sweep.md describes it.")
     p.add_argument("bearing", help="bearing file (YAML, docs/contracts.md)")
     p.add_argument("--speeds-rpm", required=True,
                    help="journal speeds [rpm]: a,b,c or start:stop:step (stop included), each in (0, 2e5]")
