@@ -333,7 +333,17 @@ def spread(runs: list[Run], jobs: int) -> list[Run]:
     return runs
 
 
-def solve_runs(job: Job, runs: list[Run], jobs: int) -> None:
+def _worker_start(verbosity: int) -> None:
+    """A worker process logs and warns as the command does (one line each, ``-q`` silences)."""
+    import warnings
+
+    from tpjb import cli, progress
+
+    progress.configure(verbosity)
+    warnings.showwarning = cli._quiet_warning if verbosity < 0 else cli._show_warning
+
+
+def solve_runs(job: Job, runs: list[Run], jobs: int, verbosity: int = 0) -> None:
     """Solve ``runs`` here (one process) or in ``jobs`` processes, with a progress bar in points."""
     from tpjb import progress
 
@@ -348,8 +358,9 @@ def solve_runs(job: Job, runs: list[Run], jobs: int) -> None:
         from concurrent.futures import ProcessPoolExecutor, as_completed
 
         remote = replace(job, extra={})
-        with ProcessPoolExecutor(max_workers=min(jobs, len(runs)),
-                                 mp_context=multiprocessing.get_context("spawn")) as pool:
+        spawn = multiprocessing.get_context("spawn")
+        with ProcessPoolExecutor(max_workers=min(jobs, len(runs)), mp_context=spawn,
+                                 initializer=_worker_start, initargs=(verbosity,)) as pool:
             futures = {pool.submit(solve_run, remote, r): r for r in runs}
             try:
                 for fut in as_completed(futures):
@@ -397,7 +408,9 @@ def run(args: argparse.Namespace) -> int:
     _LOADED[(job.bearing_file, json.dumps(mesh, sort_keys=True), job.basis_file, job.influence_file)] = (
         bearing, extra)
     try:
-        solve_runs(job, runs, args.jobs)
+        from tpjb.cli import verbosity
+
+        solve_runs(job, runs, args.jobs, verbosity(args))
     except BadPointInput as err:
         raise ConfigError(*err.args) from None
     results = []
