@@ -59,3 +59,33 @@ def test_captions_exist_and_are_used():
     ready = {"rotor.rst", "database_table.rst", "report_md.rst"}        # for the pending rule files
     unused = {p.name for p in CAPTIONS.glob("*.rst")} - named - ready
     assert not unused, unused
+
+
+@pytest.mark.slow
+def test_snakemake_report_holds_every_category(tmp_path):
+    """The test pipeline, then ``snakemake --report``: one HTML file with the run's figures and
+    tables under their categories (the pending rule files' categories once they are wrapped)."""
+    import os
+    import shutil
+    import subprocess
+    import sys
+
+    exe = Path(sys.executable).with_name("snakemake")
+    exe = str(exe) if exe.exists() else shutil.which("snakemake")
+    if exe is None:
+        pytest.skip("snakemake not installed")
+    cmd = [exe, "--snakefile", str(ROOT / "Snakefile"), "--configfile", str(ROOT / ".test/config.yaml"),
+           "--directory", str(tmp_path), "--cores", "2"]
+    env = {**os.environ, "PYTHONWARNINGS": "ignore"}
+    run = subprocess.run(cmd, capture_output=True, text=True, env=env, timeout=1800)
+    assert run.returncode == 0, run.stderr[-3000:]
+    html = tmp_path / "report.html"
+    rep = subprocess.run([*cmd[:-2], "--report", str(html)], capture_output=True, text=True, env=env,
+                         timeout=600)
+    assert rep.returncode == 0, rep.stderr[-3000:]
+    text = html.read_text(encoding="utf-8")
+    for category in ("2 Surrogate", "4 Paper figures", "5 Validation"):
+        assert f'"{category}"' in text, category
+    for name in ("fig08_performance.png", "coefficients_vs_speed.png", "summary.csv",
+                 "bearing2_validation.csv"):
+        assert f'"filename": "{name}"' in text, name
