@@ -138,10 +138,13 @@ def test_jobs_two_gives_the_same_database(grid, tmp_path):
 
 def test_load_ramp_keeps_the_point_beyond_capacity(tmp_path, capsys):
     """A ramp to a load no film carries: exit 1, the point kept with converged = 0, its message."""
-    rc = sweep(tmp_path, speeds="6000", p="0", load="1918,3e6")
+    rc = sweep(tmp_path, "--summary", speeds="6000", p="0", load="1918,3e6")
     err = capsys.readouterr().err
     assert rc == 1
     assert "1 of 2 points did not converge" in err and "6000 rpm / 0 bar / 3e+06 N" in err
+    table = [line.split() for line in err.splitlines() if line.startswith("6000")]
+    assert [row[:4] for row in table] == [["6000", "0", "1918", "yes"], ["6000", "0", "3e+06", "NO"]]
+    assert "capacity" in " ".join(table[1])
     db = xr.open_dataset(tmp_path / "db.nc")
     assert db.attrs["kind"] == "load_ramp" and list(db["load_n"].values) == [1918, 3e6]
     assert list(db["converged"].values) == [1, 0] and np.isnan(float(db["h_min"][1]))

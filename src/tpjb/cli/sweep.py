@@ -71,6 +71,9 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
                    help="solve again the stored points that did not converge (default: keep them)")
     p.add_argument("--no-continuation", action="store_true",
                    help="solve every point from scratch, as separate tpjb solve calls would")
+    p.add_argument("--summary", action="store_true",
+                   help="also print a table on stderr: one line per point (converged, eccentricity, h_min, "
+                        "T_max, power, K_yy, C_yy, the first warning)")
     p.set_defaults(func=run)
 
 
@@ -419,6 +422,8 @@ def run(args: argparse.Namespace) -> int:
         # the planned values: the result's own went through rad/s and back (3999.9999999999995)
         results.append({**data, "speed_rpm": pt[0], "p_inj_bar": pt[1], "load_n": pt[2]})
     write_outputs(results, plan, args, mesh, options)
+    if args.summary:
+        print(summary_table(results, plan.ramp), file=sys.stderr)
     return _finish(args, results, len(done), t0, points_dir)
 
 
@@ -464,6 +469,28 @@ def _with_load_column(table: str, loads: Any) -> str:
         cells.insert(2, "load_n" if i == 0 else f"{loads[i - 1]:.8g}")
         out.append(",".join(cells))
     return "\n".join(out) + "\n"
+
+
+def summary_table(results: list[dict[str, Any]], ramp: bool = False) -> str:
+    """One line per point: speed, pressure (and load for a ramp), converged, eccentricity, h_min
+    [µm], T_max [°C], power [W], K_yy [MN/m], C_yy [kN s/m] and the first warning (shortened)."""
+    from tpjb.cli.solve import _num as num
+
+    head = ["rpm", "bar", *(["N"] if ramp else []), "conv", "eps", "h_min_um", "T_max_c", "power_w",
+            "Kyy_MN_m", "Cyy_kNs_m", "note"]
+    rows = [head]
+    for r in results:
+        K, C = r.get("K_reduced_n_m"), r.get("C_reduced_n_s_m")
+        note = (r.get("warnings") or [""])[0] if r.get("converged") else str(r.get("message", ""))
+        rows.append([f"{r['speed_rpm']:g}", f"{r['p_inj_bar']:g}", *([f"{r['load_n']:g}"] if ramp else []),
+                     "yes" if r.get("converged") else "NO", num(r.get("eccentricity_ratio"), ".3f"),
+                     num(r.get("h_min_m"), ".2f", 1e6), num(r.get("T_max_c"), ".1f"),
+                     num(r.get("power_loss_w"), ".0f"), num(K[1][1] if K else None, ".2f", 1e-6),
+                     num(C[1][1] if C else None, ".2f", 1e-3), one_line(note, 60)])
+    widths = [max(len(row[k]) for row in rows) for k in range(len(head) - 1)]
+    lines = ["  ".join([*(c.rjust(w) for c, w in zip(row[:-1], widths, strict=True)), row[-1]])
+             for row in rows]
+    return "\n".join(line.rstrip() for line in lines)
 
 
 def _check_options(bearing: Any, options: dict[str, Any]) -> None:
