@@ -134,23 +134,31 @@ def display_shape(shape: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return (X * rot).real, (Y * rot).real
 
 
-def critical_modes(system, cm: Campbell, p_inj_bar: float = 0.0, *, reduced: bool = False,
-                   max_damping_ratio: float | None = None) -> list[tuple[object, object, int]]:
-    """For each critical speed of ``cm`` (forward and mixed 1× crossings): the damped modes of
-    ``system`` solved at that speed and the index of the mode whose damped frequency is nearest to
-    the speed (the 1× crossing). Returns ``[(Critical, Modes, index)]``."""
+def modes_at_speeds(system, speeds_rpm, p_inj_bar: float = 0.0, *, reduced: bool = False,
+                    n_modes: int = 8) -> list[tuple[float, object, int]]:
+    """For each speed (a critical speed, a 1× crossing): the damped modes of ``system`` solved at
+    that speed and the index of the forward or mixed mode whose damped frequency is nearest to the
+    speed (any mode if all are backward). Returns ``[(speed_rpm, Modes, index)]``."""
     from tpjb.rotor.modal import damped_modes
 
     out = []
-    n = cm.frequencies_hz.shape[1] + 4
-    for c in cm.criticals():
-        if c.whirl == "backward" or (max_damping_ratio is not None and c.damping_ratio > max_damping_ratio):
-            continue
-        md = damped_modes(system.matrices(c.speed_rpm, p_inj_bar, reduced=reduced), n)
+    for speed in speeds_rpm:
+        md = damped_modes(system.matrices(float(speed), p_inj_bar, reduced=reduced), n_modes)
         same = [i for i in range(len(md)) if md.whirl[i] != "backward"] or list(range(len(md)))
-        i = min(same, key=lambda j: abs(md.frequencies_hz[j] * 60.0 - c.speed_rpm))
-        out.append((c, md, i))
+        i = min(same, key=lambda j: abs(md.frequencies_hz[j] * 60.0 - float(speed)))
+        out.append((float(speed), md, i))
     return out
+
+
+def critical_modes(system, cm: Campbell, p_inj_bar: float = 0.0, *, reduced: bool = False,
+                   max_damping_ratio: float | None = None) -> list[tuple[object, object, int]]:
+    """:func:`modes_at_speeds` at the critical speeds of ``cm`` (forward and mixed 1× crossings,
+    up to ``max_damping_ratio``). Returns ``[(Critical, Modes, index)]``."""
+    crit = [c for c in cm.criticals() if c.whirl != "backward"
+            and (max_damping_ratio is None or c.damping_ratio <= max_damping_ratio)]
+    found = modes_at_speeds(system, [c.speed_rpm for c in crit], p_inj_bar, reduced=reduced,
+                            n_modes=cm.frequencies_hz.shape[1] + 4)
+    return [(c, md, i) for c, (_, md, i) in zip(crit, found, strict=True)]
 
 
 def mode_shapes_figure(rotor, shapes: list[tuple[str, np.ndarray]], path: str | Path | None = None,
@@ -190,19 +198,31 @@ def mode_shapes_figure(rotor, shapes: list[tuple[str, np.ndarray]], path: str | 
 
 def critical_mode_shapes_figure(system, cm: Campbell, p_inj_bar: float = 0.0, path: str | Path | None = None,
                                 *, reduced: bool = False, title: str = "") -> Figure:
-    """:func:`mode_shapes_figure` of the modes at the critical speeds of ``cm`` (:func:`critical_modes`);
-    a diagram without a critical speed gives one panel saying so."""
+    """:func:`mode_shapes_figure` of the modes at the critical speeds of ``cm`` (forward and mixed
+    1× crossings with ζ up to the API 617 bound; :func:`critical_modes`)."""
     from tpjb.rotor.modal import API_MAX_DAMPING_RATIO
 
-    found = critical_modes(system, cm, p_inj_bar, reduced=reduced, max_damping_ratio=API_MAX_DAMPING_RATIO)
-    shapes = [(f"critical {c.speed_rpm:.0f} rpm: {md.frequencies_hz[i] * 60:.0f} cpm, {md.whirl[i]}, "
-               f"ζ = {md.damping_ratios[i]:.3f}", md.shapes[i]) for c, md, i in found]
-    nodes = tuple(s.node for s in system.supports)
+    crit = [c.speed_rpm for c in cm.criticals() if c.whirl != "backward"
+            and c.damping_ratio <= API_MAX_DAMPING_RATIO]
+    return speeds_mode_shapes_figure(system, crit, p_inj_bar, path, reduced=reduced, title=title,
+                                     n_modes=cm.frequencies_hz.shape[1] + 4)
+
+
+def speeds_mode_shapes_figure(system, speeds_rpm, p_inj_bar: float = 0.0, path: str | Path | None = None,
+                              *, reduced: bool = False, title: str = "", n_modes: int = 8) -> Figure:
+    """:func:`mode_shapes_figure` of the modes at the given critical speeds (:func:`modes_at_speeds`);
+    no speed gives one panel saying that there is no critical speed in the range."""
+    from tpjb.rotor.modal import API_MAX_DAMPING_RATIO
+
+    found = modes_at_speeds(system, speeds_rpm, p_inj_bar, reduced=reduced, n_modes=n_modes)
+    shapes = [(f"critical {n:.0f} rpm: {md.frequencies_hz[i] * 60:.0f} cpm, {md.whirl[i]}, "
+               f"ζ = {md.damping_ratios[i]:.3f}", md.shapes[i]) for n, md, i in found]
     if not shapes:
         fig, ax = plt.subplots(figsize=(7, 2))
         ax.text(0.5, 0.5, "no critical speed in the speed range (no forward 1x crossing with "
                 f"ζ ≤ {API_MAX_DAMPING_RATIO:g})", ha="center", va="center", transform=ax.transAxes)
         ax.set_axis_off()
         return _finish(fig, path)
+    nodes = tuple(s.node for s in system.supports)
     return mode_shapes_figure(system.rotor, shapes, path, nodes,
                               title or "Mode shapes at the critical speeds")
