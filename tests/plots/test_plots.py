@@ -125,3 +125,16 @@ def test_validation_figure_draws_an_unconverged_row_hollow():
     assert len(hollow) == 1 and list(hollow[0].get_xdata()) == [0.2] and list(hollow[0].get_ydata()) == [0.9]
     line = [ln for ln in ax.get_lines() if ln.get_label() == "tpjb"][0]
     assert np.isnan(line.get_ydata()[1]) and line.get_ydata()[0] == 0.79
+
+
+def test_fig11_second_mode_is_the_first_forward_or_mixed_one():
+    """Whirl by the project's bands (forward > 0.55, backward < 0.45, mixed between): a mixed mode
+    (forward fraction 0.48) below the forward ones is the one unbalance excites first."""
+    s = np.array([3000.0, 6000.0])
+    ff = np.array([0.9, 0.48, 0.95, 0.1])[None, :] * np.ones((2, 1))
+    freq = np.array([50.0, 20.0, 60.0, 10.0])[None, :] * np.ones((2, 1))
+    dec = np.array([0.05, 0.4, 0.3, 0.5])[None, :] * np.ones((2, 1))
+    sm = ("speed_rpm", "mode")
+    ds = xr.Dataset({"forward_fraction": (sm, ff), "frequency": (sm, freq), "log_decrement": (sm, dec)},
+                    coords={"speed_rpm": s, "mode": [1, 2, 3, 4]})
+    assert paper.pick_modes(ds) == (1, 2)

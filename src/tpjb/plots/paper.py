@@ -180,17 +180,21 @@ def campbell_figure(ds: xr.Dataset, speed_range_rpm: Sequence[float] | None = No
     ax = fig.subplots()
     _shade_range(ax, speed_range_rpm)
     s = ds["speed_rpm"].values
+    from tpjb.rotor.modal import whirl_of
+
+    style = {"forward": "-", "mixed": "-.", "backward": "--"}
     for m in ds["mode"].values:
         f = ds["frequency"].sel(mode=m).values
-        fwd = ds["forward_fraction"].sel(mode=m).values.mean() > 0.5
-        ax.plot(s, f, "-" if fwd else "--", color="0.4", lw=0.8)
+        whirl = whirl_of(float(np.nanmean(ds["forward_fraction"].sel(mode=m).values)))
+        ax.plot(s, f, style[whirl], color="0.4", lw=0.8)
         sc = ax.scatter(s, f, c=ds["log_decrement"].sel(mode=m).values, cmap="RdYlGn", vmin=-0.1, vmax=1.0,
                         s=12, zorder=3)
     ax.plot(s, s / 60.0, "k:", label="1×")
     fig.colorbar(sc, ax=ax, label="log decrement")
     ax.set_xlabel("speed [rpm]")
     ax.set_ylabel("damped natural frequency [Hz]")
-    ax.set_title(f"Campbell diagram, {ds.attrs.get('p_inj_bar', 0):g} bar injection (solid: forward)")
+    ax.set_title(f"Campbell diagram, {ds.attrs.get('p_inj_bar', 0):g} bar injection "
+                 "(solid forward, dash-dot mixed, dashed backward)")
     ax.set_ylim(0, None)
     ax.legend(fontsize=8)
     return fig
@@ -261,11 +265,14 @@ def unwrapped_deg(phase_deg: np.ndarray) -> np.ndarray:
 
 def pick_modes(ds: xr.Dataset) -> tuple[int, int]:
     """Two tracked modes for Fig. 11: the least damped one (approaching instability) and the
-    lowest-frequency forward mode other than it (the one unbalance excites first)."""
+    lowest-frequency forward or mixed mode other than it (the one unbalance excites first; whirl as
+    :func:`tpjb.rotor.modal.whirl_of` classifies it)."""
     dmin = ds["log_decrement"].min("speed_rpm").values
     m1 = int(ds["mode"].values[int(np.nanargmin(dmin))])
+    from tpjb.rotor.modal import whirl_of
+
     fwd = [int(m) for m in ds["mode"].values
-           if ds["forward_fraction"].sel(mode=m).mean() > 0.5 and int(m) != m1]
+           if whirl_of(float(ds["forward_fraction"].sel(mode=m).mean())) != "backward" and int(m) != m1]
     if not fwd:
         fwd = [int(m) for m in ds["mode"].values if int(m) != m1]
     m2 = min(fwd, key=lambda m: float(ds["frequency"].sel(mode=m).mean())) if fwd else m1
