@@ -41,3 +41,21 @@ if camp:
     save(paper.damping_figure(camp), "fig11_damping_ratios")
 if not rotor:
     log.warning("no rotor results (rotor.file not configured): Figs 9-11 not drawn")
+if camp and "rotor_file" in snakemake.input.keys():
+    # the mode shapes at each pressure's critical speeds (the Campbell files' critical_speeds_rpm)
+    import numpy as np
+    from matplotlib import pyplot as plt
+
+    from tpjb import export
+    from tpjb.plots.rotor import speeds_mode_shapes_figure
+
+    sources = export.load_sources({b: snakemake.input[f"source_{b}"] for b in p.bearing_nodes})
+    for ds in camp:
+        bar = float(ds.attrs.get("p_inj_bar", 0.0))
+        _, system = export.rotor_system(snakemake.input.rotor_file, sources, p.bearing_nodes, bar,
+                                        reduced=p.reduced)
+        speeds = [float(n) for n in np.atleast_1d(ds.attrs.get("critical_speeds_rpm", []))]
+        fig = speeds_mode_shapes_figure(system, speeds, bar, reduced=p.reduced, n_modes=p.n_modes + 4,
+                                        title=f"Mode shapes at the critical speeds, {bar:g} bar")
+        save(fig, f"mode_shapes_pinj~{int(round(bar * 100))}")
+        plt.close(fig)
