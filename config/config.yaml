@@ -26,6 +26,9 @@ solver:
 grid:
   speeds_rpm: {start: 3000, stop: 12000, step: 750}
   p_inj_bar: [0, 20, 40]
+  # the bearing without holes too (the paper's baseline; 0 bar with open holes vents the film):
+  # the same speeds and physics, 13 more points and its own pad thermal map (about +2 min CPU)
+  passive: true
 
 design:                          # surrogate training points besides the grid, and held-out points
   n_points: 20

@@ -6,6 +6,7 @@ rule report:
         figures=f"{RESULTS}/figures",
         literature=f"{RESULTS}/validation/summary.md",
         rotor=rotor_targets(),
+        passive=passive_targets() + rotor_extra_targets(),
         loads=f"{RESULTS}/rotor/static_loads.json",
     output:
         f"{RESULTS}/report.md",

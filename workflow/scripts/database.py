@@ -28,6 +28,7 @@ for f in snakemake.input:
 keys = [f"{int(round(float(p['speed_rpm'])))}/{int(round(float(p['p_inj_bar']) * 100))}" for p in points]
 attrs = {k: v for k, v in points[0].attrs.items() if k not in ("converged", "error", "command")}
 attrs["title"] = "tpjb bearing coefficient database"
+attrs.update(getattr(snakemake.params, "extra_attrs", None) or {})  # e.g. case = "passive"
 allpts = database.combine_points(points, attrs=attrs, role=[roles[k] for k in keys])
 grid = database.to_grid(allpts.isel(point=[i for i, k in enumerate(keys) if roles[k] == "grid"]))
 for f in database.failed_points(allpts):

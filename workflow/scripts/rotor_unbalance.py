@@ -10,10 +10,12 @@ logging.basicConfig(filename=snakemake.log[0], level=logging.INFO, force=True,
 logging.captureWarnings(True)  # warnings (extrapolation, starvation...) into the rule log
 
 from tpjb import export, rotor  # noqa: E402
+from tpjb.baseline import case_label  # noqa: E402
 from tpjb.io.atomic import atomic_path  # noqa: E402
 from tpjb.plots import paper  # noqa: E402
 
 p = snakemake.params
+case = getattr(p, "case", None) or case_label(p.p_inj_bar)   # "passive" (no holes) or "<p> bar"
 sources = export.load_sources({b: snakemake.input[b] for b in p.bearing_nodes})
 rf, system = export.rotor_system(snakemake.input.rotor, sources, p.bearing_nodes, p.p_inj_bar,
                                  reduced=p.reduced)
@@ -27,7 +29,8 @@ for c, r in reports.items():
                  r.critical_speeds_rpm, r.amplification_factors, r.max_amplitude_um_pkpk, r.limit_um_pkpk,
                  r.passes)
 ds = export.unbalance_dataset(responses, reports, p.p_inj_bar,
-                              {"rotor_file": snakemake.input.rotor, "coefficients": p.coefficients})
+                              {"rotor_file": snakemake.input.rotor, "coefficients": p.coefficients,
+                              "bearing_case": case})
 export.write_dataset(ds, snakemake.output.nc)
 with atomic_path(snakemake.output.fig) as tmp:
     paper.unbalance_figure([ds], rf.speed_range_rpm).savefig(tmp)
