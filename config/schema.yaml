@@ -77,6 +77,12 @@ properties:
         minItems: 2
         items: {type: number, minimum: 0}
         default: [0, 20, 40]
+      passive:
+        description: >-
+          also solve the bearing without injection holes (the passive baseline) on the grid's speeds
+          into database/{bearing}_passive.nc, with the rotor studies *_passive.nc
+        type: boolean
+        default: true
   design:
     description: space-filling (scrambled Halton) points for the surrogate, and held-out points
     type: object
@@ -150,6 +156,93 @@ properties:
         items: {type: string}
         default: null
       probe_node: {type: integer, minimum: 1, default: 28}
+  onset:
+    description: >-
+      instability onset map (API 617 Level I): destabilising cross-coupling shared by the impeller
+      nodes, onset speed per case (passive, each grid pressure) -> rotor/onset_map.nc
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      nodes:
+        description: rotor nodes sharing the cross-coupling equally (the impellers)
+        type: array
+        minItems: 1
+        items: {type: integer, minimum: 1}
+        default: [20, 24, 28, 32, 36]
+      cross_coupling_n_m:
+        description: swept total cross-coupling Q [N/m], ascending (Wachel's q_A and 10 q_A are added)
+        type: array
+        minItems: 1
+        items: {type: number, minimum: 0}
+        default: [0, 5.0e+6, 1.0e+7, 2.0e+7, 4.0e+7]
+      speeds_rpm:
+        description: speed grid of the onset search (linear interpolation of the log decrement between)
+        type: object
+        additionalProperties: false
+        default: {start: 3000, stop: 12000, num: 13}
+        properties:
+          start: {type: number, exclusiveMinimum: 0}
+          stop: {type: number, exclusiveMinimum: 0}
+          num: {type: integer, minimum: 2}
+      stages:
+        description: >-
+          stage data for Wachel's anticipated cross-coupling q_A at the maximum continuous speed
+          (one entry per stage); null = no q_A
+        type: [object, "null"]
+        default: null
+        additionalProperties: false
+        required: [power_kw, impeller_diameter_mm, discharge_width_mm]
+        properties:
+          power_kw: {type: array, minItems: 1, items: {type: number, minimum: 0}}
+          impeller_diameter_mm: {type: array, minItems: 1, items: {type: number, exclusiveMinimum: 0}}
+          discharge_width_mm: {type: array, minItems: 1, items: {type: number, exclusiveMinimum: 0}}
+          density_ratio: {type: array, minItems: 1, items: {type: number, exclusiveMinimum: 0}}
+  schedule:
+    description: >-
+      scheduled injection pressure (active/schedule.nc): per speed, the pressure that minimises the
+      unbalance case's amplitude at the probe, from the surrogate, with film limits on the mean less
+      (or plus) k_sigma standard deviations
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      case:
+        description: unbalance case of the rotor file (null = its first)
+        type: [string, "null"]
+        default: null
+      speeds_rpm:
+        type: object
+        additionalProperties: false
+        default: {start: 3000, stop: 12000, num: 19}
+        properties:
+          start: {type: number, exclusiveMinimum: 0}
+          stop: {type: number, exclusiveMinimum: 0}
+          num: {type: integer, minimum: 2}
+      h_min_limit_m:
+        description: minimum film thickness allowed [m]
+        type: number
+        exclusiveMinimum: 0
+        default: 1.5e-05
+      T_max_limit_c:
+        description: peak film temperature allowed [degC] (not applied without temperatures)
+        type: number
+        default: 110.0
+      k_sigma:
+        description: standard deviations of conservatism on the limits
+        type: number
+        minimum: 0
+        default: 2.0
+      p_inj_max_bar:
+        description: upper bound of the pressure (null = the grid's largest)
+        type: [number, "null"]
+        exclusiveMinimum: 0
+        default: null
+      confirm_speeds_rpm:
+        description: speeds at which the optimum is checked by direct bearing solves (empty = none)
+        type: array
+        items: {type: number, exclusiveMinimum: 0}
+        default: [4500, 9000, 12000]
   figures:
     type: object
     additionalProperties: false

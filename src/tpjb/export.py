@@ -210,3 +210,56 @@ def write_dataset(ds: xr.Dataset, path: str, *, fill_nan: bool = True) -> None:
 def sequence_str(values: Sequence[float]) -> str:
     """Comma-separated numbers for a NetCDF attribute."""
     return ", ".join(f"{v:g}" for v in values)
+
+
+def onset_dataset(maps: Mapping[str, Any], q0_n_m: Mapping[str, float],
+                  attrs: Mapping[str, Any] | None = None) -> xr.Dataset:
+    """Onset maps (:class:`tpjb.rotor.onset.OnsetMap`, one per case, same Q and speed grids) as a Dataset.
+
+    Variables: ``onset_speed_rpm(case, cross_coupling_n_m)`` (NaN: stable over the speed range),
+    ``least_log_decrement(case, cross_coupling_n_m, speed_rpm)``, the onset zone of each case
+    ``onset_zone_low_rpm``/``onset_zone_high_rpm(case)`` (the lowest and highest finite onset speed
+    over the swept Q, NaN when none), ``q0_n_m(case)`` (the Level I cross-coupling that zeroes the
+    least log decrement at the maximum continuous speed, NaN beyond the swept range) and
+    ``monotone(case)`` (1 when the onset speed never rises with Q).
+    """
+    cases = list(maps)
+    first = maps[cases[0]]
+    q = np.asarray(first.cross_coupling_n_m, float)
+    onset = np.stack([np.asarray(maps[c].onset_speed_rpm, float) for c in cases])
+    delta = np.stack([np.asarray(maps[c].least_log_decrement, float) for c in cases])
+    low = np.array([np.nanmin(o) if np.isfinite(o).any() else np.nan for o in onset])
+    high = np.array([np.nanmax(o) if np.isfinite(o).any() else np.nan for o in onset])
+    mono = np.array([_monotone(o) for o in onset], np.int8)
+    rpm = {"units": "1/min"}
+    ds = xr.Dataset(
+        {"onset_speed_rpm": (("case", "cross_coupling_n_m"), onset,
+                             {**rpm, "long_name": "instability onset speed (NaN: stable over the range)"}),
+         "least_log_decrement": (("case", "cross_coupling_n_m", "speed_rpm"), delta,
+                                 {"units": "1", "long_name": "least log decrement of the rotor modes"}),
+         "onset_zone_low_rpm": (("case",), low, {**rpm, "long_name": "lowest onset speed over the swept Q"}),
+         "onset_zone_high_rpm": (("case",), high,
+                                 {**rpm, "long_name": "highest onset speed over the swept Q"}),
+         "q0_n_m": (("case",), np.array([q0_n_m.get(c, np.nan) for c in cases], float),
+                    {"units": "N m-1", "long_name": "cross-coupling zeroing the least log decrement at the "
+                                                    "maximum continuous speed (API 617 Level I Q0)"}),
+         "monotone": (("case",), mono, {"units": "1", "long_name": "onset speed never rises with Q (1)"})},
+        coords={"case": ("case", np.array(cases, dtype=str)),
+                "cross_coupling_n_m": ("cross_coupling_n_m", q,
+                                       {"units": "N m-1", "long_name": "total destabilising cross-coupling"}),
+                "speed_rpm": ("speed_rpm", np.asarray(first.speeds_rpm, float),
+                              {**rpm, "long_name": "rotor speed"})})
+    ds.attrs = _attrs("tpjb instability onset map", attrs)
+    return ds
+
+
+def _monotone(onset: np.ndarray, rel_tol: float = 1e-6) -> bool:
+    """Once finite the onset speed stays finite and never rises (:func:`tpjb.rotor.onset.check_monotone`)."""
+    from tpjb.rotor.onset import OnsetError, OnsetMap, check_monotone
+
+    z = np.zeros(onset.size)
+    try:
+        check_monotone(OnsetMap(z, onset, z[:1], z[:, None]), rel_tol)
+    except OnsetError:
+        return False
+    return True

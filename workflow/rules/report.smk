@@ -7,6 +7,7 @@ rule report:
         literature=f"{RESULTS}/validation/summary.md",
         rotor=rotor_targets(),
         passive=passive_targets() + rotor_extra_targets(),
+        active=active_targets(),
         loads=f"{RESULTS}/rotor/static_loads.json",
     output:
         f"{RESULTS}/report.md",

@@ -64,3 +64,105 @@ rule rotor_unbalance:
         "../envs/tpjb.yaml"
     script:
         "../scripts/rotor_unbalance.py"
+
+
+# The same studies on the passive baseline (the bearing without holes, grid.passive): always from the
+# passive database (no surrogate is trained on it), at its one pressure column (0 bar, no holes).
+
+
+def rotor_inputs_passive(wildcards):
+    return {"rotor": repo_file(config["rotor"]["file"]), "loads": f"{RESULTS}/rotor/static_loads.json",
+            **{b: f"{RESULTS}/database/{b}_passive.nc" for b in BEARINGS if config["bearings"][b]["rotor_nodes"]}}
+
+
+PASSIVE_ROTOR_PARAMS = {**ROTOR_PARAMS, "coefficients": "database (passive)", "p_inj_bar": 0.0, "case": "passive"}
+
+
+use rule rotor_campbell as rotor_campbell_passive with:
+    input:
+        unpack(rotor_inputs_passive),
+    output:
+        nc=f"{RESULTS}/rotor/campbell_passive.nc",
+        fig=f"{RESULTS}/rotor/campbell_passive.{FMT}",
+    params:
+        **PASSIVE_ROTOR_PARAMS,
+        speeds=config["rotor"]["campbell_speeds_rpm"],
+    log:
+        f"{LOGS}/rotor/campbell_passive.log",
+    benchmark:
+        f"{BENCH}/rotor/campbell_passive.tsv"
+
+
+use rule rotor_stability as rotor_stability_passive with:
+    input:
+        unpack(rotor_inputs_passive),
+    output:
+        nc=f"{RESULTS}/rotor/stability_passive.nc",
+        fig=f"{RESULTS}/rotor/stability_passive.{FMT}",
+    params:
+        **PASSIVE_ROTOR_PARAMS,
+        speeds=config["rotor"]["campbell_speeds_rpm"],
+    log:
+        f"{LOGS}/rotor/stability_passive.log",
+    benchmark:
+        f"{BENCH}/rotor/stability_passive.tsv"
+
+
+use rule rotor_unbalance as rotor_unbalance_passive with:
+    input:
+        unpack(rotor_inputs_passive),
+    output:
+        nc=f"{RESULTS}/rotor/unbalance_passive.nc",
+        fig=f"{RESULTS}/rotor/unbalance_passive.{FMT}",
+    params:
+        **PASSIVE_ROTOR_PARAMS,
+        speeds=config["rotor"]["unbalance_speeds_rpm"],
+        cases=config["rotor"]["unbalance_cases"],
+        probe_node=config["rotor"]["probe_node"],
+    log:
+        f"{LOGS}/rotor/unbalance_passive.log",
+    benchmark:
+        f"{BENCH}/rotor/unbalance_passive.tsv"
+
+
+def rotor_passive_targets():
+    if not (ROTOR and PASSIVE_GRID):
+        return []
+    return [f"{RESULTS}/rotor/{k}_passive.nc" for k in ("campbell", "stability", "unbalance")]
+
+
+def rotor_extra_targets():
+    """The rotor outputs beyond the per-pressure studies: passive baseline, onset map."""
+    if not ROTOR:
+        return []
+    return rotor_passive_targets() + [f"{RESULTS}/rotor/onset_map.nc"]
+
+
+def rotor_onset_inputs(wildcards):
+    out = rotor_inputs(wildcards)
+    if PASSIVE_GRID:
+        out.update({f"passive_{b}": f for b, f in rotor_inputs_passive(wildcards).items()
+                    if b not in ("rotor", "loads")})
+    return out
+
+
+rule rotor_onset:
+    """Onset map: instability onset speed against the cross-coupling at the impellers, every case."""
+    input:
+        unpack(rotor_onset_inputs),
+    output:
+        nc=f"{RESULTS}/rotor/onset_map.nc",
+        fig=f"{RESULTS}/rotor/onset_map.{FMT}",
+    params:
+        **ROTOR_PARAMS,
+        onset=config["onset"],
+        passive=PASSIVE_GRID,
+        pressures_bar=[k / 100.0 for k in PRESSURES_KPA],
+    log:
+        f"{LOGS}/rotor/onset_map.log",
+    benchmark:
+        f"{BENCH}/rotor/onset_map.tsv"
+    conda:
+        "../envs/tpjb.yaml"
+    script:
+        "../scripts/rotor_onset.py"

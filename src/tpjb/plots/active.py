@@ -1,0 +1,64 @@
+"""Figures of the rotor cases compared: passive baseline, fixed pressures, scheduled pressure, closed loop.
+
+Each function takes the pipeline's rotor Datasets (:mod:`tpjb.export`) and returns a matplotlib Figure
+(Agg backend). Cases are labelled by the files' ``bearing_case`` attribute ("passive" for the bearing
+without holes, "0 bar" for open holes at zero gauge pressure, ...).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+import xarray as xr  # noqa: E402
+from matplotlib.figure import Figure  # noqa: E402
+
+
+def case_of(ds: xr.Dataset) -> str:
+    """The case label of a rotor-study file (``bearing_case``; older files: their pressure)."""
+    return str(ds.attrs.get("bearing_case") or f"{float(ds.attrs.get('p_inj_bar', 0.0)):g} bar")
+
+
+def case_style(case: str, k: int) -> dict:
+    """Line style of a case: the passive baseline black dashed, the others in colour order."""
+    if case == "passive":
+        return {"color": "k", "ls": "--"}
+    return {"color": f"C{k}", "ls": "-"}
+
+
+def onset_figure(ds: xr.Dataset, speed_range_rpm: Sequence[float] | None = None) -> Figure:
+    """Onset map: onset speed against cross-coupling per case (left) and the onset zones (right)."""
+    fig, (ax, az) = plt.subplots(1, 2, figsize=(10, 4), gridspec_kw={"width_ratios": [3, 2]})
+    q = ds["cross_coupling_n_m"].values
+    cases = [str(c) for c in ds["case"].values]
+    for k, c in enumerate(cases):
+        ax.plot(q / 1e6, ds["onset_speed_rpm"].sel(case=c).values, "o", ms=4, label=c,
+                **case_style(c, k))
+    qa = float(ds.attrs.get("wachel_q_a_n_m", np.nan))
+    if np.isfinite(qa):
+        ax.axvspan(qa / 1e6, 10 * qa / 1e6, color="0.85", zorder=0, label="Level I: q_A to 10 q_A")
+    if speed_range_rpm is not None:
+        ax.axhspan(*speed_range_rpm, color="C2", alpha=0.08, zorder=0, label="operating range")
+    ax.set_xlabel("cross-coupling at the impellers Q [MN/m]")
+    ax.set_ylabel("onset speed [rpm]")
+    ax.set_title("Instability onset (no marker: stable over the range)")
+    ax.legend(fontsize=8)
+    lo, hi = ds["onset_zone_low_rpm"].values, ds["onset_zone_high_rpm"].values
+    for k, c in enumerate(cases):
+        if np.isfinite(lo[k]):
+            az.barh(k, max(hi[k] - lo[k], 50.0), left=lo[k], color=case_style(c, k)["color"], alpha=0.6)
+        else:
+            az.text(float(ds["speed_rpm"].values[0]), k, "stable", va="center", fontsize=8)
+    az.set_yticks(range(len(cases)), cases)
+    az.set_xlim(float(ds["speed_rpm"].values[0]), float(ds["speed_rpm"].values[-1]))
+    az.set_xlabel("speed [rpm]")
+    az.set_title("Onset zone over the swept Q")
+    fig.tight_layout()
+    return fig
+
+
+__all__ = ["case_of", "case_style", "onset_figure"]

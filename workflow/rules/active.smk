@@ -1,0 +1,42 @@
+# Active lubrication: scheduled injection pressure (from the surrogate) and closed-loop control
+# (controller files) of the rotor on its bearings. See docs/active.md.
+
+
+def active_schedule_inputs(wildcards):
+    name = next(b for b in BEARINGS if config["bearings"][b]["rotor_nodes"])
+    out = {"rotor": repo_file(config["rotor"]["file"]), "loads": f"{RESULTS}/rotor/static_loads.json",
+           "bearing": repo_file(config["bearings"][name]["file"]),
+           "modal": [f"{RESULTS}/modal/{name}.nc"] if config["solver"]["modes_per_pad"] > 1 else [],
+           "influence": [f"{RESULTS}/thermal/{name}.nc"] if config["solver"]["physics"] == "ethd" else []}
+    out.update({f"surrogate_{b}": f"{RESULTS}/surrogate/{b}.nc" for b in BEARINGS
+                if config["bearings"][b]["rotor_nodes"]})
+    return out
+
+
+rule active_schedule:
+    """Injection pressure against speed minimising the unbalance amplitude, film limits honoured."""
+    input:
+        unpack(active_schedule_inputs),
+    output:
+        nc=f"{RESULTS}/active/schedule.nc",
+    params:
+        bearing_nodes=ROTOR_PARAMS["bearing_nodes"],
+        schedule=config["schedule"],
+        pressures_bar=[k / 100.0 for k in PRESSURES_KPA],
+        probe_node=config["rotor"]["probe_node"],
+        settings=lambda wc: bearing_params(next(b for b in BEARINGS if config["bearings"][b]["rotor_nodes"])),
+    log:
+        f"{LOGS}/active/schedule.log",
+    benchmark:
+        f"{BENCH}/active/schedule.tsv"
+    threads: 1
+    conda:
+        "../envs/tpjb.yaml"
+    script:
+        "../scripts/active_schedule.py"
+
+
+def active_targets():
+    if not ROTOR:
+        return []
+    return [f"{RESULTS}/active/schedule.nc"]
