@@ -243,6 +243,28 @@ properties:
         type: array
         items: {type: number, exclusiveMinimum: 0}
         default: [4500, 9000, 12000]
+  active:
+    description: >-
+      closed-loop active lubrication (active/closed_loop.nc): the rotor file's bearings solved
+      isothermally at mu(T_supply) (the control coefficients need the film state), each controller
+      file's loop closed and compared with its bias pressure held fixed
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      controllers:
+        description: controller files (docs/active.md); empty = no closed-loop stage
+        type: array
+        items: {type: string}
+        default: [config/controllers/pd-example.yaml, config/controllers/lqr-example.yaml]
+      speeds_rpm:
+        type: object
+        additionalProperties: false
+        default: {start: 3000, stop: 12000, num: 7}
+        properties:
+          start: {type: number, exclusiveMinimum: 0}
+          stop: {type: number, exclusiveMinimum: 0}
+          num: {type: integer, minimum: 2}
   figures:
     type: object
     additionalProperties: false

@@ -19,6 +19,7 @@ rule active_schedule:
         unpack(active_schedule_inputs),
     output:
         nc=f"{RESULTS}/active/schedule.nc",
+        fig=f"{RESULTS}/active/schedule.{FMT}",
     params:
         bearing_nodes=ROTOR_PARAMS["bearing_nodes"],
         schedule=config["schedule"],
@@ -39,4 +40,36 @@ rule active_schedule:
 def active_targets():
     if not ROTOR:
         return []
-    return [f"{RESULTS}/active/schedule.nc"]
+    out = [f"{RESULTS}/active/schedule.nc"]
+    if config["active"]["controllers"]:
+        out.append(f"{RESULTS}/active/closed_loop.nc")
+    return out
+
+
+rule active_closed_loop:
+    """Closed-loop active lubrication: least log decrement, unbalance amplitude and Level I Q0, per
+    controller file, against the fixed bias pressure."""
+    input:
+        rotor=repo_file(config["rotor"]["file"]) if ROTOR else [],
+        controllers=[repo_file(f) for f in config["active"]["controllers"]],
+    output:
+        nc=f"{RESULTS}/active/closed_loop.nc",
+        fig=f"{RESULTS}/active/closed_loop.{FMT}",
+    params:
+        speeds=config["active"]["speeds_rpm"],
+        mesh=config["solver"]["mesh"],
+        cavitation=config["solver"]["cavitation"],
+        case=config["schedule"]["case"],
+        probe_node=config["rotor"]["probe_node"],
+        nodes=config["onset"]["nodes"],
+        q_grid=config["onset"]["cross_coupling_n_m"],
+        n_modes=config["rotor"]["n_modes"],
+    log:
+        f"{LOGS}/active/closed_loop.log",
+    benchmark:
+        f"{BENCH}/active/closed_loop.tsv"
+    threads: 1
+    conda:
+        "../envs/tpjb.yaml"
+    script:
+        "../scripts/active_closed_loop.py"

@@ -16,6 +16,8 @@ logging.captureWarnings(True)
 log = logging.getLogger("active_schedule")
 
 from tpjb import database, export  # noqa: E402
+from tpjb.io.atomic import atomic_path  # noqa: E402
+from tpjb.plots.active import schedule_figure  # noqa: E402
 from tpjb.rotor.schedule import Constraint, optimal_schedule  # noqa: E402
 from tpjb.rotor.studies import (  # noqa: E402
     AMPLITUDE,
@@ -87,3 +89,5 @@ out = schedule_dataset(sch, {"unbalance_case": case, "probe_node": int(p.probe_n
                              "amplitude": "major-axis peak-to-peak at the probe, surrogate mean"},
                        confirm if confirm["speed_rpm"] else None)
 export.write_dataset(out, snakemake.output.nc)
+with atomic_path(snakemake.output.fig) as tmp:
+    schedule_figure(out, rf.speed_range_rpm).savefig(tmp, dpi=120)

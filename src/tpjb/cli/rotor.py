@@ -97,6 +97,9 @@ def add_parser(subparsers: Any) -> None:
                             "shift-invert (faster for big models)")
         q.add_argument("--out", default=None, help="JSON output file (default: stdout)")
         q.add_argument("--plot", default=None, metavar="FILE", help="write a figure (png, pdf, svg)")
+        q.add_argument("--controller", default=None, metavar="FILE",
+                       help="close an active-lubrication loop (controller file, docs/active.md) about its "
+                            "bias pressure; the active bearings must be bearing files solved isothermally")
 
     m = sub.add_parser("modes", help="damped modes against speed (Campbell diagram)")
     common(m)
@@ -128,6 +131,39 @@ def add_parser(subparsers: Any) -> None:
     s.add_argument("--level1-q-n-m", default="0:2e7:1e6",
                    help="cross-coupled stiffnesses start:stop:step or a,b,c [N/m]")
     s.set_defaults(func=run_stability)
+
+
+def _controller(args: argparse.Namespace, system: Any) -> Any:
+    """The ``--controller`` file's controller (None without it), checked against the rotor's supports."""
+    if getattr(args, "controller", None) is None:
+        return None
+    from tpjb.config.controller import load_controller
+    from tpjb.rotor.active import active_supports
+
+    ctl = load_controller(args.controller)
+    if args.reduced:
+        raise ConfigError("--controller", args.controller, "the closed loop needs the full coefficient sets: "
+                          "drop --reduced")
+    try:
+        idx = active_supports(system, ctl.bearings)
+    except ValueError as err:
+        raise ConfigError("--controller", args.controller, str(err)) from None
+    for i in idx:
+        m = system.supports[i].model
+        if not hasattr(m, "result") or getattr(m, "physics", None) != "isothermal":
+            raise ConfigError("--controller", args.controller,
+                              f"active bearing {system.supports[i].name!r} must be solved from its bearing "
+                              "file with isothermal physics (the control coefficients need the film state): "
+                              "use --physics isothermal and no --database/--surrogate for it")
+    return ctl
+
+
+def _controller_info(ctl: Any) -> dict[str, Any]:
+    v = ctl.valve
+    return {"name": ctl.name, "file": str(ctl.source), "bias_pressure_bar": ctl.p_bias_bar,
+            "law": type(ctl.law).__name__, "valve": {"order": v.order, "bandwidth_hz": v.bandwidth_hz,
+                                                     "gain": v.gain, "p_min_bar": v.p_min / 1e5,
+                                                     "p_max_bar": v.p_max / 1e5}}
 
 
 def _system(args: argparse.Namespace):
@@ -221,10 +257,16 @@ def run_modes(args: argparse.Namespace) -> int:
     speeds = parse_speeds(args.speeds_rpm)
     _check_outputs(args)
     rf, system = _system(args)
+    ctl = _controller(args, system)
+    if ctl is not None:
+        args.p_inj_bar = ctl.p_bias_bar
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
-        cm = _analysis(args, speeds, lambda: campbell(system, speeds, args.p_inj_bar, args.n_modes,
-                                                      reduced=args.reduced, method=args.eig))
+        if ctl is None:
+            cm = _analysis(args, speeds, lambda: campbell(system, speeds, args.p_inj_bar, args.n_modes,
+                                                          reduced=args.reduced, method=args.eig))
+        else:
+            cm = _analysis(args, speeds, lambda: _closed_campbell(system, speeds, ctl, args.n_modes))
     per = cm.per_speed
     n = cm.frequencies_hz.shape[1]      # n_modes, or one more where a near-degenerate pair would split
     least = [float(np.min(md.log_decrements[:n])) for md in per]
@@ -254,6 +296,8 @@ def run_modes(args: argparse.Namespace) -> int:
         "onset_speed_rpm": onset,
         "warnings": sorted({str(w.message) for w in caught}),
     }
+    if ctl is not None:
+        payload["controller"] = _controller_info(ctl)
     _write(payload, args.out)
     if args.plot:
         from tpjb.plots.rotor import campbell_figure
@@ -277,10 +321,18 @@ def run_unbalance(args: argparse.Namespace) -> int:
         system.rotor.index(probe)
     except ValueError as err:
         raise ConfigError("--probe-node", probe, str(err)) from None
+    ctl = _controller(args, system)
+    valves: dict[str, Any] = {}
+    if ctl is not None:
+        args.p_inj_bar = ctl.p_bias_bar
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
-        resp = _analysis(args, speeds, lambda: unbalance_response(system, speeds, case, probe, args.p_inj_bar,
-                                                                  reduced=args.reduced))
+        if ctl is None:
+            resp = _analysis(args, speeds, lambda: unbalance_response(system, speeds, case, probe,
+                                                                      args.p_inj_bar, reduced=args.reduced))
+        else:
+            resp, valves = _analysis(args, speeds,
+                                     lambda: _closed_unbalance(system, speeds, ctl, case, probe))
     rep = api617(resp, rf.speed_range_rpm, cap=not args.no_cap)
     payload = {
         **_common_info(rf, system, args), "p_inj_bar": args.p_inj_bar, "case": args.case,
@@ -305,6 +357,8 @@ def run_unbalance(args: argparse.Namespace) -> int:
         "api617_pass": rep.passes,
         "warnings": sorted({str(w.message) for w in caught}),
     }
+    if ctl is not None:
+        payload.update({"controller": _controller_info(ctl), **valves})
     _write(payload, args.out)
     if args.plot:
         from tpjb.plots.rotor import unbalance_figure
@@ -319,6 +373,9 @@ def run_stability(args: argparse.Namespace) -> int:
     from tpjb.rotor.modal import level_one, stability_map
 
     speeds = parse_speeds(args.speeds_rpm)
+    if args.controller is not None:
+        raise ConfigError("--controller", args.controller, "closes the loop for 'tpjb rotor modes' (least "
+                          "log decrement and onset speed) and 'tpjb rotor unbalance', not for 'stability'")
     pressures = parse_floats(args.p_inj_bar, "--p-inj-bar")
     q = None
     if args.level1_node is not None:
@@ -361,3 +418,27 @@ def run_stability(args: argparse.Namespace) -> int:
             p = Path(args.plot)
             save_figure(level_one_figure(lv, None), p.with_name(p.stem + "-level1" + p.suffix))
     return 0
+
+
+def _closed_campbell(system: Any, speeds: list[float], ctl: Any, n_modes: int) -> Any:
+    """Campbell diagram of the closed loop (modes tracked by shape as for the open loop)."""
+    from tpjb.rotor.active import closed_loop, solved_control
+    from tpjb.rotor.modal import track
+
+    control_for = solved_control(system)
+    return track([closed_loop(system, s, ctl, control_for).modes(n_modes + 4) for s in speeds], n_modes)
+
+
+def _closed_unbalance(system: Any, speeds: list[float], ctl: Any, case: Any, probe: int) -> tuple[Any, dict]:
+    """Closed-loop unbalance response at the probe and the valves' pressure amplitudes per speed."""
+    from tpjb.rotor.active import closed_loop, closed_loop_unbalance, solved_control
+    from tpjb.rotor.unbalance import UnbalanceResponse
+
+    control_for = solved_control(system)
+    rs = [closed_loop_unbalance(closed_loop(system, s, ctl, control_for), system, case, probe)
+          for s in speeds]
+    resp = UnbalanceResponse(speeds_rpm=np.asarray(speeds, float), probe_node=int(probe),
+                             X=np.array([r.X for r in rs]), Y=np.array([r.Y for r in rs]))
+    return resp, {"valve_pressure_amplitude_max_bar": [float(np.abs(r.pressure).max()) / 1e5 for r in rs],
+                  "valve_headroom_bar": [float(r.headroom.min()) / 1e5 for r in rs],
+                  "valve_saturated": [r.saturated for r in rs]}

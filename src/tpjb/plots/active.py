@@ -61,4 +61,56 @@ def onset_figure(ds: xr.Dataset, speed_range_rpm: Sequence[float] | None = None)
     return fig
 
 
-__all__ = ["case_of", "case_style", "onset_figure"]
+def closed_loop_figure(ds: xr.Dataset, speed_range_rpm: Sequence[float] | None = None) -> Figure:
+    """Closed loops against their fixed bias: least log decrement (left), probe amplitude (right)."""
+    fig, (ax, au) = plt.subplots(1, 2, figsize=(10, 4))
+    s = ds["speed_rpm"].values
+    for k, loop in enumerate(str(v) for v in ds["loop"].values):
+        style = {"color": "k", "ls": "--"} if loop.startswith("fixed") else {"color": f"C{k}", "ls": "-"}
+        r = ds.sel(loop=loop)
+        ax.plot(s, r["least_log_decrement"].values, marker="o", ms=3, label=loop, **style)
+        au.plot(s, r["amplitude_um"].values, marker="o", ms=3, label=loop, **style)
+        sat = r["saturated"].values.astype(bool)
+        if sat.any():
+            au.plot(s[sat], r["amplitude_um"].values[sat], "x", color="r", ms=8)
+    for a in (ax, au):
+        if speed_range_rpm is not None:
+            a.axvspan(*speed_range_rpm, color="0.92", zorder=0)
+        a.set_xlabel("speed [rpm]")
+    ax.axhline(0.0, color="k", lw=0.8)
+    ax.set_ylabel("least log decrement [-]")
+    ax.set_title("Damping of the least damped mode")
+    au.set_ylabel(f"amplitude at node {ds.attrs.get('probe_node', '?')} [um pk-pk]")
+    au.set_title(f"Unbalance '{ds.attrs.get('unbalance_case', '')}' (x: a valve saturates)")
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    return fig
+
+
+def schedule_figure(ds: xr.Dataset, speed_range_rpm: Sequence[float] | None = None) -> Figure:
+    """Scheduled pressure (left) and the probe amplitude at it against every fixed grid pressure (right)."""
+    fig, (ap, au) = plt.subplots(1, 2, figsize=(10, 4))
+    s = ds["speed_rpm"].values
+    ap.plot(s, ds["p_inj_opt_bar"].values, "o-", ms=3, color="C3")
+    ap.set_ylabel("scheduled injection pressure [bar]")
+    for k, p in enumerate(ds["p_inj_bar"].values):
+        ok = ds["feasible_fixed"].sel(p_inj_bar=p).values.astype(bool)
+        y = np.where(ok, ds["amplitude_fixed_um"].sel(p_inj_bar=p).values, np.nan)
+        au.plot(s, y, color=f"C{k}", label=f"fixed {p:g} bar (where within the limits)")
+    au.plot(s, ds["amplitude_opt_um"].values, "k--", lw=2, label="scheduled")
+    if "confirm_speed_rpm" in ds.coords:
+        au.plot(ds["confirm_speed_rpm"].values, ds["amplitude_direct_um"].values, "s", color="k", mfc="none",
+                label="direct bearing solve at the schedule")
+    for a in (ap, au):
+        if speed_range_rpm is not None:
+            a.axvspan(*speed_range_rpm, color="0.92", zorder=0)
+        a.set_xlabel("speed [rpm]")
+    au.set_ylabel("amplitude at the probe [um pk-pk]")
+    au.legend(fontsize=7)
+    ap.set_title(f"h_min >= {ds.attrs.get('h_min_limit_m', float('nan')) * 1e6:g} um less "
+                 f"{ds.attrs.get('k_sigma', 2):g} sigma")
+    fig.tight_layout()
+    return fig
+
+
+__all__ = ["case_of", "case_style", "onset_figure", "closed_loop_figure", "schedule_figure"]
