@@ -135,7 +135,7 @@ def rotor_extra_targets():
     """The rotor outputs beyond the per-pressure studies: passive baseline, onset map."""
     if not ROTOR:
         return []
-    return rotor_passive_targets() + [f"{RESULTS}/rotor/onset_map.nc"]
+    return rotor_passive_targets() + [f"{RESULTS}/rotor/onset_map.nc", f"{RESULTS}/rotor/modes_compared.nc"]
 
 
 def rotor_onset_inputs(wildcards):
@@ -166,3 +166,29 @@ rule rotor_onset:
         "../envs/tpjb.yaml"
     script:
         "../scripts/rotor_onset.py"
+
+
+rule rotor_modes_compared:
+    """Fig. 11 as physical modes: damping ratio of the mode approaching instability and of the mode the
+    unbalance excites, identified by shape against the passive baseline, for every case."""
+    input:
+        unpack(rotor_onset_inputs),
+        onset=f"{RESULTS}/rotor/onset_map.nc",
+    output:
+        nc=f"{RESULTS}/rotor/modes_compared.nc",
+        fig=f"{RESULTS}/rotor/modes_compared.{FMT}",
+    params:
+        **ROTOR_PARAMS,
+        passive=PASSIVE_GRID,
+        pressures_bar=[k / 100.0 for k in PRESSURES_KPA],
+        nodes=config["onset"]["nodes"],
+        case=config["schedule"]["case"],
+        speeds=config["rotor"]["campbell_speeds_rpm"],
+    log:
+        f"{LOGS}/rotor/modes_compared.log",
+    benchmark:
+        f"{BENCH}/rotor/modes_compared.tsv"
+    conda:
+        "../envs/tpjb.yaml"
+    script:
+        "../scripts/rotor_modes_compared.py"

@@ -14,6 +14,7 @@ logging.captureWarnings(True)  # warnings (extrapolation, starvation...) into th
 
 from tpjb import __version__, database  # noqa: E402
 from tpjb.io.atomic import write_text_atomic  # noqa: E402
+from tpjb.rotor import claims  # noqa: E402
 
 inp, par = snakemake.input, snakemake.params
 res = Path(par.results)
@@ -146,6 +147,9 @@ if inp.rotor:
     L.append("")
 else:
     L += ["## Rotor studies", "", "Not run: `rotor.file` is not configured.", ""]
+
+L += claims.cases_markdown([*inp.passive, *inp.active, *inp.rotor], inp.databases,
+                           fmt=cfg["figures"]["format"], case=cfg["schedule"]["case"], rel=rel)
 
 L += ["## Validation against the literature", "", f"See [validation/summary.md]({rel(inp.literature)}) "
       "and [validation/summary.csv](validation/summary.csv).", ""]

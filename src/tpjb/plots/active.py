@@ -113,4 +113,24 @@ def schedule_figure(ds: xr.Dataset, speed_range_rpm: Sequence[float] | None = No
     return fig
 
 
-__all__ = ["case_of", "case_style", "onset_figure", "closed_loop_figure", "schedule_figure"]
+def modes_compared_figure(ds: xr.Dataset, speed_range_rpm: Sequence[float] | None = None) -> Figure:
+    """Damping ratio against speed of the two physical modes (one panel each), every case."""
+    kinds = [str(k) for k in ds["kind"].values]
+    fig, axes = plt.subplots(1, len(kinds), figsize=(5 * len(kinds), 4), squeeze=False)
+    s = ds["speed_rpm"].values
+    for ax, kind in zip(axes[0], kinds, strict=True):
+        for k, c in enumerate(str(v) for v in ds["case"].values):
+            ax.plot(s, ds["damping_ratio"].sel(kind=kind, case=c).values, marker="o", ms=3, label=c,
+                    **case_style(c, k))
+        if speed_range_rpm is not None:
+            ax.axvspan(*speed_range_rpm, color="0.92", zorder=0)
+        ax.set_xlabel("speed [rpm]")
+        ax.set_ylabel("damping ratio [-]")
+        ax.set_title(kind.replace("_", " ") + f" (by MAC vs {ds.attrs.get('reference_case', '')})")
+        ax.legend(fontsize=8)
+    fig.tight_layout()
+    return fig
+
+
+__all__ = ["modes_compared_figure", "case_of", "case_style", "onset_figure", "closed_loop_figure",
+           "schedule_figure"]

@@ -21,7 +21,7 @@ import xarray as xr
 from tpjb.rotor.bearings import ConstantBearing, Support
 from tpjb.rotor.schedule import Prediction, Predictor, Schedule
 from tpjb.rotor.system import RotorSystem
-from tpjb.rotor.unbalance import Unbalance, unbalance_response
+from tpjb.rotor.unbalance import Unbalance, unbalance_response, unbalance_shape
 
 #: Name of the objective quantity of :func:`schedule_predictor` [µm peak-to-peak].
 AMPLITUDE = "amplitude_um"
@@ -238,6 +238,87 @@ def closed_loop_study(system: RotorSystem, controllers: Sequence[Any], speeds_rp
     ds.attrs = {"title": "tpjb closed-loop active lubrication", "q0_speed_rpm": float(q0_speed_rpm),
                 "cross_coupling_nodes": ", ".join(str(n) for n in nodes), "probe_node": int(probe_node)}
     return ds
-__all__ = ["AMPLITUDE", "CachedSurrogate", "schedule_predictor", "amplitude_with_coefficients",
+#: The two physical modes compared across cases by :func:`compare_modes`.
+MODE_KINDS = ("approaching_instability", "unbalance_excited")
+
+
+def reference_modes(system: RotorSystem, speed_rpm: float, p_inj_bar: float, *,
+                    unbalances: Sequence[Unbalance], nodes: Sequence[int], q_ref_n_m: float,
+                    n_modes: int = 8) -> tuple[Any, list[int]]:
+    """The reference case's modes at one speed and the indices of its two physical modes.
+
+    * approaching instability: the forward mode that the destabilising cross-coupling ``q_ref_n_m``
+      (shared by ``nodes``) leaves least damped, found back among the modes without it by shape (MAC);
+    * unbalance excited: the forward mode whose shape best matches (MAC) the operating deflection
+      shape of the steady response to ``unbalances`` at this speed.
+    """
+    from tpjb.rotor.identify import mac_matrix, shape_coordinates
+    from tpjb.rotor.modal import damped_modes
+    from tpjb.rotor.onset import system_modes
+
+    md = damped_modes(system.matrices(speed_rpm, p_inj_bar), n_modes)
+    fw = np.flatnonzero(np.array(md.whirl) == "forward")
+    if fw.size == 0:
+        raise ValueError(f"no forward mode among the {len(md)} lowest modes at {speed_rpm:g} rpm")
+    idx = shape_coordinates(md.shapes.shape[1])
+    mq = system_modes(system, nodes, p_inj_bar, n_modes=n_modes)(speed_rpm, q_ref_n_m)
+    fq = np.flatnonzero(np.array(mq.whirl) == "forward")
+    j = fq[int(np.argmin(mq.log_decrements[fq]))] if fq.size else int(np.argmin(mq.log_decrements))
+    inst = fw[int(np.argmax(mac_matrix(mq.shapes[j, idx], md.shapes[fw][:, idx])[0]))]
+    ods = unbalance_shape(system, speed_rpm, unbalances, p_inj_bar)
+    unb = fw[int(np.argmax(mac_matrix(ods[idx], md.shapes[fw][:, idx])[0]))]
+    return md, [int(inst), int(unb)]
+
+
+def compare_modes(cases: Mapping[str, tuple[RotorSystem, float]], reference: str,
+                  speeds_rpm: Sequence[float], *, unbalances: Sequence[Unbalance], nodes: Sequence[int],
+                  q_ref_n_m: float, n_modes: int = 8) -> xr.Dataset:
+    """Damping ratio and frequency of the two physical modes (:data:`MODE_KINDS`) in every case, each
+    identified by shape (MAC) against the reference case's mode at the same speed
+    (:func:`reference_modes`).
+
+    Parameters
+    ----------
+    cases : case name → (rotor system, injection pressure [bar] for its bearings)
+    reference : the case the modes are defined in (the passive baseline)
+
+    Returns
+    -------
+    Dataset over (``kind``, ``case``, ``speed_rpm``): ``damping_ratio``, ``frequency_hz``, ``mac``
+    (NaN where no mode of the case matches with MAC ≥ 0.5).
+    """
+    from tpjb.rotor.identify import match_modes, subset
+    from tpjb.rotor.modal import damped_modes
+
+    names = list(cases)
+    sp = np.asarray(speeds_rpm, float)
+    shape = (len(MODE_KINDS), len(names), sp.size)
+    zeta, freq, mac = (np.full(shape, np.nan) for _ in range(3))
+    rs, rp = cases[reference]
+    for k, s in enumerate(sp):
+        md0, picks = reference_modes(rs, float(s), rp, unbalances=unbalances, nodes=nodes,
+                                     q_ref_n_m=q_ref_n_m, n_modes=n_modes)
+        for c, name in enumerate(names):
+            sys_c, p_c = cases[name]
+            md = md0 if name == reference else damped_modes(sys_c.matrices(float(s), p_c), n_modes + 4)
+            for i, pick in enumerate(picks):
+                m = match_modes(subset(md0, [pick]), md)
+                zeta[i, c, k] = m.select(md, "damping_ratios")[0]
+                freq[i, c, k] = m.select(md, "frequencies_hz")[0]
+                mac[i, c, k] = m.mac[0]
+    dims = ("kind", "case", "speed_rpm")
+    ds = xr.Dataset({"damping_ratio": _var(dims, zeta, "1", "modal damping ratio"),
+                     "frequency_hz": _var(dims, freq, "Hz", "damped natural frequency"),
+                     "mac": _var(dims, mac, "1", "MAC against the reference case's mode")},
+                    coords={"kind": ("kind", np.array(MODE_KINDS, dtype=str)),
+                            "case": ("case", np.array(names, dtype=str)),
+                            "speed_rpm": ("speed_rpm", sp, {"units": "1/min", "long_name": "rotor speed"})})
+    ds.attrs = {"title": "tpjb physical modes compared across cases", "reference_case": reference,
+                "q_ref_n_m": float(q_ref_n_m), "cross_coupling_nodes": ", ".join(str(n) for n in nodes)}
+    return ds
+
+
+__all__ = ["AMPLITUDE", "MODE_KINDS", "reference_modes", "compare_modes", "CachedSurrogate",
+           "schedule_predictor", "amplitude_with_coefficients",
            "schedule_dataset",
            "closed_loop_study"]

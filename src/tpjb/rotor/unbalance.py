@@ -95,21 +95,28 @@ def unbalance_response(system: RotorSystem, speeds_rpm: Sequence[float], unbalan
     X = np.zeros(sp.size, complex)
     Y = np.zeros(sp.size, complex)
     for k, s in enumerate(sp):
-        w = s * RPM
-        if w == 0.0:              # no unbalance force at standstill: no response
-            continue
-        sm = system.matrices(s, p_inj_bar, reduced=reduced)
-        F = np.zeros(sm.M.shape[0], complex)
-        f_rot = np.zeros(rot.n_dofs, complex)
-        for u in unbalances:
-            a = u.magnitude * w**2 * np.exp(1j * u.phase)
-            f_rot[rot.dof(u.node, "x")] += a
-            f_rot[rot.dof(u.node, "y")] += -1j * a
-        F[: sm.n_rotor] = sm.T.T @ f_rot
-        Q = np.linalg.solve(sm.impedance(1j * w), F)
-        q = sm.rotor_shape(Q)
+        q = unbalance_shape(system, float(s), unbalances, p_inj_bar, reduced=reduced)
         X[k], Y[k] = q[px], q[py]
     return UnbalanceResponse(speeds_rpm=sp, probe_node=int(probe_node), X=X, Y=Y)
+
+
+def unbalance_shape(system: RotorSystem, speed_rpm: float, unbalances: Sequence[Unbalance],
+                    p_inj_bar: float = 0.0, *, reduced: bool = False) -> np.ndarray:
+    """Complex amplitudes of every rotor coordinate (the operating deflection shape) in the steady
+    synchronous response to the unbalances at one speed [m, rad]; zero at standstill."""
+    rot = system.rotor
+    w = speed_rpm * RPM
+    if w == 0.0:              # no unbalance force at standstill: no response
+        return np.zeros(rot.n_dofs, complex)
+    sm = system.matrices(speed_rpm, p_inj_bar, reduced=reduced)
+    F = np.zeros(sm.M.shape[0], complex)
+    f_rot = np.zeros(rot.n_dofs, complex)
+    for u in unbalances:
+        a = u.magnitude * w**2 * np.exp(1j * u.phase)
+        f_rot[rot.dof(u.node, "x")] += a
+        f_rot[rot.dof(u.node, "y")] += -1j * a
+    F[: sm.n_rotor] = sm.T.T @ f_rot
+    return sm.rotor_shape(np.linalg.solve(sm.impedance(1j * w), F))
 
 
 def api_limit_um(max_continuous_rpm: float, cap: bool = True) -> float:
