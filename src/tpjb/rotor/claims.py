@@ -223,6 +223,29 @@ def closed_loop_markdown(cl: xr.Dataset, fmt: str) -> list[str]:
     return L + ["", f"![closed loop](active/closed_loop.{fmt})", ""]
 
 
+def criticals_markdown(files: Mapping[str, str], case: str) -> list[str]:
+    """Campbell critical speeds against the unbalance case's response peaks, per bearing case (gap in %)."""
+    L = [f"Campbell critical speeds (forward and mixed 1× crossings, AF ≥ 2.5) against the '{case}' response "
+         "peaks:", "", "| case | critical speeds [rpm] | response peaks [rpm] | largest gap [%] |",
+         "|---|---|---|---|"]
+    for name, f in sorted(files.items()):
+        if not name.startswith("campbell_"):
+            continue
+        cb = read_result(f)
+        label = cb.attrs.get("bearing_case") or f"{cb.attrs.get('p_inj_bar', 0):g} bar"
+        ub = read_result(files.get(name.replace("campbell_", "unbalance_")))
+        crit = np.atleast_1d(cb.attrs.get("critical_speeds_rpm", np.array([]))).astype(float)
+        peaks = []
+        if ub is not None:
+            text = str(ub.attrs.get(f"{case}_critical_speeds_rpm", "none"))
+            peaks = [float(v) for v in text.split(",")] if text != "none" else []
+        gaps = [100 * min(abs(p - c) for c in crit) / p for p in peaks] if crit.size else []
+        cs = ", ".join(f"{c:.0f}" for c in crit) or "none"
+        ps = ", ".join(f"{p:.0f}" for p in peaks) or "none"
+        L.append(f"| {label} | {cs} | {ps} | {f'{max(gaps):.1f}' if gaps else '—'} |")
+    return L + [""]
+
+
 def cases_markdown(paths: list[str], databases: list[str], *, fmt: str, case: str | None,
                    rel: object) -> list[str]:
     """The report's sections on the paper's claims and on active lubrication (empty without their files).
@@ -250,6 +273,7 @@ def cases_markdown(paths: list[str], databases: list[str], *, fmt: str, case: st
          "zero gauge pressure, which vents the film. Each verdict follows the rule stated in the claim; the "
          "last column names what the conclusion depends on where tpjb differs.", ""]
     L += claims_markdown(rows) + [""]
+    L += criticals_markdown(files, case)
     for name, what in (("onset_map", "Onset map: onset speed against the cross-coupling at the impellers, "
                         "and each case's onset zone"),
                        ("modes_compared", "The two physical modes (matched by shape to the passive case): "
@@ -268,6 +292,6 @@ def cases_markdown(paths: list[str], databases: list[str], *, fmt: str, case: st
     return L
 
 
-__all__ = ["cases_markdown", "schedule_markdown", "closed_loop_markdown", "Claim", "peak", "unbalance_claims",
-           "onset_claim", "damping_claims", "bearing_claims",
-           "active_claim", "claims_markdown", "read_result"]
+__all__ = ["criticals_markdown", "cases_markdown", "schedule_markdown", "closed_loop_markdown", "Claim",
+           "peak", "unbalance_claims", "onset_claim", "damping_claims", "bearing_claims", "active_claim",
+           "claims_markdown", "read_result"]
