@@ -35,11 +35,12 @@ with xr.open_dataset(snakemake.input.onset) as om:
     q = om["cross_coupling_n_m"].values
     finite = np.flatnonzero(np.isfinite(row) & (q > 0))
     q_ref = float(q[finite[0]] if finite.size else q.max())      # the least Q with an onset in range
+    s_on = float(row[finite[0]]) if finite.size else float(om["speed_rpm"].values[-1])
 case = p.case or rf.unbalance[0].name
 sp = p.speeds
 speeds = np.linspace(sp["start"], sp["stop"], sp["num"])
 ds = compare_modes(cases, reference, speeds, unbalances=rf.case(case), nodes=p.nodes, q_ref_n_m=q_ref,
-                   n_modes=p.n_modes)
+                   onset_speed_rpm=s_on, n_modes=p.n_modes)
 ds.attrs.update({"operating_speed_min_rpm": float(rf.speed_range_rpm[0]),
                  "operating_speed_max_rpm": float(rf.speed_range_rpm[1]), "unbalance_case": case,
                  "rotor_file": snakemake.input.rotor, "coefficients": p.coefficients})

@@ -242,40 +242,48 @@ def closed_loop_study(system: RotorSystem, controllers: Sequence[Any], speeds_rp
 MODE_KINDS = ("approaching_instability", "unbalance_excited")
 
 
-def reference_modes(system: RotorSystem, speed_rpm: float, p_inj_bar: float, *,
-                    unbalances: Sequence[Unbalance], nodes: Sequence[int], q_ref_n_m: float,
-                    n_modes: int = 8) -> tuple[Any, list[int]]:
-    """The reference case's modes at one speed and the indices of its two physical modes.
+def reference_shapes(system: RotorSystem, p_inj_bar: float, speeds_rpm: Sequence[float], *,
+                     unbalances: Sequence[Unbalance], nodes: Sequence[int], q_ref_n_m: float,
+                     onset_speed_rpm: float, n_modes: int = 8) -> np.ndarray:
+    """The two physical modes' shapes (2, n_dofs) in the reference case, each fixed once:
 
-    * approaching instability: the forward mode that the destabilising cross-coupling ``q_ref_n_m``
-      (shared by ``nodes``) leaves least damped, found back among the modes without it by shape (MAC);
-    * unbalance excited: the forward mode whose shape best matches (MAC) the operating deflection
-      shape of the steady response to ``unbalances`` at this speed.
+    * approaching instability: the least damped forward (or mixed) mode at ``onset_speed_rpm`` with the
+      destabilising cross-coupling ``q_ref_n_m`` shared by ``nodes`` (the mode that goes unstable);
+    * unbalance excited: the operating deflection shape of the steady response to ``unbalances`` at
+      the speed of its largest probe-independent amplitude (the norm of the translations) on the grid.
     """
-    from tpjb.rotor.identify import mac_matrix, shape_coordinates
-    from tpjb.rotor.modal import damped_modes
+    from tpjb.rotor.identify import shape_coordinates
     from tpjb.rotor.onset import system_modes
 
-    md = damped_modes(system.matrices(speed_rpm, p_inj_bar), n_modes)
-    fw = np.flatnonzero(np.array(md.whirl) == "forward")
-    if fw.size == 0:
-        raise ValueError(f"no forward mode among the {len(md)} lowest modes at {speed_rpm:g} rpm")
-    idx = shape_coordinates(md.shapes.shape[1])
-    mq = system_modes(system, nodes, p_inj_bar, n_modes=n_modes)(speed_rpm, q_ref_n_m)
-    fq = np.flatnonzero(np.array(mq.whirl) == "forward")
+    mq = system_modes(system, nodes, p_inj_bar, n_modes=n_modes)(float(onset_speed_rpm), q_ref_n_m)
+    fq = np.flatnonzero(np.array(mq.whirl) != "backward")
     j = fq[int(np.argmin(mq.log_decrements[fq]))] if fq.size else int(np.argmin(mq.log_decrements))
-    inst = fw[int(np.argmax(mac_matrix(mq.shapes[j, idx], md.shapes[fw][:, idx])[0]))]
-    ods = unbalance_shape(system, speed_rpm, unbalances, p_inj_bar)
-    unb = fw[int(np.argmax(mac_matrix(ods[idx], md.shapes[fw][:, idx])[0]))]
-    return md, [int(inst), int(unb)]
+    ods = [unbalance_shape(system, float(s), unbalances, p_inj_bar) for s in speeds_rpm]
+    idx = shape_coordinates(ods[0].size)
+    k = int(np.argmax([np.linalg.norm(q[idx]) for q in ods]))
+    u = ods[k] / np.linalg.norm(ods[k])
+    return np.vstack([mq.shapes[j], u])
+
+
+def pick_modes(md: Any, shapes: np.ndarray) -> list[int]:
+    """Index in ``md`` of the forward (or mixed) mode of largest MAC with each reference shape."""
+    from tpjb.rotor.identify import mac_matrix, shape_coordinates
+
+    fw = np.flatnonzero(np.array(md.whirl) != "backward")
+    if fw.size == 0:
+        raise ValueError(f"no forward mode among the {len(md)} lowest modes at {md.speed_rpm:g} rpm")
+    idx = shape_coordinates(md.shapes.shape[1])
+    mac = mac_matrix(shapes[:, idx], md.shapes[fw][:, idx])
+    return [int(fw[int(np.argmax(row))]) for row in mac]
 
 
 def compare_modes(cases: Mapping[str, tuple[RotorSystem, float]], reference: str,
                   speeds_rpm: Sequence[float], *, unbalances: Sequence[Unbalance], nodes: Sequence[int],
-                  q_ref_n_m: float, n_modes: int = 8) -> xr.Dataset:
+                  q_ref_n_m: float, onset_speed_rpm: float, n_modes: int = 8) -> xr.Dataset:
     """Damping ratio and frequency of the two physical modes (:data:`MODE_KINDS`) in every case, each
-    identified by shape (MAC) against the reference case's mode at the same speed
-    (:func:`reference_modes`).
+    identified by shape (MAC): in the reference case, at each speed, the mode closest to the fixed shape
+    of :func:`reference_shapes`; in every other case, the mode closest to that reference mode at the
+    same speed (:func:`tpjb.rotor.identify.match_modes`).
 
     Parameters
     ----------
@@ -295,9 +303,11 @@ def compare_modes(cases: Mapping[str, tuple[RotorSystem, float]], reference: str
     shape = (len(MODE_KINDS), len(names), sp.size)
     zeta, freq, mac = (np.full(shape, np.nan) for _ in range(3))
     rs, rp = cases[reference]
+    shapes = reference_shapes(rs, rp, sp, unbalances=unbalances, nodes=nodes, q_ref_n_m=q_ref_n_m,
+                              onset_speed_rpm=onset_speed_rpm, n_modes=n_modes)
     for k, s in enumerate(sp):
-        md0, picks = reference_modes(rs, float(s), rp, unbalances=unbalances, nodes=nodes,
-                                     q_ref_n_m=q_ref_n_m, n_modes=n_modes)
+        md0 = damped_modes(rs.matrices(float(s), rp), n_modes)
+        picks = pick_modes(md0, shapes)
         for c, name in enumerate(names):
             sys_c, p_c = cases[name]
             md = md0 if name == reference else damped_modes(sys_c.matrices(float(s), p_c), n_modes + 4)
@@ -314,11 +324,12 @@ def compare_modes(cases: Mapping[str, tuple[RotorSystem, float]], reference: str
                             "case": ("case", np.array(names, dtype=str)),
                             "speed_rpm": ("speed_rpm", sp, {"units": "1/min", "long_name": "rotor speed"})})
     ds.attrs = {"title": "tpjb physical modes compared across cases", "reference_case": reference,
-                "q_ref_n_m": float(q_ref_n_m), "cross_coupling_nodes": ", ".join(str(n) for n in nodes)}
+                "q_ref_n_m": float(q_ref_n_m), "reference_onset_speed_rpm": float(onset_speed_rpm),
+                "cross_coupling_nodes": ", ".join(str(n) for n in nodes)}
     return ds
 
 
-__all__ = ["AMPLITUDE", "MODE_KINDS", "reference_modes", "compare_modes", "CachedSurrogate",
+__all__ = ["AMPLITUDE", "MODE_KINDS", "reference_shapes", "pick_modes", "compare_modes", "CachedSurrogate",
            "schedule_predictor", "amplitude_with_coefficients",
            "schedule_dataset",
            "closed_loop_study"]
