@@ -260,7 +260,7 @@ properties:
       speeds_rpm:
         type: object
         additionalProperties: false
-        default: {start: 3000, stop: 12000, num: 7}
+        default: {start: 3000, stop: 12000, num: 5}
         properties:
           start: {type: number, exclusiveMinimum: 0}
           stop: {type: number, exclusiveMinimum: 0}

@@ -431,7 +431,8 @@ def active_supports(system: RotorSystem, names: Sequence[str] | None) -> list[in
 
 def closed_loop(system: RotorSystem, speed_rpm: float, controller,
                 control_for: Callable[[int, float, float, float], ControlCoefficients],
-                extra: Sequence[tuple[int, BearingCoefficients]] = ()) -> ClosedLoop:
+                extra: Sequence[tuple[int, BearingCoefficients]] = (),
+                designs: dict | None = None) -> ClosedLoop:
     """The closed loop of a controller (:class:`tpjb.config.controller.Controller`) at one speed.
 
     Parameters
@@ -444,6 +445,8 @@ def closed_loop(system: RotorSystem, speed_rpm: float, controller,
         the support's solved result)
     extra : additional (node, coefficients) in the plant only, e.g. destabilising cross-coupling
         (the LQR is designed on the nominal model)
+    designs : a cache of LQR designs per (speed, controller): the design does not depend on
+        ``extra``, so a sweep over cross-coupling at one speed solves one Riccati equation
     """
     p_bar = controller.p_bias / 1e5
     coefs = system.coefficients(speed_rpm, p_bar)
@@ -460,6 +463,9 @@ def closed_loop(system: RotorSystem, speed_rpm: float, controller,
     law = controller.law
     if hasattr(law, "kp"):
         return ClosedLoop(plant, pd_gain(plant, law.kp, law.kd))
+    key = (float(speed_rpm), id(controller))
+    if designs is not None and key in designs:
+        return ClosedLoop(plant, lqr_feedback(plant, designs[key]))
     w = None if law.design_frequency_hz is None else 2 * np.pi * law.design_frequency_hz
     sm_r = system.matrices(speed_rpm, p_bar, reduced=True, frequency=w, coefficients=coefs)
     design_bearings = []
@@ -469,7 +475,10 @@ def closed_loop(system: RotorSystem, speed_rpm: float, controller,
                                               controller.valve, controller.p_bias))
     design = active_plant(sm_r, design_bearings)
     Q, R = state_weights(design, law.displacement_scale, law.velocity_scale, law.pressure_scale)
-    return ClosedLoop(plant, lqr_feedback(plant, lqr_gain(design, Q, R)))
+    lqr = lqr_gain(design, Q, R)
+    if designs is not None:
+        designs[key] = lqr
+    return ClosedLoop(plant, lqr_feedback(plant, lqr))
 
 
 def solved_control(system: RotorSystem) -> Callable[[int, float, float, float], ControlCoefficients]:
@@ -510,10 +519,11 @@ def closed_loop_modes(system: RotorSystem, controller,
                       nodes: Sequence[int], n_modes: int | None = 8) -> Callable[[float, float], Modes]:
     """``modes(speed_rpm, q_n_m)`` of the closed loop, Q shared by ``nodes`` (:mod:`tpjb.rotor.onset`)."""
     nodes = list(nodes)
+    designs: dict = {}
 
     def modes(speed_rpm: float, q_n_m: float) -> Modes:
         extra = [(nd, cross_coupling(q_n_m / len(nodes))) for nd in nodes]
-        return closed_loop(system, speed_rpm, controller, control_for, extra).modes(n_modes)
+        return closed_loop(system, speed_rpm, controller, control_for, extra, designs).modes(n_modes)
 
     return modes
 

@@ -199,6 +199,7 @@ def closed_loop_study(system: RotorSystem, controllers: Sequence[Any], speeds_rp
     shape = (len(rows), sp.size)
     delta, freq, amp = np.full(shape, np.nan), np.full(shape, np.nan), np.full(shape, np.nan)
     pmax, sat = np.zeros(shape), np.zeros(shape, np.int8)
+    designs: dict = {}
     for j, s in enumerate(sp):
         for i, b in enumerate(biases):
             md = damped_modes(system.matrices(float(s), b), n_modes)
@@ -207,7 +208,7 @@ def closed_loop_study(system: RotorSystem, controllers: Sequence[Any], speeds_rp
             r0 = unbalance_response(system, [float(s)], unbalances, probe_node, b)
             amp[i, j] = r0.amplitude_pkpk[0] * 1e6
         for i, c in enumerate(controllers, start=len(biases)):
-            loop = closed_loop(system, float(s), c, control_for)
+            loop = closed_loop(system, float(s), c, control_for, designs=designs)
             md = loop.modes(n_modes)
             k = int(np.argmin(md.log_decrements))
             delta[i, j], freq[i, j] = md.log_decrements[k], md.frequencies_hz[k]
