@@ -28,3 +28,12 @@ figures:
   field_speeds_rpm: [4500]
 debug:
   fail_points: [[9000, 40]]
+active:                          # the closed-loop stage at two speeds, PD only (an LQR design is a Riccati solve)
+  controllers: [config/controllers/pd-example.yaml]
+  speeds_rpm: {start: 4500, stop: 9000, num: 2}
+schedule:
+  speeds_rpm: {start: 4500, stop: 9000, num: 4}
+  confirm_speeds_rpm: [6000]
+onset:
+  speeds_rpm: {start: 4500, stop: 9000, num: 4}
+  cross_coupling_n_m: [0, 1.0e+7, 4.0e+7]

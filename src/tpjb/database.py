@@ -312,9 +312,24 @@ def solve_point_dataset(bearing_file: str | Path, *, speed_rpm: float, p_inj_bar
              time.perf_counter() - t0)
     fields = fields_dataarrays(getattr(res, "fields", None))
     ds = point_dataset(result, speed_rpm=speed_rpm, p_inj_bar=p_inj_bar, attrs=attrs, fields=fields)
+    if bool(ds.attrs["converged"]) and physics == "isothermal" and bearing.injection is not None:
+        ds["B_inj_full"] = control_dataarray(res, viscosity_pa_s, extra.get("basis"))
     if result.get("warnings"):
         ds.attrs["warnings"] = "; ".join(str(w) for w in result["warnings"])
     return ds
+
+
+def control_dataarray(result: Any, viscosity_pa_s: float | None, basis: Any = None) -> xr.DataArray:
+    """``B_inj_full`` (dof_row, pad) of an isothermal result: ∂Q_i/∂P_inj,k at fixed coordinates
+    [N/Pa; N m/Pa for the tilt rows] (:func:`tpjb.bearing.control.control_coefficients`)."""
+    from tpjb.bearing.control import control_coefficients
+
+    cc = control_coefficients(result, viscosity_pa_s=viscosity_pa_s, basis=basis)
+    return xr.DataArray(cc.B, dims=["dof_row", "pad"],
+                        coords={"dof_row": list(cc.dofs), "pad": np.arange(1, cc.n_pads + 1)},
+                        attrs={"units": "N Pa-1",
+                               "long_name": "film force (or pad moment, N m Pa-1) per unit injection "
+                                            "pressure of each pad, at fixed coordinates"})
 
 
 def _solver() -> Callable[..., Any]:

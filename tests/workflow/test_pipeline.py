@@ -91,6 +91,41 @@ def test_surrogate_held_out_table(workdir):
     assert any(line.startswith('"K_reduced[x,x]"') or line.startswith("K_reduced[x,x]") for line in lines[1:])
 
 
+def test_passive_baseline_onset_map_schedule_and_closed_loop(workdir):
+    """The bearing without holes is stiffer than open holes at 0 bar (the film vents into them) and
+    injects nothing; the onset speed never rises with cross-coupling; the schedule is never worse than
+    the best fixed pressure and keeps h_min above its limit; the report answers the paper's claims."""
+    res = workdir / "results"
+    with xr.open_dataset(res / "database/bearing2_passive.nc") as pv, \
+            xr.open_dataset(res / "database/bearing2.nc") as db:
+        assert pv.attrs["bearing_case"] == "passive" and pv.sizes["p_inj_bar"] == 1
+        assert float(pv["flow_injected"].sel(speed_rpm=4500).max()) == 0.0
+        k_p = float(pv["K_reduced"].sel(speed_rpm=4500, row="x", col="x").squeeze())
+        k_0 = float(db["K_reduced"].sel(speed_rpm=4500, p_inj_bar=0, row="x", col="x"))
+        assert k_p > 1.3 * k_0
+    for k in ("campbell", "stability", "unbalance"):
+        with xr.open_dataset(res / f"rotor/{k}_passive.nc") as ds:
+            assert ds.attrs["bearing_case"] == "passive"
+    with xr.open_dataset(res / "rotor/onset_map.nc") as om:
+        assert om["case"].values.tolist() == ["passive", "0 bar", "40 bar"]
+        assert om["onset_speed_rpm"].dims == ("case", "cross_coupling_n_m")
+        assert om["monotone"].values.tolist() == [1, 1, 1]
+    with xr.open_dataset(res / "rotor/modes_compared.nc") as mc:
+        assert np.allclose(mc["mac"].sel(case="passive").values, 1.0)
+    with xr.open_dataset(res / "active/schedule.nc") as sch:
+        for key in ("p_inj_opt_bar", "amplitude_opt_um", "amplitude_fixed_um", "h_min_opt_m"):
+            assert key in sch, key
+        best, opt = sch["amplitude_best_fixed_um"].values, sch["amplitude_opt_um"].values
+        ok = np.isfinite(best)
+        assert np.all(opt[ok] <= best[ok] * (1 + 1e-9))
+        assert np.nanmin(sch["h_min_opt_m"].values) >= sch.attrs["h_min_limit_m"]
+        assert sch.attrs["p_inj_max_bar"] == 40.0
+    with xr.open_dataset(res / "active/closed_loop.nc") as cl:
+        assert cl["loop"].values.tolist() == ["fixed 20 bar", "pd-example"]
+    report = (res / "report.md").read_text()
+    assert "The paper's claims, answered" in report and "Active lubrication" in report
+
+
 def test_second_dry_run_has_nothing_to_do(workdir):
     proc = run(workdir, "-n")
     assert proc.returncode == 0, proc.stderr[-2000:]
