@@ -265,6 +265,23 @@ properties:
           start: {type: number, exclusiveMinimum: 0}
           stop: {type: number, exclusiveMinimum: 0}
           num: {type: integer, minimum: 2}
+  sensitivity:
+    description: >-
+      the rotor conclusions re-evaluated for the assumed rotor's variants (shaft diameters +-5 %, disk
+      inertias +-20 %, bearing span +-5 %) -> rotor/sensitivity.nc (needs grid.passive)
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      enabled: {type: boolean, default: true}
+      unbalance_speeds_rpm:
+        type: object
+        additionalProperties: false
+        default: {start: 3000, stop: 12000, num: 46}
+        properties:
+          start: {type: number, exclusiveMinimum: 0}
+          stop: {type: number, exclusiveMinimum: 0}
+          num: {type: integer, minimum: 2}
   figures:
     type: object
     additionalProperties: false

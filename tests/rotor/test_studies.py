@@ -265,3 +265,34 @@ def test_cli_controller_refuses_stored_coefficients_and_stability(tmp_path, caps
         _cli(["rotor", "modes", str(rotor), "--speeds-rpm", "9000", "--physics", "thd", "--controller", pd])
     with pytest.raises(ConfigError, match="--reduced"):
         _cli(["rotor", "modes", str(rotor), "--speeds-rpm", "9000", "--reduced", "--controller", pd])
+
+
+# ------------------------------------------------------------------ sensitivity variants
+
+
+@pytest.mark.parametrize("assumption,factor", [("shaft_diameter", 1.05), ("disk_inertia", 0.8),
+                                               ("bearing_span", 0.95)])
+def test_rotor_variants_scale_what_they_say(assumption, factor):
+    """Closed forms: the shaft's mass scales by f² with its diameters; the disks' inertias by f; the
+    distance between the bearings by f with the overhangs unchanged; nothing else moves."""
+    from tpjb.config.rotor import rotor_from_dict
+    from tpjb.config.yamlfile import read_yaml
+    from tpjb.rotor.sensitivity import rotor_variant
+
+    data = read_yaml(COMPRESSOR, "rotor")
+    base = rotor_from_dict(data, base=COMPRESSOR.parent).rotor
+    var = rotor_from_dict(rotor_variant(data, assumption, factor, [8, 50]), base=COMPRESSOR.parent).rotor
+    x0, x1 = base.positions, var.positions
+    i8, i50 = base.index(8), base.index(50)
+    disks = [(d.polar_inertia, d.diametral_inertia, d.mass) for d in base.disks]
+    disks_v = [(d.polar_inertia, d.diametral_inertia, d.mass) for d in var.disks]
+    if assumption == "shaft_diameter":
+        assert var.shaft_mass == pytest.approx(factor**2 * base.shaft_mass, rel=1e-12)
+        assert np.allclose(x1, x0) and disks_v == disks
+    elif assumption == "disk_inertia":
+        assert np.allclose([d[:2] for d in disks_v], [[factor * a for a in d[:2]] for d in disks], rtol=1e-12)
+        assert var.shaft_mass == base.shaft_mass and np.allclose(x1, x0)
+    else:
+        assert x1[i50] - x1[i8] == pytest.approx(factor * (x0[i50] - x0[i8]), rel=1e-12)
+        assert x1[i8] - x1[0] == pytest.approx(x0[i8] - x0[0], rel=1e-12)
+        assert x1[-1] - x1[i50] == pytest.approx(x0[-1] - x0[i50], rel=1e-12)

@@ -135,7 +135,12 @@ def rotor_extra_targets():
     """The rotor outputs beyond the per-pressure studies: passive baseline, onset map."""
     if not ROTOR:
         return []
-    return rotor_passive_targets() + [f"{RESULTS}/rotor/onset_map.nc", f"{RESULTS}/rotor/modes_compared.nc"]
+    out = [f"{RESULTS}/rotor/onset_map.nc"]
+    if PASSIVE_GRID:
+        out += [f"{RESULTS}/rotor/modes_compared.nc"]
+        if config["sensitivity"]["enabled"]:
+            out.append(f"{RESULTS}/rotor/sensitivity.nc")
+    return rotor_passive_targets() + out
 
 
 def rotor_onset_inputs(wildcards):
@@ -192,3 +197,27 @@ rule rotor_modes_compared:
         "../envs/tpjb.yaml"
     script:
         "../scripts/rotor_modes_compared.py"
+
+
+rule rotor_sensitivity:
+    """Do the rotor conclusions hold for the assumed rotor's plausible variants (diameters, inertias, span)?"""
+    input:
+        unpack(rotor_onset_inputs),
+    output:
+        nc=f"{RESULTS}/rotor/sensitivity.nc",
+    params:
+        **ROTOR_PARAMS,
+        pressures_bar=[k / 100.0 for k in PRESSURES_KPA],
+        nodes=config["onset"]["nodes"],
+        q_grid=config["onset"]["cross_coupling_n_m"],
+        case=config["schedule"]["case"],
+        probe_node=config["rotor"]["probe_node"],
+        speeds=config["sensitivity"]["unbalance_speeds_rpm"],
+    log:
+        f"{LOGS}/rotor/sensitivity.log",
+    benchmark:
+        f"{BENCH}/rotor/sensitivity.tsv"
+    conda:
+        "../envs/tpjb.yaml"
+    script:
+        "../scripts/rotor_sensitivity.py"

@@ -246,6 +246,20 @@ def criticals_markdown(files: Mapping[str, str], case: str) -> list[str]:
     return L + [""]
 
 
+def sensitivity_markdown(ds: xr.Dataset) -> list[str]:
+    """Which conclusion holds for which variant of the assumed rotor."""
+    concl = [str(c) for c in ds["conclusion"].values]
+    mark = {1: "holds", 0: "**fails**", -1: "—"}
+    L = [f"Sensitivity to the assumed rotor ({ds.attrs.get('bounds', '')}; "
+         "[rotor/sensitivity.nc](rotor/sensitivity.nc)):", "",
+         "| variant | " + " | ".join(c.replace("_", " ") for c in concl) + " |",
+         "|---" * (len(concl) + 1) + "|"]
+    for v in ds["variant"].values:
+        cells = [mark[int(ds["holds"].sel(variant=v, conclusion=c))] for c in concl]
+        L.append(f"| {v} | " + " | ".join(cells) + " |")
+    return L + [""]
+
+
 def cases_markdown(paths: list[str], databases: list[str], *, fmt: str, case: str | None,
                    rel: object) -> list[str]:
     """The report's sections on the paper's claims and on active lubrication (empty without their files).
@@ -274,6 +288,9 @@ def cases_markdown(paths: list[str], databases: list[str], *, fmt: str, case: st
          "last column names what the conclusion depends on where tpjb differs.", ""]
     L += claims_markdown(rows) + [""]
     L += criticals_markdown(files, case)
+    sens = read_result(files.get("sensitivity.nc"))
+    if sens is not None:
+        L += sensitivity_markdown(sens)
     for name, what in (("onset_map", "Onset map: onset speed against the cross-coupling at the impellers, "
                         "and each case's onset zone"),
                        ("modes_compared", "The two physical modes (matched by shape to the passive case): "
@@ -292,6 +309,6 @@ def cases_markdown(paths: list[str], databases: list[str], *, fmt: str, case: st
     return L
 
 
-__all__ = ["criticals_markdown", "cases_markdown", "schedule_markdown", "closed_loop_markdown", "Claim",
-           "peak", "unbalance_claims", "onset_claim", "damping_claims", "bearing_claims", "active_claim",
-           "claims_markdown", "read_result"]
+__all__ = ["sensitivity_markdown", "criticals_markdown", "cases_markdown", "schedule_markdown",
+           "closed_loop_markdown", "Claim", "peak", "unbalance_claims", "onset_claim", "damping_claims",
+           "bearing_claims", "active_claim", "claims_markdown", "read_result"]

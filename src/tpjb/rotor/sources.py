@@ -217,13 +217,14 @@ def model_from_file(path: str | Path, *, reduced: bool = False, expect: str | No
     return model_from_source(kind, src, Path(path).name, reduced=reduced)
 
 
-def rotor_system(rotor_file: str, sources: Mapping[str, Any], bearing_nodes: Mapping[str, Sequence[int]],
-                 p_inj_bar: float, *, reduced: bool = False) -> tuple[Any, Any]:
+def rotor_system(rotor_file: str | Path | Any, sources: Mapping[str, Any],
+                 bearing_nodes: Mapping[str, Sequence[int]], p_inj_bar: float, *,
+                 reduced: bool = False) -> tuple[Any, Any]:
     """The rotor of ``rotor_file`` on bearing models built from databases or surrogates.
 
     Parameters
     ----------
-    rotor_file : rotor YAML.
+    rotor_file : rotor YAML, or an already loaded ``tpjb.config.rotor.RotorFile``.
     sources : bearing name → grid database Dataset or :class:`tpjb.surrogate.Surrogate`.
     bearing_nodes : bearing name → rotor nodes it serves; supports at other nodes keep the rotor
         file's own model (a ``file:`` bearing there is solved on demand).
@@ -237,7 +238,7 @@ def rotor_system(rotor_file: str, sources: Mapping[str, Any], bearing_nodes: Map
     from tpjb.config.rotor import load_rotor
     from tpjb.rotor import RotorSystem, Support
 
-    rf = load_rotor(rotor_file)
+    rf = load_rotor(rotor_file) if isinstance(rotor_file, (str, Path)) else rotor_file
     models = {b: rotor_bearing_model(src, p_inj_bar, reduced=reduced) for b, src in sources.items()}
     node_to = {int(n): b for b, nodes in bearing_nodes.items() for n in nodes}
     supports = []
