@@ -36,6 +36,8 @@ ds = closed_loop_study(system, controllers, speeds, unbalances=rf.case(case), pr
                        nodes=p.nodes, q0_speed_rpm=float(rf.speed_range_rpm[1]),
                        q_grid_n_m=np.unique(np.asarray(p.q_grid, float)), n_modes=p.n_modes)
 ds.attrs.update({"rotor_file": snakemake.input.rotor, "unbalance_case": case,
+                 "operating_speed_min_rpm": float(rf.speed_range_rpm[0]),
+                 "operating_speed_max_rpm": float(rf.speed_range_rpm[1]),
                  "bearings": "rotor file's bearing files solved isothermally at mu(T_supply), rigid pads",
                  "controller_files": ", ".join(snakemake.input.controllers)})
 for loop in ds["loop"].values:

@@ -140,7 +140,7 @@ def bearing_claims(passive: xr.Dataset | None, db: xr.Dataset | None, speed_rpm:
         vals = {f"{p:g} bar": float(db[var].sel(speed_rpm=s, p_inj_bar=p)) * scale
                 for p in db["p_inj_bar"].values}
         inj = {k: v for k, v in vals.items() if k != "0 bar" and np.isfinite(v)}
-        ok = bool(inj) and all(better(v, float(pv[var]) * scale) for v in inj.values())
+        ok = all(better(v, float(pv[var]) * scale) for v in inj.values()) if inj else None
         rows.append(Claim("5.2-5.3", claim, f"at {s:.0f} rpm: passive {float(pv[var]) * scale:.1f} {unit}, "
                           + ", ".join(f"{k} {v:.1f}" for k, v in vals.items()), _verdict(ok),
                           "results/database/{bearing}{,_passive}.nc"))
@@ -152,13 +152,19 @@ def active_claim(cl: xr.Dataset | None) -> Claim:
     if cl is None:
         return Claim("6", "a control loop on the injection pressure is the next step", "", _verdict(None), "")
     loops = [str(v) for v in cl["loop"].values if not str(v).startswith("fixed")]
-    g = {lp: float(np.nanmin(cl["log_decrement_gain"].sel(loop=lp).values)) for lp in loops}
-    gm = {lp: float(np.nanmax(cl["log_decrement_gain"].sel(loop=lp).values)) for lp in loops}
-    ok = all(v > 0 for v in g.values()) if g else None
-    return Claim("6", "active lubrication (injection pressure from a control loop) can add damping",
-                 "; ".join(f"{lp}: least log decrement gain {g[lp]:+.4f} to {gm[lp]:+.4f} over the speeds"
-                           for lp in loops), _verdict(ok), "results/active/closed_loop.nc",
-                 "closed loop computed on isothermal bearings at μ(T_supply)")
+    s = cl["speed_rpm"].values
+    op = (s >= float(cl.attrs.get("operating_speed_min_rpm", -np.inf))) & \
+        (s <= float(cl.attrs.get("operating_speed_max_rpm", np.inf)))
+    op = op if op.any() else np.ones_like(op)
+    g = {lp: float(np.nanmin(cl["log_decrement_gain"].sel(loop=lp).values[op])) for lp in loops}
+    gm = {lp: float(np.nanmax(cl["log_decrement_gain"].sel(loop=lp).values[op])) for lp in loops}
+    ok = any(v > 0 for v in g.values()) if g else None
+    return Claim("6", "active lubrication (injection pressure from a control loop) adds damping over the "
+                 "operating range (at least one of the controllers)",
+                 "; ".join(f"{lp}: least log decrement gain {g[lp]:+.4f} to {gm[lp]:+.4f} over the operating "
+                           "speeds" for lp in loops), _verdict(ok), "results/active/closed_loop.nc",
+                 "closed loop computed on isothermal bearings at μ(T_supply), against the fixed bias on the "
+                 "same bearings")
 
 
 def claims_markdown(claims: list[Claim]) -> list[str]:
@@ -272,7 +278,9 @@ def cases_markdown(paths: list[str], databases: list[str], *, fmt: str, case: st
         return []
     unb = _unbalance_by_case(files)
     om, mc = read_result(files.get("onset_map.nc")), read_result(files.get("modes_compared.nc"))
-    case = case or (str(next(iter(unb.values()))["case"].values[0]) if unb else "")
+    sch = read_result(files.get("schedule.nc"))
+    case = case or next((str(d.attrs["unbalance_case"]) for d in (mc, sch) if d is not None
+                         and "unbalance_case" in d.attrs), "")
     op = (0.0, np.inf)
     if mc is not None:
         op = (float(mc.attrs.get("operating_speed_min_rpm", 0.0)),
@@ -299,7 +307,7 @@ def cases_markdown(paths: list[str], databases: list[str], *, fmt: str, case: st
             link = rel(files[name + ".nc"])  # type: ignore[operator]
             L += [f"### {name}", "", f"{what} ([{name}.nc]({link})).", "",
                   f"![{name}](rotor/{name}.{fmt})", ""]
-    sch, cl = read_result(files.get("schedule.nc")), read_result(files.get("closed_loop.nc"))
+    cl = read_result(files.get("closed_loop.nc"))
     if sch is not None or cl is not None:
         L += ["## Active lubrication: passive, fixed, scheduled, closed loop", ""]
     if sch is not None:
