@@ -135,7 +135,8 @@ def rotor_extra_targets():
     """The rotor outputs beyond the per-pressure studies: passive baseline, onset map."""
     if not ROTOR:
         return []
-    out = [f"{RESULTS}/rotor/onset_map.nc"]
+    out = [f"{RESULTS}/rotor/onset_map.nc", f"{RESULTS}/rotor/unbalance_cases.{FMT}",
+           f"{RESULTS}/rotor/stability_cases.{FMT}"]
     if PASSIVE_GRID:
         out += [f"{RESULTS}/rotor/modes_compared.nc"]
         if config["sensitivity"]["enabled"]:
@@ -221,3 +222,23 @@ rule rotor_sensitivity:
         "../envs/tpjb.yaml"
     script:
         "../scripts/rotor_sensitivity.py"
+
+
+rule rotor_case_figures:
+    """Figs 9 and 10 with the passive baseline beside 0 bar (open holes) and each pressure."""
+    input:
+        rotor=repo_file(config["rotor"]["file"]) if ROTOR else [],
+        unbalance=[f"{RESULTS}/rotor/unbalance_passive.nc"] * PASSIVE_GRID
+        + [f"{RESULTS}/rotor/unbalance_pinj~{p}.nc" for p in PRESSURES_KPA],
+        stability=[f"{RESULTS}/rotor/stability_passive.nc"] * PASSIVE_GRID
+        + [f"{RESULTS}/rotor/stability_pinj~{p}.nc" for p in PRESSURES_KPA],
+    output:
+        unbalance=f"{RESULTS}/rotor/unbalance_cases.{FMT}",
+        stability=f"{RESULTS}/rotor/stability_cases.{FMT}",
+    log:
+        f"{LOGS}/rotor/case_figures.log",
+    localrule: True
+    conda:
+        "../envs/tpjb.yaml"
+    script:
+        "../scripts/rotor_case_figures.py"

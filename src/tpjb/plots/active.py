@@ -113,6 +113,47 @@ def schedule_figure(ds: xr.Dataset, speed_range_rpm: Sequence[float] | None = No
     return fig
 
 
+def unbalance_cases_figure(datasets: Sequence[xr.Dataset], speed_range_rpm: Sequence[float] | None = None
+                           ) -> Figure:
+    """Fig. 9 with the passive baseline: amplitude at the probe per unbalance case, one curve per case."""
+    cases = [str(c) for c in datasets[0]["case"].values]
+    fig, axes = plt.subplots(1, len(cases), figsize=(6 * len(cases), 4.2), squeeze=False)
+    for ax, case in zip(axes[0], cases, strict=True):
+        if speed_range_rpm is not None:
+            ax.axvspan(*speed_range_rpm, color="0.92", zorder=0)
+        for k, ds in enumerate(datasets):
+            label = case_of(ds)
+            note = {"0 bar": " (holes open)", "passive": " (no holes)"}.get(label, "")
+            ax.semilogy(ds["speed_rpm"].values, ds["amplitude_pkpk"].sel(case=case).values * 1e6,
+                        label=label + note, **case_style(label, k))
+        ax.axhline(float(datasets[0]["api_limit"]) * 1e6, color="0.4", ls=":", lw=1, label="API 617 limit")
+        ax.set_xlabel("speed [rpm]")
+        ax.set_ylabel(f"amplitude at node {datasets[0].attrs.get('probe_node', '?')} [um pk-pk]")
+        ax.set_title(f"unbalance case {case}")
+        ax.legend(fontsize=8)
+    fig.tight_layout()
+    return fig
+
+
+def stability_cases_figure(datasets: Sequence[xr.Dataset], speed_range_rpm: Sequence[float] | None = None
+                           ) -> Figure:
+    """Fig. 10 without cross-coupling, with the passive baseline: least log decrement per case."""
+    fig, ax = plt.subplots(figsize=(7, 4))
+    if speed_range_rpm is not None:
+        ax.axvspan(*speed_range_rpm, color="0.92", zorder=0)
+    for k, ds in enumerate(datasets):
+        label = case_of(ds)
+        ax.plot(ds["speed_rpm"].values, ds["least_log_decrement"].isel(p_inj_bar=0).values, marker="o", ms=3,
+                label=label, **case_style(label, k))
+    ax.axhline(0.0, color="k", lw=0.8)
+    ax.set_xlabel("speed [rpm]")
+    ax.set_ylabel("least log decrement [-]")
+    ax.set_title("Least log decrement, no cross-coupling (the onset map adds it)")
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    return fig
+
+
 def modes_compared_figure(ds: xr.Dataset, speed_range_rpm: Sequence[float] | None = None) -> Figure:
     """Damping ratio against speed of the two physical modes (one panel each), every case."""
     kinds = [str(k) for k in ds["kind"].values]
@@ -132,5 +173,5 @@ def modes_compared_figure(ds: xr.Dataset, speed_range_rpm: Sequence[float] | Non
     return fig
 
 
-__all__ = ["modes_compared_figure", "case_of", "case_style", "onset_figure", "closed_loop_figure",
-           "schedule_figure"]
+__all__ = ["unbalance_cases_figure", "stability_cases_figure", "modes_compared_figure", "case_of",
+           "case_style", "onset_figure", "closed_loop_figure", "schedule_figure"]

@@ -299,7 +299,10 @@ def cases_markdown(paths: list[str], databases: list[str], *, fmt: str, case: st
     sens = read_result(files.get("sensitivity.nc"))
     if sens is not None:
         L += sensitivity_markdown(sens)
-    for name, what in (("onset_map", "Onset map: onset speed against the cross-coupling at the impellers, "
+    for name, what in (("unbalance_cases", "Fig. 9 with the passive baseline: unbalance response at the "
+                        "probe, every case"),
+                       ("stability_cases", "Fig. 10 without cross-coupling: least log decrement, every case"),
+                       ("onset_map", "Onset map: onset speed against the cross-coupling at the impellers, "
                         "and each case's onset zone"),
                        ("modes_compared", "The two physical modes (matched by shape to the passive case): "
                         "damping ratio against speed")):
@@ -307,6 +310,8 @@ def cases_markdown(paths: list[str], databases: list[str], *, fmt: str, case: st
             link = rel(files[name + ".nc"])  # type: ignore[operator]
             L += [f"### {name}", "", f"{what} ([{name}.nc]({link})).", "",
                   f"![{name}](rotor/{name}.{fmt})", ""]
+        elif f"{name}.{fmt}" in files:
+            L += [f"### {name}", "", f"{what}.", "", f"![{name}](rotor/{name}.{fmt})", ""]
     cl = read_result(files.get("closed_loop.nc"))
     if sch is not None or cl is not None:
         L += ["## Active lubrication: passive, fixed, scheduled, closed loop", ""]
