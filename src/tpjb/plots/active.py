@@ -30,6 +30,13 @@ def case_style(case: str, k: int) -> dict:
     return {"color": f"C{k}", "ls": "-"}
 
 
+def _speed_axis(ax, speed_range_rpm: Sequence[float] | None) -> None:
+    """Operating range shaded, speed on the x axis."""
+    if speed_range_rpm is not None:
+        ax.axvspan(*speed_range_rpm, color="0.92", zorder=0)
+    ax.set_xlabel("speed [rpm]")
+
+
 def onset_figure(ds: xr.Dataset, speed_range_rpm: Sequence[float] | None = None) -> Figure:
     """Onset map: onset speed against cross-coupling per case (left) and the onset zones (right)."""
     fig, (ax, az) = plt.subplots(1, 2, figsize=(10, 4), gridspec_kw={"width_ratios": [3, 2]})
@@ -74,9 +81,7 @@ def closed_loop_figure(ds: xr.Dataset, speed_range_rpm: Sequence[float] | None =
         if sat.any():
             au.plot(s[sat], r["amplitude_um"].values[sat], "x", color="r", ms=8)
     for a in (ax, au):
-        if speed_range_rpm is not None:
-            a.axvspan(*speed_range_rpm, color="0.92", zorder=0)
-        a.set_xlabel("speed [rpm]")
+        _speed_axis(a, speed_range_rpm)
     ax.axhline(0.0, color="k", lw=0.8)
     ax.set_ylabel("least log decrement [-]")
     ax.set_title("Damping of the least damped mode")
@@ -102,9 +107,7 @@ def schedule_figure(ds: xr.Dataset, speed_range_rpm: Sequence[float] | None = No
         au.plot(ds["confirm_speed_rpm"].values, ds["amplitude_direct_um"].values, "s", color="k", mfc="none",
                 label="direct bearing solve at the schedule")
     for a in (ap, au):
-        if speed_range_rpm is not None:
-            a.axvspan(*speed_range_rpm, color="0.92", zorder=0)
-        a.set_xlabel("speed [rpm]")
+        _speed_axis(a, speed_range_rpm)
     au.set_ylabel("amplitude at the probe [um pk-pk]")
     au.legend(fontsize=7)
     ap.set_title(f"h_min >= {ds.attrs.get('h_min_limit_m', float('nan')) * 1e6:g} um less "
@@ -119,15 +122,13 @@ def unbalance_cases_figure(datasets: Sequence[xr.Dataset], speed_range_rpm: Sequ
     cases = [str(c) for c in datasets[0]["case"].values]
     fig, axes = plt.subplots(1, len(cases), figsize=(6 * len(cases), 4.2), squeeze=False)
     for ax, case in zip(axes[0], cases, strict=True):
-        if speed_range_rpm is not None:
-            ax.axvspan(*speed_range_rpm, color="0.92", zorder=0)
+        _speed_axis(ax, speed_range_rpm)
         for k, ds in enumerate(datasets):
             label = case_of(ds)
             note = {"0 bar": " (holes open)", "passive": " (no holes)"}.get(label, "")
             ax.semilogy(ds["speed_rpm"].values, ds["amplitude_pkpk"].sel(case=case).values * 1e6,
                         label=label + note, **case_style(label, k))
         ax.axhline(float(datasets[0]["api_limit"]) * 1e6, color="0.4", ls=":", lw=1, label="API 617 limit")
-        ax.set_xlabel("speed [rpm]")
         ax.set_ylabel(f"amplitude at node {datasets[0].attrs.get('probe_node', '?')} [um pk-pk]")
         ax.set_title(f"unbalance case {case}")
         ax.legend(fontsize=8)
@@ -139,14 +140,12 @@ def stability_cases_figure(datasets: Sequence[xr.Dataset], speed_range_rpm: Sequ
                            ) -> Figure:
     """Fig. 10 without cross-coupling, with the passive baseline: least log decrement per case."""
     fig, ax = plt.subplots(figsize=(7, 4))
-    if speed_range_rpm is not None:
-        ax.axvspan(*speed_range_rpm, color="0.92", zorder=0)
+    _speed_axis(ax, speed_range_rpm)
     for k, ds in enumerate(datasets):
         label = case_of(ds)
         ax.plot(ds["speed_rpm"].values, ds["least_log_decrement"].isel(p_inj_bar=0).values, marker="o", ms=3,
                 label=label, **case_style(label, k))
     ax.axhline(0.0, color="k", lw=0.8)
-    ax.set_xlabel("speed [rpm]")
     ax.set_ylabel("least log decrement [-]")
     ax.set_title("Least log decrement, no cross-coupling (the onset map adds it)")
     ax.legend(fontsize=8)
@@ -163,9 +162,7 @@ def modes_compared_figure(ds: xr.Dataset, speed_range_rpm: Sequence[float] | Non
         for k, c in enumerate(str(v) for v in ds["case"].values):
             ax.plot(s, ds["damping_ratio"].sel(kind=kind, case=c).values, marker="o", ms=3, label=c,
                     **case_style(c, k))
-        if speed_range_rpm is not None:
-            ax.axvspan(*speed_range_rpm, color="0.92", zorder=0)
-        ax.set_xlabel("speed [rpm]")
+        _speed_axis(ax, speed_range_rpm)
         ax.set_ylabel("damping ratio [-]")
         ax.set_title(kind.replace("_", " ") + f" (by MAC vs {ds.attrs.get('reference_case', '')})")
         ax.legend(fontsize=8)
