@@ -180,7 +180,7 @@ def claims_markdown(claims: list[Claim]) -> list[str]:
 def _unbalance_by_case(files: Mapping[str, str]) -> dict[str, xr.Dataset]:
     unb = {}
     for name, f in files.items():
-        if name.startswith("unbalance_"):
+        if name.startswith("unbalance_") and name.endswith(".nc"):
             ds = read_result(f)
             unb[ds.attrs.get("bearing_case") or f"{ds.attrs['p_inj_bar']:g} bar"] = ds
     order = sorted(unb, key=lambda k: -1.0 if k == "passive" else float(k.split()[0]))
@@ -235,7 +235,7 @@ def criticals_markdown(files: Mapping[str, str], case: str) -> list[str]:
          "peaks:", "", "| case | critical speeds [rpm] | response peaks [rpm] | largest gap [%] |",
          "|---|---|---|---|"]
     for name, f in sorted(files.items()):
-        if not name.startswith("campbell_"):
+        if not (name.startswith("campbell_") and name.endswith(".nc")):
             continue
         cb = read_result(f)
         label = cb.attrs.get("bearing_case") or f"{cb.attrs.get('p_inj_bar', 0):g} bar"
