@@ -99,7 +99,8 @@ def add_parser(subparsers: Any) -> None:
         q.add_argument("--plot", default=None, metavar="FILE", help="write a figure (png, pdf, svg)")
         q.add_argument("--controller", default=None, metavar="FILE",
                        help="close an active-lubrication loop (controller file, docs/active.md) about its "
-                            "bias pressure; the active bearings must be bearing files solved isothermally")
+                            "bias pressure; the active bearings must be bearing files solved isothermally "
+                            "or a --database holding B_inj_full")
 
     m = sub.add_parser("modes", help="damped modes against speed (Campbell diagram)")
     common(m)
@@ -150,11 +151,12 @@ def _controller(args: argparse.Namespace, system: Any) -> Any:
         raise ConfigError("--controller", args.controller, str(err)) from None
     for i in idx:
         m = system.supports[i].model
-        if not hasattr(m, "result") or getattr(m, "physics", None) != "isothermal":
+        stored = getattr(m, "B", None) is not None
+        if not stored and (not hasattr(m, "result") or getattr(m, "physics", None) != "isothermal"):
             raise ConfigError("--controller", args.controller,
                               f"active bearing {system.supports[i].name!r} must be solved from its bearing "
-                              "file with isothermal physics (the control coefficients need the film state): "
-                              "use --physics isothermal and no --database/--surrogate for it")
+                              "file with isothermal physics (the control coefficients need the film state), "
+                              "or come from a --database that stores them (B_inj_full, isothermal)")
     return ctl
 
 

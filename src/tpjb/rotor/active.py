@@ -482,7 +482,8 @@ def closed_loop(system: RotorSystem, speed_rpm: float, controller,
 
 
 def solved_control(system: RotorSystem) -> Callable[[int, float, float, float], ControlCoefficients]:
-    """``control_for`` of supports solved by the bearing solver (:class:`tpjb.rotor.bearings.SolvedBearing`).
+    """``control_for`` of supports solved by the bearing solver (:class:`tpjb.rotor.bearings.SolvedBearing`),
+    or read from a database that stores them (:class:`tpjb.rotor.sources.GridBearing` with ``B``).
 
     The control coefficients are taken at the same cached equilibrium as the support's K and C
     (isothermal physics); with a ``table_rpm`` they are interpolated linearly in speed like the
@@ -492,6 +493,8 @@ def solved_control(system: RotorSystem) -> Callable[[int, float, float, float], 
 
     def control_for(i: int, speed_rpm: float, load_n: float, p_inj_bar: float) -> ControlCoefficients:
         model = system.supports[i].model
+        if getattr(model, "B", None) is not None:          # a database with its control coefficients
+            return model.control(speed_rpm, load_n, p_inj_bar)
         if not hasattr(model, "result"):
             raise ValueError(f"support {i + 1} is not solved by the bearing solver: give its control "
                              "coefficients explicitly")

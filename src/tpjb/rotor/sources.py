@@ -56,6 +56,8 @@ class GridBearing:
     ok : (n, m) converged mask
     load_n : the static load the sets were computed for [N] (None: unknown)
     label : name in messages (the file)
+    B : (n, m, d, n_pads) control coefficients ∂Q/∂P_inj per pad [N/Pa] (``B_inj_full`` of an
+        isothermal database), or None
     """
 
     dofs: tuple[str, ...]
@@ -67,6 +69,7 @@ class GridBearing:
     ok: np.ndarray
     load_n: float | None = None
     label: str = "bearing database"
+    B: np.ndarray | None = None
     _warned: set = field(default_factory=set, repr=False)
 
     def __post_init__(self) -> None:
@@ -74,28 +77,43 @@ class GridBearing:
         if empty:
             raise ValueError(f"{self.label}: no converged point at p_inj_bar = {', '.join(empty)} bar")
 
-    def _column(self, j: int, speed: float) -> list[np.ndarray]:
+    def _column(self, j: int, speed: float, tables: tuple[np.ndarray, ...]) -> list[np.ndarray]:
         ok = self.ok[:, j]
         sp = self.speeds_rpm[ok]
         s = min(max(speed, sp[0]), sp[-1])
-        return [_interp(sp, a[ok, j], s) for a in (self.K, self.C, self.M)]
+        return [_interp(sp, a[ok, j], s) for a in tables]
 
-    def coefficients(self, speed_rpm: float, load_n: float, p_inj_bar: float) -> BearingCoefficients:
-        """The interpolated set at speed [rpm] and injection pressure [bar] (``load_n`` only checked)."""
+    def _at(self, speed_rpm: float, load_n: float, p_inj_bar: float,
+            tables: tuple[np.ndarray, ...]) -> list[np.ndarray]:
+        """``tables`` interpolated bilinearly at (speed, pressure), held and warned outside."""
         warn_load(load_n, self.load_n, self.label, self._warned)
         conv = self.speeds_rpm[self.ok.any(axis=1)]
         s = held(float(speed_rpm), float(conv[0]), float(conv[-1]), "speed", "rpm", self.label, self._warned)
         pr = self.pressures_bar
         p = held(float(p_inj_bar), float(pr[0]), float(pr[-1]), "p_inj_bar", "bar", self.label, self._warned)
         j = int(np.clip(np.searchsorted(pr, p) - 1, 0, max(pr.size - 2, 0)))
-        lo = self._column(j, s)
+        lo = self._column(j, s, tables)
         if pr.size == 1 or p == pr[j]:
-            K, C, M = lo
-        else:
-            w = (p - pr[j]) / (pr[j + 1] - pr[j])
-            hi = self._column(j + 1, s)
-            K, C, M = ((1 - w) * a + w * b for a, b in zip(lo, hi, strict=True))
+            return lo
+        w = (p - pr[j]) / (pr[j + 1] - pr[j])
+        hi = self._column(j + 1, s, tables)
+        return [(1 - w) * a + w * b for a, b in zip(lo, hi, strict=True)]
+
+    def coefficients(self, speed_rpm: float, load_n: float, p_inj_bar: float) -> BearingCoefficients:
+        """The interpolated set at speed [rpm] and injection pressure [bar] (``load_n`` only checked)."""
+        K, C, M = self._at(speed_rpm, load_n, p_inj_bar, (self.K, self.C, self.M))
         return BearingCoefficients(dofs=self.dofs, K=K, C=C, M=M)
+
+    def control(self, speed_rpm: float, load_n: float, p_inj_bar: float) -> Any:
+        """The interpolated control coefficients (:class:`tpjb.bearing.control.ControlCoefficients`,
+        with K the full stiffness set) at speed [rpm] and injection pressure [bar]."""
+        from tpjb.bearing.control import ControlCoefficients
+
+        if self.B is None:
+            raise ValueError(f"{self.label}: no control coefficients (B_inj_full; an isothermal database "
+                             "of a bearing with holes has them)")
+        K, B = self._at(speed_rpm, load_n, p_inj_bar, (self.K, self.B))
+        return ControlCoefficients(dofs=self.dofs, B=B, K=K)
 
 
 def _stored_load(ds: Any) -> float | None:
@@ -114,6 +132,7 @@ def database_bearing(ds: xr.Dataset, *, reduced: bool = False,
         raise ValueError(f"{label}: expected a grid database with dims speed_rpm and p_inj_bar")
     ds = ds.sortby("speed_rpm").sortby("p_inj_bar")
     ok = ds["converged"].transpose("speed_rpm", "p_inj_bar").values.astype(bool)
+    B = None
     if reduced or "K_full" not in ds:
         K = ds["K_reduced"].transpose("speed_rpm", "p_inj_bar", "row", "col").values.astype(float)
         C = ds["C_reduced"].transpose("speed_rpm", "p_inj_bar", "row", "col").values.astype(float)
@@ -123,10 +142,12 @@ def database_bearing(ds: xr.Dataset, *, reduced: bool = False,
         dims = ("speed_rpm", "p_inj_bar", "dof_row", "dof_col")
         K, C, M = (ds[f"{k}_full"].transpose(*dims).values.astype(float) for k in ("K", "C", "M"))
         dofs = tuple(str(d) for d in ds["dof_row"].values)
+        if "B_inj_full" in ds:
+            B = ds["B_inj_full"].transpose("speed_rpm", "p_inj_bar", "dof_row", "pad").values.astype(float)
     ok &= np.isfinite(K).all(axis=(2, 3)) & np.isfinite(C).all(axis=(2, 3))
     return GridBearing(dofs=dofs, speeds_rpm=ds["speed_rpm"].values.astype(float),
                        pressures_bar=ds["p_inj_bar"].values.astype(float), K=K, C=C, M=M, ok=ok,
-                       load_n=_stored_load(ds), label=label)
+                       load_n=_stored_load(ds), label=label, B=B)
 
 
 def at_pressure(ds: xr.Dataset, p_inj_bar: float) -> xr.Dataset:
