@@ -32,8 +32,10 @@ active:                          # the closed-loop stage at two speeds, PD only 
   controllers: [config/controllers/pd-example.yaml]
   speeds_rpm: {start: 4500, stop: 9000, num: 2}
 schedule:
-  speeds_rpm: {start: 4500, stop: 9000, num: 4}
+  speeds_rpm: {start: 4500, stop: 9000, num: 3}
   confirm_speeds_rpm: [6000]
 onset:
-  speeds_rpm: {start: 4500, stop: 9000, num: 4}
+  speeds_rpm: {start: 4500, stop: 9000, num: 3}
   cross_coupling_n_m: [0, 1.0e+7, 4.0e+7]
+sensitivity:
+  unbalance_speeds_rpm: {start: 4500, stop: 9000, num: 6}
