@@ -64,3 +64,181 @@ rule rotor_unbalance:
         "../envs/tpjb.yaml"
     script:
         "../scripts/rotor_unbalance.py"
+
+
+# The same studies on the passive baseline (the bearing without holes, grid.passive): always from the
+# passive database (no surrogate is trained on it), at its one pressure column (0 bar, no holes).
+
+
+def rotor_inputs_passive(wildcards):
+    return {"rotor": repo_file(config["rotor"]["file"]), "loads": f"{RESULTS}/rotor/static_loads.json",
+            **{b: f"{RESULTS}/database/{b}_passive.nc" for b in BEARINGS if config["bearings"][b]["rotor_nodes"]}}
+
+
+PASSIVE_ROTOR_PARAMS = {**ROTOR_PARAMS, "coefficients": "database (passive)", "p_inj_bar": 0.0, "case": "passive"}
+
+
+use rule rotor_campbell as rotor_campbell_passive with:
+    input:
+        unpack(rotor_inputs_passive),
+    output:
+        nc=f"{RESULTS}/rotor/campbell_passive.nc",
+        fig=f"{RESULTS}/rotor/campbell_passive.{FMT}",
+    params:
+        **PASSIVE_ROTOR_PARAMS,
+        speeds=config["rotor"]["campbell_speeds_rpm"],
+    log:
+        f"{LOGS}/rotor/campbell_passive.log",
+    benchmark:
+        f"{BENCH}/rotor/campbell_passive.tsv"
+
+
+use rule rotor_stability as rotor_stability_passive with:
+    input:
+        unpack(rotor_inputs_passive),
+    output:
+        nc=f"{RESULTS}/rotor/stability_passive.nc",
+        fig=f"{RESULTS}/rotor/stability_passive.{FMT}",
+    params:
+        **PASSIVE_ROTOR_PARAMS,
+        speeds=config["rotor"]["campbell_speeds_rpm"],
+    log:
+        f"{LOGS}/rotor/stability_passive.log",
+    benchmark:
+        f"{BENCH}/rotor/stability_passive.tsv"
+
+
+use rule rotor_unbalance as rotor_unbalance_passive with:
+    input:
+        unpack(rotor_inputs_passive),
+    output:
+        nc=f"{RESULTS}/rotor/unbalance_passive.nc",
+        fig=f"{RESULTS}/rotor/unbalance_passive.{FMT}",
+    params:
+        **PASSIVE_ROTOR_PARAMS,
+        speeds=config["rotor"]["unbalance_speeds_rpm"],
+        cases=config["rotor"]["unbalance_cases"],
+        probe_node=config["rotor"]["probe_node"],
+    log:
+        f"{LOGS}/rotor/unbalance_passive.log",
+    benchmark:
+        f"{BENCH}/rotor/unbalance_passive.tsv"
+
+
+def rotor_passive_targets():
+    if not (ROTOR and PASSIVE_GRID):
+        return []
+    return [f"{RESULTS}/rotor/{k}_passive.nc" for k in ("campbell", "stability", "unbalance")]
+
+
+def rotor_extra_targets():
+    """The rotor outputs beyond the per-pressure studies: passive baseline, onset map."""
+    if not ROTOR:
+        return []
+    out = [f"{RESULTS}/rotor/onset_map.nc", f"{RESULTS}/rotor/unbalance_cases.{FMT}",
+           f"{RESULTS}/rotor/stability_cases.{FMT}"]
+    if PASSIVE_GRID:
+        out += [f"{RESULTS}/rotor/modes_compared.nc"]
+        if config["sensitivity"]["enabled"]:
+            out.append(f"{RESULTS}/rotor/sensitivity.nc")
+    return rotor_passive_targets() + out
+
+
+def rotor_onset_inputs(wildcards):
+    out = rotor_inputs(wildcards)
+    if PASSIVE_GRID:
+        out.update({f"passive_{b}": f for b, f in rotor_inputs_passive(wildcards).items()
+                    if b not in ("rotor", "loads")})
+    return out
+
+
+rule rotor_onset:
+    """Onset map: instability onset speed against the cross-coupling at the impellers, every case."""
+    input:
+        unpack(rotor_onset_inputs),
+    output:
+        nc=f"{RESULTS}/rotor/onset_map.nc",
+        fig=f"{RESULTS}/rotor/onset_map.{FMT}",
+    params:
+        **ROTOR_PARAMS,
+        onset=config["onset"],
+        passive=PASSIVE_GRID,
+        pressures_bar=[k / 100.0 for k in PRESSURES_KPA],
+    log:
+        f"{LOGS}/rotor/onset_map.log",
+    benchmark:
+        f"{BENCH}/rotor/onset_map.tsv"
+    conda:
+        "../envs/tpjb.yaml"
+    script:
+        "../scripts/rotor_onset.py"
+
+
+rule rotor_modes_compared:
+    """Fig. 11 as physical modes: damping ratio of the mode approaching instability and of the mode the
+    unbalance excites, identified by shape against the passive baseline, for every case."""
+    input:
+        unpack(rotor_onset_inputs),
+        onset=f"{RESULTS}/rotor/onset_map.nc",
+    output:
+        nc=f"{RESULTS}/rotor/modes_compared.nc",
+        fig=f"{RESULTS}/rotor/modes_compared.{FMT}",
+    params:
+        **ROTOR_PARAMS,
+        passive=PASSIVE_GRID,
+        pressures_bar=[k / 100.0 for k in PRESSURES_KPA],
+        nodes=config["onset"]["nodes"],
+        case=config["schedule"]["case"],
+        speeds=config["rotor"]["campbell_speeds_rpm"],
+    log:
+        f"{LOGS}/rotor/modes_compared.log",
+    benchmark:
+        f"{BENCH}/rotor/modes_compared.tsv"
+    conda:
+        "../envs/tpjb.yaml"
+    script:
+        "../scripts/rotor_modes_compared.py"
+
+
+rule rotor_sensitivity:
+    """Do the rotor conclusions hold for the assumed rotor's plausible variants (diameters, inertias, span)?"""
+    input:
+        unpack(rotor_onset_inputs),
+    output:
+        nc=f"{RESULTS}/rotor/sensitivity.nc",
+    params:
+        **ROTOR_PARAMS,
+        pressures_bar=[k / 100.0 for k in PRESSURES_KPA],
+        nodes=config["onset"]["nodes"],
+        q_grid=config["onset"]["cross_coupling_n_m"],
+        case=config["schedule"]["case"],
+        probe_node=config["rotor"]["probe_node"],
+        speeds=config["sensitivity"]["unbalance_speeds_rpm"],
+    log:
+        f"{LOGS}/rotor/sensitivity.log",
+    benchmark:
+        f"{BENCH}/rotor/sensitivity.tsv"
+    conda:
+        "../envs/tpjb.yaml"
+    script:
+        "../scripts/rotor_sensitivity.py"
+
+
+rule rotor_case_figures:
+    """Figs 9 and 10 with the passive baseline beside 0 bar (open holes) and each pressure."""
+    input:
+        rotor=repo_file(config["rotor"]["file"]) if ROTOR else [],
+        unbalance=[f"{RESULTS}/rotor/unbalance_passive.nc"] * PASSIVE_GRID
+        + [f"{RESULTS}/rotor/unbalance_pinj~{p}.nc" for p in PRESSURES_KPA],
+        stability=[f"{RESULTS}/rotor/stability_passive.nc"] * PASSIVE_GRID
+        + [f"{RESULTS}/rotor/stability_pinj~{p}.nc" for p in PRESSURES_KPA],
+    output:
+        unbalance=f"{RESULTS}/rotor/unbalance_cases.{FMT}",
+        stability=f"{RESULTS}/rotor/stability_cases.{FMT}",
+    log:
+        f"{LOGS}/rotor/case_figures.log",
+    localrule: True
+    conda:
+        "../envs/tpjb.yaml"
+    script:
+        "../scripts/rotor_case_figures.py"
