@@ -18,7 +18,7 @@ import pytest
 ROOT = Path(__file__).resolve().parents[2]
 RULES = ROOT / "workflow/rules"
 CAPTIONS = ROOT / "workflow/report"
-PENDING = {"rotor.smk", "database.smk"}
+PENDING: set[str] = set()
 DIRECTIVE = re.compile(r"^    (\w+):\s*$")
 PRODUCT = re.compile(r"""\.csv"|\.\{FMT\}"|figures"\)""")
 

@@ -7,7 +7,7 @@ def active_schedule_inputs(wildcards):
     out = {"rotor": repo_file(config["rotor"]["file"]), "loads": f"{RESULTS}/rotor/static_loads.json",
            "bearing": repo_file(config["bearings"][name]["file"]),
            "modal": [f"{RESULTS}/modal/{name}.nc"] if config["solver"]["modes_per_pad"] > 1 else [],
-           "influence": [f"{RESULTS}/thermal/{name}.nc"] if config["solver"]["physics"] == "ethd" else []}
+           "influence": [f"{RESULTS}/thermal/{name}.nc"] if needs_thermal_influence(name) else []}
     out.update({f"surrogate_{b}": f"{RESULTS}/surrogate/{b}.nc" for b in BEARINGS
                 if config["bearings"][b]["rotor_nodes"]})
     return out
@@ -19,7 +19,8 @@ rule active_schedule:
         unpack(active_schedule_inputs),
     output:
         nc=f"{RESULTS}/active/schedule.nc",
-        fig=f"{RESULTS}/active/schedule.{FMT}",
+        fig=report(f"{RESULTS}/active/schedule.{FMT}", caption="../report/active.rst",
+                   category="5 Active lubrication", labels={"study": "pressure schedule"}),
     params:
         bearing_nodes=ROTOR_PARAMS["bearing_nodes"],
         schedule=config["schedule"],
@@ -54,7 +55,8 @@ rule active_closed_loop:
         controllers=[repo_file(f) for f in config["active"]["controllers"]],
     output:
         nc=f"{RESULTS}/active/closed_loop.nc",
-        fig=f"{RESULTS}/active/closed_loop.{FMT}",
+        fig=report(f"{RESULTS}/active/closed_loop.{FMT}", caption="../report/active.rst",
+                   category="5 Active lubrication", labels={"study": "closed loop"}),
     params:
         speeds=config["active"]["speeds_rpm"],
         mesh=config["solver"]["mesh"],

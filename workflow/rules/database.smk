@@ -47,7 +47,9 @@ rule database:
     output:
         grid=update(f"{RESULTS}/database/{{bearing}}.nc"),
         points=update(f"{RESULTS}/database/{{bearing}}_points.nc"),
-        table=update(f"{RESULTS}/database/{{bearing}}_coefficients.csv"),
+        table=report(update(f"{RESULTS}/database/{{bearing}}_coefficients.csv"),
+                     caption="../report/database_table.rst", category="1 Bearing database",
+                     labels={"bearing": "{bearing}", "table": "coefficients"}),
     params:
         roles=point_roles(),
         settings=lambda wc: bearing_params(wc.bearing),
@@ -173,7 +175,8 @@ use rule ethd_point as passive_point with:
         bearing=f"{RESULTS}/passive/{{bearing}}.yaml",
         loads=f"{RESULTS}/rotor/static_loads.json",
         modal=lambda wc: [f"{RESULTS}/passive/modal/{wc.bearing}.nc"] if config["solver"]["modes_per_pad"] > 1 else [],
-        influence=lambda wc: [f"{RESULTS}/passive/thermal/{wc.bearing}.nc"] if config["solver"]["physics"] == "ethd" else [],
+        influence=lambda wc: ([f"{RESULTS}/passive/thermal/{wc.bearing}.nc"]
+                              if needs_thermal_influence(wc.bearing) else []),
     output:
         f"{RESULTS}/passive/ethd/{{bearing}}/rpm~{{rpm}}/pinj~{{kpa}}.nc",
     params:
@@ -193,7 +196,9 @@ use rule database as database_passive with:
     output:
         grid=update(f"{RESULTS}/database/{{bearing}}_passive.nc"),
         points=update(f"{RESULTS}/database/{{bearing}}_passive_points.nc"),
-        table=update(f"{RESULTS}/database/{{bearing}}_passive_coefficients.csv"),
+        table=report(update(f"{RESULTS}/database/{{bearing}}_passive_coefficients.csv"),
+                     caption="../report/database_table.rst", category="1 Bearing database",
+                     labels={"bearing": "{bearing} (no holes)", "table": "coefficients"}),
     params:
         roles={f"{s}/0": "grid" for s in grid_speeds()},
         settings=lambda wc: passive_params(wc.bearing),

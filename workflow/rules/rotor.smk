@@ -7,7 +7,9 @@ rule rotor_campbell:
         unpack(rotor_inputs),
     output:
         nc=f"{RESULTS}/rotor/campbell_pinj~{{kpa}}.nc",
-        fig=f"{RESULTS}/rotor/campbell_pinj~{{kpa}}.{FMT}",
+        fig=report(f"{RESULTS}/rotor/campbell_pinj~{{kpa}}.{FMT}", caption="../report/rotor.rst",
+                   category="3 Rotor", subcategory="Campbell diagram",
+                   labels={"study": "Campbell diagram", "P_inj [kPa]": "{kpa}"}),
     params:
         **ROTOR_PARAMS,
         p_inj_bar=lambda wc: int(wc.kpa) / 100.0,
@@ -28,7 +30,9 @@ rule rotor_stability:
         unpack(rotor_inputs),
     output:
         nc=f"{RESULTS}/rotor/stability_pinj~{{kpa}}.nc",
-        fig=f"{RESULTS}/rotor/stability_pinj~{{kpa}}.{FMT}",
+        fig=report(f"{RESULTS}/rotor/stability_pinj~{{kpa}}.{FMT}", caption="../report/rotor.rst",
+                   category="3 Rotor", subcategory="stability map",
+                   labels={"study": "stability map", "P_inj [kPa]": "{kpa}"}),
     params:
         **ROTOR_PARAMS,
         p_inj_bar=lambda wc: int(wc.kpa) / 100.0,
@@ -49,7 +53,9 @@ rule rotor_unbalance:
         unpack(rotor_inputs),
     output:
         nc=f"{RESULTS}/rotor/unbalance_pinj~{{kpa}}.nc",
-        fig=f"{RESULTS}/rotor/unbalance_pinj~{{kpa}}.{FMT}",
+        fig=report(f"{RESULTS}/rotor/unbalance_pinj~{{kpa}}.{FMT}", caption="../report/rotor.rst",
+                   category="3 Rotor", subcategory="unbalance response",
+                   labels={"study": "unbalance response", "P_inj [kPa]": "{kpa}"}),
     params:
         **ROTOR_PARAMS,
         p_inj_bar=lambda wc: int(wc.kpa) / 100.0,
@@ -83,7 +89,9 @@ use rule rotor_campbell as rotor_campbell_passive with:
         unpack(rotor_inputs_passive),
     output:
         nc=f"{RESULTS}/rotor/campbell_passive.nc",
-        fig=f"{RESULTS}/rotor/campbell_passive.{FMT}",
+        fig=report(f"{RESULTS}/rotor/campbell_passive.{FMT}", caption="../report/rotor_cases.rst",
+                   category="3 Rotor", subcategory="Campbell diagram",
+                   labels={"study": "Campbell diagram", "P_inj [kPa]": "no holes"}),
     params:
         **PASSIVE_ROTOR_PARAMS,
         speeds=config["rotor"]["campbell_speeds_rpm"],
@@ -98,7 +106,9 @@ use rule rotor_stability as rotor_stability_passive with:
         unpack(rotor_inputs_passive),
     output:
         nc=f"{RESULTS}/rotor/stability_passive.nc",
-        fig=f"{RESULTS}/rotor/stability_passive.{FMT}",
+        fig=report(f"{RESULTS}/rotor/stability_passive.{FMT}", caption="../report/rotor_cases.rst",
+                   category="3 Rotor", subcategory="stability map",
+                   labels={"study": "stability map", "P_inj [kPa]": "no holes"}),
     params:
         **PASSIVE_ROTOR_PARAMS,
         speeds=config["rotor"]["campbell_speeds_rpm"],
@@ -113,7 +123,9 @@ use rule rotor_unbalance as rotor_unbalance_passive with:
         unpack(rotor_inputs_passive),
     output:
         nc=f"{RESULTS}/rotor/unbalance_passive.nc",
-        fig=f"{RESULTS}/rotor/unbalance_passive.{FMT}",
+        fig=report(f"{RESULTS}/rotor/unbalance_passive.{FMT}", caption="../report/rotor_cases.rst",
+                   category="3 Rotor", subcategory="unbalance response",
+                   labels={"study": "unbalance response", "P_inj [kPa]": "no holes"}),
     params:
         **PASSIVE_ROTOR_PARAMS,
         speeds=config["rotor"]["unbalance_speeds_rpm"],
@@ -158,7 +170,8 @@ rule rotor_onset:
         unpack(rotor_onset_inputs),
     output:
         nc=f"{RESULTS}/rotor/onset_map.nc",
-        fig=f"{RESULTS}/rotor/onset_map.{FMT}",
+        fig=report(f"{RESULTS}/rotor/onset_map.{FMT}", caption="../report/rotor_cases.rst",
+                   category="3 Rotor", subcategory="onset map", labels={"study": "onset map"}),
     params:
         **ROTOR_PARAMS,
         onset=config["onset"],
@@ -182,7 +195,8 @@ rule rotor_modes_compared:
         onset=f"{RESULTS}/rotor/onset_map.nc",
     output:
         nc=f"{RESULTS}/rotor/modes_compared.nc",
-        fig=f"{RESULTS}/rotor/modes_compared.{FMT}",
+        fig=report(f"{RESULTS}/rotor/modes_compared.{FMT}", caption="../report/rotor_cases.rst",
+                   category="3 Rotor", subcategory="modes compared", labels={"study": "modes compared"}),
     params:
         **ROTOR_PARAMS,
         passive=PASSIVE_GRID,
@@ -233,8 +247,10 @@ rule rotor_case_figures:
         stability=[f"{RESULTS}/rotor/stability_passive.nc"] * PASSIVE_GRID
         + [f"{RESULTS}/rotor/stability_pinj~{p}.nc" for p in PRESSURES_KPA],
     output:
-        unbalance=f"{RESULTS}/rotor/unbalance_cases.{FMT}",
-        stability=f"{RESULTS}/rotor/stability_cases.{FMT}",
+        unbalance=report(f"{RESULTS}/rotor/unbalance_cases.{FMT}", caption="../report/rotor_cases.rst",
+                         category="3 Rotor", subcategory="unbalance, all cases", labels={"study": "unbalance, all cases"}),
+        stability=report(f"{RESULTS}/rotor/stability_cases.{FMT}", caption="../report/rotor_cases.rst",
+                         category="3 Rotor", subcategory="stability, all cases", labels={"study": "stability, all cases"}),
     log:
         f"{LOGS}/rotor/case_figures.log",
     localrule: True
