@@ -10,12 +10,13 @@ bearings:
     rotor_nodes: [8, 50]         # rotor nodes this database serves (bearing 1 = bearing 2)
 
 solver:
-  # The paper's physics (ETHD: THD loop, flexible conducting pads, thermal growth) on the paper mesh:
-  # 69 points in about 5-6 min on 2 cores (2.5-35 s per point; the pad's thermal influence map,
-  # 64-73 s, is built once by the thermal_influence rule).
-  # A few injected points (20-40 bar) may not settle (1 of 69 in session 5): the stagnation zone
-  # where a hole's backflow meets the leading-edge inflow (docs/theory/energy.md §9); they are
-  # reported and masked.
+  # The paper's physics (ETHD: THD loop, flexible conducting pads, thermal growth) on the paper mesh,
+  # with the film temperature resolved across the film (the bearing file's thermal.film_walls,
+  # default cross_film; docs/theory/energy.md §11): 69 points plus 13 without holes, 15-17 s CPU per
+  # point on a loaded machine; every point of the grid converged in 7-8 outer iterations.
+  # With thermal.film_walls: adiabatic (the paper's film) the pad's thermal influence map is built
+  # once by the thermal_influence rule and a point costs 2-6 s, but a few injected points may not
+  # settle (the stagnation zone where a hole's backflow meets the leading-edge inflow, §9).
   # isothermal (mu = viscosity_pa_s) runs the same grid in about 1.5 min.
   physics: ethd                  # isothermal | thd | ethd
   modes_per_pad: 2               # pad coordinates per pad: tilt + 1 bending mode (basis from modal_basis); 1 = rigid
