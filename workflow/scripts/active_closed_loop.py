@@ -1,17 +1,11 @@
 """active_closed_loop: fixed bias pressure against each controller's closed loop, per speed."""
-import logging
-import os
 
-import numpy as np
+from tpjb.pipeline_job import start_job
 
 snakemake = globals()["snakemake"]  # injected by the script: directive
+log = start_job(snakemake, "active_closed_loop")
 
-for var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
-    os.environ.setdefault(var, str(snakemake.threads))
-logging.basicConfig(filename=snakemake.log[0], level=logging.INFO, force=True,
-                    format="%(asctime)s %(levelname)s %(name)s: %(message)s")
-logging.captureWarnings(True)
-log = logging.getLogger("active_closed_loop")
+import numpy as np  # noqa: E402
 
 from tpjb import export  # noqa: E402
 from tpjb.config import load_bearing  # noqa: E402

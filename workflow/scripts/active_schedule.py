@@ -1,19 +1,13 @@
 """active_schedule: the injection pressure per speed that minimises the unbalance amplitude at the probe,
 from the surrogate under film limits (mean less k sigma), checked by direct bearing solves."""
 import json
-import logging
-import os
 
-import numpy as np
+from tpjb.pipeline_job import start_job
 
 snakemake = globals()["snakemake"]  # injected by the script: directive
+log = start_job(snakemake, "active_schedule")
 
-for var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
-    os.environ.setdefault(var, str(snakemake.threads))
-logging.basicConfig(filename=snakemake.log[0], level=logging.INFO, force=True,
-                    format="%(asctime)s %(levelname)s %(name)s: %(message)s")
-logging.captureWarnings(True)
-log = logging.getLogger("active_schedule")
+import numpy as np  # noqa: E402
 
 from tpjb import database, export  # noqa: E402
 from tpjb.io.atomic import atomic_path  # noqa: E402

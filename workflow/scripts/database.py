@@ -7,11 +7,10 @@ job fails: the next run recomputes that point. The outputs are written atomicall
 import logging
 from pathlib import Path
 
-snakemake = globals()["snakemake"]  # injected by the script: directive
+from tpjb.pipeline_job import start_job
 
-logging.basicConfig(filename=snakemake.log[0], level=logging.INFO, force=True,
-                    format="%(asctime)s %(levelname)s %(name)s: %(message)s")
-logging.captureWarnings(True)  # warnings (extrapolation, starvation...) into the rule log
+snakemake = globals()["snakemake"]  # injected by the script: directive
+log = start_job(snakemake, "database", threads=False)
 
 from tpjb import database, export  # noqa: E402
 from tpjb.io.atomic import write_text_atomic  # noqa: E402

@@ -1,15 +1,11 @@
 """ethd_point: one bearing solve; always writes its file (a failure is recorded, not raised)."""
 import json
-import logging
 import os
 
-snakemake = globals()["snakemake"]  # injected by the script: directive
+from tpjb.pipeline_job import start_job
 
-for var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
-    os.environ.setdefault(var, str(snakemake.threads))
-logging.basicConfig(filename=snakemake.log[0], level=logging.INFO, force=True,
-                    format="%(asctime)s %(levelname)s %(name)s: %(message)s")
-logging.captureWarnings(True)  # warnings (extrapolation, starvation...) into the rule log
+snakemake = globals()["snakemake"]  # injected by the script: directive
+log = start_job(snakemake, "ethd_point")
 
 import numpy as np  # noqa: E402
 

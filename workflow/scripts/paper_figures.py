@@ -1,13 +1,10 @@
 """paper_figures: the counterparts of the paper's Figs 6-11 in results/figures/."""
-import logging
 from pathlib import Path
 
-snakemake = globals()["snakemake"]  # injected by the script: directive
+from tpjb.pipeline_job import start_job
 
-logging.basicConfig(filename=snakemake.log[0], level=logging.INFO, force=True,
-                    format="%(asctime)s %(levelname)s %(name)s: %(message)s")
-logging.captureWarnings(True)  # warnings (extrapolation, starvation...) into the rule log
-log = logging.getLogger("paper_figures")
+snakemake = globals()["snakemake"]  # injected by the script: directive
+log = start_job(snakemake, "paper_figures", threads=False)
 
 from tpjb import database, surrogate  # noqa: E402
 from tpjb.plots import paper  # noqa: E402

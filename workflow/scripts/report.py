@@ -1,16 +1,14 @@
 """report: results/report.md linking every figure and table, with a short reading of each."""
 import csv
 import json
-import logging
 from pathlib import Path
 
-import numpy as np
+from tpjb.pipeline_job import start_job
 
 snakemake = globals()["snakemake"]  # injected by the script: directive
+log = start_job(snakemake, "report", threads=False)
 
-logging.basicConfig(filename=snakemake.log[0], level=logging.INFO, force=True,
-                    format="%(asctime)s %(levelname)s %(name)s: %(message)s")
-logging.captureWarnings(True)  # warnings (extrapolation, starvation...) into the rule log
+import numpy as np  # noqa: E402
 
 from tpjb import __version__, database  # noqa: E402
 from tpjb.io.atomic import write_text_atomic  # noqa: E402

@@ -1,10 +1,9 @@
 """rotor_case_figures: Figs 9 and 10 with every case labelled (passive, 0 bar with open holes, pressures)."""
-import logging
+
+from tpjb.pipeline_job import start_job
 
 snakemake = globals()["snakemake"]  # injected by the script: directive
-
-logging.basicConfig(filename=snakemake.log[0], level=logging.INFO, force=True,
-                    format="%(asctime)s %(levelname)s %(name)s: %(message)s")
+log = start_job(snakemake, "rotor_case_figures", threads=False)
 
 from tpjb import database  # noqa: E402
 from tpjb.config.rotor import load_rotor  # noqa: E402

@@ -1,16 +1,13 @@
 """rotor_modes_compared: the mode approaching instability and the mode the unbalance excites, found in
 every case by shape (MAC against the passive baseline at the same speed): damping ratio against speed."""
-import logging
 
-import numpy as np
-import xarray as xr
+from tpjb.pipeline_job import start_job
 
 snakemake = globals()["snakemake"]  # injected by the script: directive
+log = start_job(snakemake, "rotor_modes_compared", threads=False)
 
-logging.basicConfig(filename=snakemake.log[0], level=logging.INFO, force=True,
-                    format="%(asctime)s %(levelname)s %(name)s: %(message)s")
-logging.captureWarnings(True)
-log = logging.getLogger("rotor_modes_compared")
+import numpy as np  # noqa: E402
+import xarray as xr  # noqa: E402
 
 from tpjb import export  # noqa: E402
 from tpjb.baseline import PASSIVE, case_label  # noqa: E402

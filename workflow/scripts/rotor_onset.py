@@ -1,14 +1,11 @@
 """rotor_onset: instability onset speed against destabilising cross-coupling for every case (onset map)."""
-import logging
 
-import numpy as np
+from tpjb.pipeline_job import start_job
 
 snakemake = globals()["snakemake"]  # injected by the script: directive
+log = start_job(snakemake, "rotor_onset", threads=False)
 
-logging.basicConfig(filename=snakemake.log[0], level=logging.INFO, force=True,
-                    format="%(asctime)s %(levelname)s %(name)s: %(message)s")
-logging.captureWarnings(True)  # warnings (extrapolation, starvation...) into the rule log
-log = logging.getLogger("rotor_onset")
+import numpy as np  # noqa: E402
 
 from tpjb import export  # noqa: E402
 from tpjb.baseline import PASSIVE, case_label  # noqa: E402

@@ -1,15 +1,12 @@
 """rotor_sensitivity: do the rotor conclusions hold when the assumed rotor changes within its bounds?"""
-import logging
 from pathlib import Path
 
-import numpy as np
+from tpjb.pipeline_job import start_job
 
 snakemake = globals()["snakemake"]  # injected by the script: directive
+log = start_job(snakemake, "rotor_sensitivity", threads=False)
 
-logging.basicConfig(filename=snakemake.log[0], level=logging.INFO, force=True,
-                    format="%(asctime)s %(levelname)s %(name)s: %(message)s")
-logging.captureWarnings(True)
-log = logging.getLogger("rotor_sensitivity")
+import numpy as np  # noqa: E402
 
 from tpjb import export  # noqa: E402
 from tpjb.baseline import PASSIVE, case_label  # noqa: E402

@@ -1,13 +1,11 @@
 """rotor_stability: least log decrement against speed and the onset speed at one injection pressure."""
-import logging
 
-import numpy as np
+from tpjb.pipeline_job import start_job
 
 snakemake = globals()["snakemake"]  # injected by the script: directive
+log = start_job(snakemake, "rotor_stability", threads=False)
 
-logging.basicConfig(filename=snakemake.log[0], level=logging.INFO, force=True,
-                    format="%(asctime)s %(levelname)s %(name)s: %(message)s")
-logging.captureWarnings(True)  # warnings (extrapolation, starvation...) into the rule log
+import numpy as np  # noqa: E402
 
 from tpjb import export, rotor  # noqa: E402
 from tpjb.baseline import case_label  # noqa: E402

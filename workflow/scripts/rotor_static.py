@@ -1,12 +1,9 @@
 """rotor_static: the static load of each bearing database (config load_n, else the rotor statics)."""
-import logging
+
+from tpjb.pipeline_job import start_job
 
 snakemake = globals()["snakemake"]  # injected by the script: directive
-
-logging.basicConfig(filename=snakemake.log[0], level=logging.INFO, force=True,
-                    format="%(asctime)s %(levelname)s %(name)s: %(message)s")
-logging.captureWarnings(True)  # warnings (extrapolation, starvation...) into the rule log
-log = logging.getLogger("rotor_static")
+log = start_job(snakemake, "rotor_static", threads=False)
 
 from tpjb.io.atomic import write_json_atomic  # noqa: E402
 

@@ -1,13 +1,12 @@
 """rotor_unbalance: unbalance response at the probe node for each case, API 617 figures."""
 import logging
 
-import numpy as np
+from tpjb.pipeline_job import start_job
 
 snakemake = globals()["snakemake"]  # injected by the script: directive
+log = start_job(snakemake, "rotor_unbalance", threads=False)
 
-logging.basicConfig(filename=snakemake.log[0], level=logging.INFO, force=True,
-                    format="%(asctime)s %(levelname)s %(name)s: %(message)s")
-logging.captureWarnings(True)  # warnings (extrapolation, starvation...) into the rule log
+import numpy as np  # noqa: E402
 
 from tpjb import export, rotor  # noqa: E402
 from tpjb.baseline import case_label  # noqa: E402

@@ -1,15 +1,10 @@
 """start_states: isothermal continuation over a bearing's grid; one start state per ETHD point."""
 import json
-import logging
-import os
+
+from tpjb.pipeline_job import start_job
 
 snakemake = globals()["snakemake"]  # injected by the script: directive
-
-for var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
-    os.environ.setdefault(var, str(snakemake.threads))
-logging.basicConfig(filename=snakemake.log[0], level=logging.INFO, force=True,
-                    format="%(asctime)s %(levelname)s %(name)s: %(message)s")
-logging.captureWarnings(True)
+log = start_job(snakemake, "start_states")
 
 from tpjb.bearing.continuation import grid_start_states  # noqa: E402
 from tpjb.config import load_bearing  # noqa: E402
@@ -22,7 +17,7 @@ bearing = load_bearing(snakemake.input.bearing, mesh=s["mesh"] or None)
 points = [(float(rpm), int(kpa) / 100.0) for rpm, kpa in snakemake.params.points]
 states = grid_start_states(bearing, points, load_n=load["load_n"], load_angle_deg=load["load_angle_deg"],
                            viscosity_pa_s=s["viscosity_pa_s"], cavitation=s["cavitation"])
-log = logging.getLogger("start_states")
+log = log
 for (rpm, p), st in states.items():
     if st["warnings"] or not st["converged"]:
         log.warning("%g rpm / %g bar: %s %s", rpm, p, st["message"], st["warnings"])

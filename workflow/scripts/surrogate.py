@@ -1,13 +1,11 @@
 """surrogate: fit the GP surrogate on grid + design points, validate it on the held-out points."""
-import logging
 
-import numpy as np
+from tpjb.pipeline_job import start_job
 
 snakemake = globals()["snakemake"]  # injected by the script: directive
+log = start_job(snakemake, "surrogate", threads=False)
 
-logging.basicConfig(filename=snakemake.log[0], level=logging.INFO, force=True,
-                    format="%(asctime)s %(levelname)s %(name)s: %(message)s")
-logging.captureWarnings(True)  # warnings (extrapolation, starvation...) into the rule log
+import numpy as np  # noqa: E402
 
 from tpjb import database, surrogate  # noqa: E402
 from tpjb.io.atomic import write_text_atomic  # noqa: E402

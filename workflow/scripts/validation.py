@@ -1,14 +1,11 @@
 """validation: every literature dataset against tpjb (tpjb.validation), figures and error tables."""
 import csv
-import logging
 from pathlib import Path
 
-snakemake = globals()["snakemake"]  # injected by the script: directive
+from tpjb.pipeline_job import start_job
 
-logging.basicConfig(filename=snakemake.log[0], level=logging.INFO, force=True,
-                    format="%(asctime)s %(levelname)s %(name)s: %(message)s")
-logging.captureWarnings(True)  # warnings (extrapolation, starvation...) into the rule log
-log = logging.getLogger("validation")
+snakemake = globals()["snakemake"]  # injected by the script: directive
+log = start_job(snakemake, "validation", threads=False)
 
 from tpjb.plots import validation as vplots  # noqa: E402
 
