@@ -4,8 +4,8 @@ equation (``two_stream``, docs/theory/energy.md §4) and options of the outer lo
 
 Paper bearing and mesh, 1918 N, speeds 3000–12000 rpm in steps of 750, 0/20/40 bar (the 39 grid
 points of ``config/config.yaml``; the pipeline adds 30 design points). ETHD runs as the pipeline
-runs it: the pad basis and the thermal influence map are built once here (about 75 s) and handed
-to the worker processes. Prints one row per point and a summary: points not converged, total CPU,
+runs it: the pad basis (and, for the averaged adiabatic film, the thermal influence map) is built
+once here and handed to the worker processes (each worker's first point also pays its own start-up). Prints one row per point and a summary: points not converged, total CPU,
 the largest pad energy-balance miss over the converged injected points.
 
     python benchmarks/bench_thermal_grid.py                           # ETHD, the defaults
@@ -82,8 +82,11 @@ def main() -> None:
 
         t0 = time.perf_counter()
         bearing = load_bearing(BEARING)
-        basis, influence = pad_basis_for(bearing, 2), thermal_influence_for(bearing)
-        print(f"pad basis and thermal influence map: {time.perf_counter() - t0:.1f} s")
+        basis = pad_basis_for(bearing, 2)
+        if bearing.thermal.film_walls == "adiabatic":      # only the averaged film uses the map
+            influence = thermal_influence_for(bearing)
+        print(f"pad basis{' and thermal influence map' if influence is not None else ''}: "
+              f"{time.perf_counter() - t0:.1f} s")
     points = [(float(s), float(p)) for s in range(3000, 12001, 750) for p in (0, 20, 40)]
     two = {"true": True, "false": False, "inflow": "inflow"}[a.two_stream]
     with ProcessPoolExecutor(a.jobs, initializer=_init,

@@ -10,8 +10,9 @@ One outer iteration:
 3. the film energy equation of every pad (:class:`tpjb.film.energy.FilmEnergy`, one factorisation
    per pad) iterated with the groove mixing balance around the bearing
    (:func:`tpjb.film.mixing.iterate_mixing`, to 0.01 K);
-4. relaxation T ← T + ω (T_new − T) (ω = 0.8 to start: 7 outer iterations at 9000 rpm against
-   12 with 0.5 and 9 with 1.0 on the paper bearing), halved whenever the RMS update grows by half
+4. relaxation T ← T + ω (T_new − T) (adiabatic film: ω = 0.8 to start, 7 outer iterations at
+   9000 rpm against 12 with 0.5 and 9 with 1.0 on the paper bearing; the wall models set their own
+   start, the cross-film model ω = 1), halved whenever the RMS update grows by half
    and raised again (×1.5, up to its start value) after three shrinking updates in a row — a spike
    early on does not leave the loop creeping at the smallest ω; from the seventh iteration on,
    each energy solve is an implicit pseudo-time step of two transit times from the current
@@ -70,6 +71,9 @@ from tpjb.film.mixing import MixingResult, StarvationWarning, iterate_mixing
 from tpjb.film.viscosity import ViscosityLaw, viscosity_law
 
 log = logging.getLogger(__name__)
+
+#: initial relaxation factor ω of the adiabatic film's temperature update (wall models set their own)
+ADIABATIC_RELAXATION = 0.8
 
 
 @dataclass
@@ -160,7 +164,7 @@ def injection_temperature(model: BearingModel) -> float:
 def thermal_equilibrium(model: BearingModel, *, surface_speed: float, load: float, load_angle: float,
                         injection_pressure: float = 0.0, cavitation: str = "gumbel",
                         X0: np.ndarray | None = None, first_equilibrium: Equilibrium | None = None,
-                        relaxation: float = 0.8, min_relaxation: float = 0.2,
+                        relaxation: float | None = None, min_relaxation: float = 0.2,
                         tol_temperature: float = 0.05, tol_temperature_max: float = 1.0,
                         tol_position: float = 1e-4, tol_equilibrium: float = 1e-6,
                         max_iter: int = 60,
@@ -183,7 +187,8 @@ def thermal_equilibrium(model: BearingModel, *, surface_speed: float, load: floa
     X0 : start coordinates (default: the equilibrium at μ(T_s), tilts bracketed).
     first_equilibrium : an already solved equilibrium at μ(T_s) to start from (e.g. the lead's
         two-level solve); skips step 2 of the first iteration.
-    relaxation : initial ω of the temperature update; halved (down to ``min_relaxation``)
+    relaxation : initial ω of the temperature update (default: the wall model's ``relaxation``,
+        0.8 for the adiabatic film); halved (down to ``min_relaxation``)
         whenever the RMS of T_new − T grows by more than half from one outer iteration to the
         next, and raised by half (up to ``relaxation``) after three shrinking updates in a row.
         The RMS, not the largest nodal change, steers ω: one stagnation-zone node must not slow
@@ -266,6 +271,8 @@ def thermal_equilibrium(model: BearingModel, *, surface_speed: float, load: floa
     it, k_w, n_w = 0, 0, 0
     acc = Anderson(anderson) if anderson and (walls is None or walls.anderson) else None
     x_mix, x_shaft = T_mix.copy(), float(np.mean(T))
+    if relaxation is None:
+        relaxation = walls.relaxation if walls is not None else ADIABATIC_RELAXATION
     relax = Relaxation(relaxation, min_relaxation)
     omega = relax.omega
     monitor = ConvergenceMonitor(float(tol_temperature), float(tol_temperature_max), float(tol_position),

@@ -124,6 +124,7 @@ class ConductiveWalls:
     NUSSELT = 6.0      # α = 6 k_c/h on each wall: the quadratic profile's mean-to-wall relation
     name = "conductive"
     anderson = False       # relaxed: its pad-temperature state is large and the loop settles relaxed
+    relaxation = 0.8
 
     def __init__(self, growth_model: BearingThermalGrowth, n_pads: int, n_film_nodes: int) -> None:
         from tpjb.pad.coupling import FilmCoupledConduction
@@ -232,6 +233,10 @@ class CrossFilmWalls:
 
     name = "cross_film"
     anderson = False
+    #: unrelaxed updates: the monolithic film–pad solve makes the outer map strongly contracting
+    #: (the update shrinks ~5× per iteration at ω = 1; ω = 0.8 only slowed it to ~4×): 5–7
+    #: outer iterations on the paper bearing instead of 7–8, the same solution
+    relaxation = 1.0
 
     def __init__(self, growth_model: BearingThermalGrowth, n_pads: int, n_film_nodes: int,
                  layers: int = 8, order: int = 1, energy_mesh: EnergyMesh | None = None) -> None:

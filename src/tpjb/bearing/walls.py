@@ -29,6 +29,8 @@ class WallModel(Protocol):
     #: whether the loop's Anderson mixing takes this model's state along (else it is relaxed apart
     #: and the loop runs relaxed)
     anderson: bool
+    #: the loop's initial relaxation factor ω of the temperature update with this model
+    relaxation: float
 
     def make_energy(self, k: int, mesh: Any, h: np.ndarray, p: np.ndarray, mu: np.ndarray, U: float,
                     oil: Any, injection: Any, *, p_injection: np.ndarray,

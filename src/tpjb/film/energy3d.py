@@ -47,9 +47,9 @@ import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
 from tpjb.film.energy import BoundaryFlow, EnergySolution, Injection, OilThermal, _as_nodal, _mesh_geometry
+from tpjb.film.energy.geometry import field_samplers
 from tpjb.mesh.film import FilmMesh
 from tpjb.mesh.pad import nested_dissection
-from tpjb.mesh.transfer import film_interpolation
 from tpjb.pad.linalg import SparseFactor
 
 
@@ -352,7 +352,7 @@ class CrossFilmEnergy:
             return (he @ N.T, gh[..., 0], gp[..., 0], gp[..., 1], np.exp(self.log_mu[conn] @ N.T),
                     self.p_inj[conn] @ N.T)
         shape = xq.shape[:-1]
-        A, Ay, Az = film_interpolation(self._src, xq.reshape(-1, 2), gradients=True)
+        A, Ay, Az = field_samplers(self._src, xq.reshape(-1, 2))
         return tuple(v.reshape(shape) for v in (A @ self.h, Ay @ self.h, Ay @ self.p, Az @ self.p,
                                                 np.exp(A @ self.log_mu), A @ self.p_inj))
 
@@ -360,17 +360,26 @@ class CrossFilmEnergy:
         """Element matrices (ne, layers, nd, nd) and loads (ne, layers, nd) of one quadrature group,
         nd = 8 (q + 1): Galerkin advection, cross-film conduction and SUPG, all layers and
         cross-film points at once (batched products: the trial/test functions N_a ℓ_i are the
-        same in every layer, only the velocity profile changes with ξ)."""
+        same in every layer, only the velocity profile changes with ξ).
+
+        With the operator L_b = ρc_p (h a·∇ + hω ∂_ξ) applied to N_a ℓ_i, the SUPG weight
+        τ (a·∇ + ω ∂_ξ)(N_a ℓ_i) is τ/(ρc_p h) L_b, so the test functions are N_a ℓ_i w_q +
+        s L_b with s = τ w_q/(ρc_p h); the cross-film conduction Σ (k/h) w_q ∂_ξ(N_a ℓ_i)
+        ∂_ξ(N_b ℓ_j) is one matrix product of the point weights with the fixed products
+        ∂_ξ(N_a ℓ_i) ∂_ξ(N_b ℓ_j)."""
         oil, U = self.oil, self.U
         rc, k = oil.rho_cp, oil.conductivity
         N, dN, wdet, Jinv = g["N"], g["dN"], g["wdet"], g["Jinv"]
         ne, nq = wdet.shape
         rule = self.rule
-        nd = 8 * (rule.order + 1)
+        nl = rule.order + 1
+        nd = 8 * nl
         xi = np.array([p[0] for p in rule.points])                         # (L, ns)
         wx = np.array([p[1] for p in rule.points])
         Ls, dLs = rule.points[0][2], rule.points[0][3]                     # (ns, nl): every layer
         ns = xi.shape[1]
+        L = rule.layers
+        Q = nq * ns
         X = xi[None, :, None, :]                                           # (1, L, 1, ns)
         # in-plane fields (ne, nq) → (ne, 1, nq, 1)
         h, G, Gz, mu, hy, w = (pr[key][:, None, :, None] for key in ("h", "G", "Gz", "mu", "hy", "w"))
@@ -384,35 +393,33 @@ class CrossFilmEnergy:
         # test/trial functions, index a + 8 i: value N_a ℓ_i, ξ-derivative N_a ℓ_i'
         Nl = np.einsum("qa,si->qsia", N, Ls).reshape(nq, ns, nd)
         Dxi = np.einsum("qa,si->qsia", N, dLs).reshape(nq, ns, nd)
-        adv = dN[:, None, :, None, :, 0] * u[..., None] + dN[:, None, :, None, :, 1] * wv[..., None]
-        Avec = (Ls[None, None, None, :, :, None] * adv[..., None, :]).reshape(*u.shape, nd)
-        Lb = rc * h[..., None] * Avec + rc * hom[..., None] * Dxi          # ρc_p (h a·∇ + hω ∂_ξ)
-        # SUPG weight τ (a·∇)(N_a ℓ_i) with the full (ȳ, z̄, ξ) velocity
+        # ρc_p h a·∇(N_a) per point (ne, L, nq, ns, 8), then L_b = ρc_p (h a·∇ + hω ∂_ξ)(N_a ℓ_i)
+        hadv = (rc * h[..., None]) * (dN[:, None, :, None, :, 0] * u[..., None]
+                                      + dN[:, None, :, None, :, 1] * wv[..., None])
+        Lb = (Ls[:, :, None] * hadv[..., None, :]
+              + (rc * hom)[..., None, None] * Dxi.reshape(nq, ns, nl, 8)).reshape(*u.shape, nd)
+        # SUPG τ with the full (ȳ, z̄, ξ) velocity: 2|a|/h̃ = 2 max_D |a·∇ξ_D| (h̃ half the streamline
+        # length across the element), 2|ω|/Δξ across the layer and the cross-film conduction
         amag = np.hypot(u, wv)
-        inv = 1.0 / np.maximum(amag, 1e-300)
-        sgrad = np.abs(u[..., None] * inv[..., None] * Jinv[:, None, :, None, :, 0]
-                       + wv[..., None] * inv[..., None] * Jinv[:, None, :, None, :, 1])
-        ht = 1.0 / np.maximum(sgrad.max(axis=-1), 1e-300)                  # half the streamline length
+        J = Jinv[:, None, :, None]                                         # (ne, 1, nq, 1, D, d)
+        stream = 2.0 * np.maximum(np.abs(u * J[..., 0, 0] + wv * J[..., 0, 1]),
+                                  np.abs(u * J[..., 1, 0] + wv * J[..., 1, 1]))
         om = hom / h                                                       # dξ/dt [1/s]
         dxi = rule.spacing
-        tau = 1.0 / np.sqrt((2.0 * amag / ht) ** 2 + (2.0 * om / dxi) ** 2
-                            + (4.0 * (k / rc) / (h * dxi) ** 2) ** 2)
-        Wt = tau[..., None] * (Avec + om[..., None] * Dxi)
-        test = (Nl + Wt) * wq[..., None]                                   # Galerkin + SUPG weights
-        resid = Lb
+        tau = 1.0 / np.sqrt(stream**2 + (2.0 * om / dxi) ** 2 + (4.0 * (k / rc) / (h * dxi) ** 2) ** 2)
+        supg = tau / (rc * h)                                              # W_t = supg · L_b
+        sh = (ne, L, Q, nd)
+        test = (Nl * wq[..., None] + (supg * wq)[..., None] * Lb).reshape(sh)
+        Ke = np.matmul(np.swapaxes(test, -1, -2), Lb.reshape(sh))
         if rule.order > 1:       # the SUPG residual's cross-film conduction −(k/h) ∂²T/∂ξ²
             D2 = np.einsum("qa,si->qsia", N, rule.second).reshape(nq, ns, nd)
-            resid = Lb - (k / h)[..., None] * D2
-        Q = nq * ns
-        L = rule.layers
-        sh = (ne, L, Q, nd)
-        Ke = np.matmul(np.swapaxes(test.reshape(sh), -1, -2), Lb.reshape(sh))
-        if rule.order > 1:
-            Ke += np.matmul(np.swapaxes((Wt * wq[..., None]).reshape(sh), -1, -2),
-                            (resid - Lb).reshape(sh))
-        cw = (k / h * wq)[..., None] * Dxi                                 # cross-film conduction
-        Ke += np.matmul(np.swapaxes(cw.reshape(sh), -1, -2), Dxi.reshape(Q, nd))
-        fe = np.einsum("elqsa,elqs->ela", test, phi)
+            Wt = (supg * wq)[..., None] * Lb
+            cond2 = np.broadcast_to((k / h)[..., None] * D2, (*u.shape, nd))
+            Ke -= np.matmul(np.swapaxes(Wt.reshape(sh), -1, -2), cond2.reshape(sh))
+        # cross-film conduction: point weights (k/h) w_q times the fixed products ∂_ξ(N_a ℓ_i) ∂_ξ(N_b ℓ_j)
+        DD = (Dxi.reshape(Q, nd, 1) * Dxi.reshape(Q, 1, nd)).reshape(Q, nd * nd)
+        Ke += (((k / h) * wq).reshape(ne * L, Q) @ DD).reshape(ne, L, nd, nd)
+        fe = np.matmul(np.swapaxes(test, -1, -2), phi.reshape(ne, L, Q, 1))[..., 0]
         tau_j = pr["mu"] * (U - pr["G"]) / pr["h"]                         # journal shear stress at ξ = 0
         acc = dict(diss=float(np.sum(phi * wq)), shaft=float(np.sum(tau_j * U * wdet)))
         return Ke, fe, acc

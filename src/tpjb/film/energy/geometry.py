@@ -18,9 +18,11 @@ from tpjb.fem.assembly import Assembler, element_gradients
 from tpjb.fem.quadrature import composite_square, gauss_line, gauss_square
 from tpjb.film.injection import hole_elements, hole_function
 from tpjb.mesh.film import FilmMesh
+from tpjb.mesh.transfer import film_interpolation
 
 _CACHE_SIZE = 16
 _GEOMETRY: dict[tuple, dict] = {}
+_SAMPLERS: dict[tuple, tuple] = {}
 
 
 def q8_second_derivatives(points: np.ndarray) -> np.ndarray:
@@ -99,6 +101,22 @@ def mesh_geometry(mesh: FilmMesh, injection: Any | None, hole_subcells: int) -> 
         _GEOMETRY.pop(next(iter(_GEOMETRY)))
     _GEOMETRY[key] = geo
     return geo
+
+
+def field_samplers(source: FilmMesh, points: np.ndarray) -> tuple:
+    """The matrices (value, ∂/∂ȳ, ∂/∂z̄) that evaluate nodal fields of ``source`` at ``points``
+    (m, 2) [m] (:func:`tpjb.mesh.transfer.film_interpolation`): another mesh's quadrature points,
+    the same in every outer iteration and operating point. Cached on the content of both (the last
+    64 point sets); treat them as read-only."""
+    pts = np.ascontiguousarray(points, dtype=float)
+    key = (mesh_fingerprint(source), content_digest(pts))
+    hit = _SAMPLERS.get(key)
+    if hit is None:
+        hit = film_interpolation(source, pts, gradients=True)
+        if len(_SAMPLERS) >= 4 * _CACHE_SIZE:
+            _SAMPLERS.pop(next(iter(_SAMPLERS)))
+        _SAMPLERS[key] = hit
+    return hit
 
 
 def edge_geometry(mesh: FilmMesh) -> dict[str, list[dict[str, np.ndarray]]]:
