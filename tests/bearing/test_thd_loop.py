@@ -137,3 +137,21 @@ def test_anderson_mixing_finds_the_relaxed_fixed_point(model):
     scale = model.coordinate_scales()
     assert np.max(np.abs(a.equilibrium.X - r.equilibrium.X) / scale) < 1e-3
     np.testing.assert_allclose(a.T_mix, r.T_mix, atol=0.1)
+
+
+def test_largest_change_names_the_node_where_it_is():
+    """The loop's convergence message points at the node of the largest temperature change (a
+    planted change on pad 3 at a known node; the RMS over all nodes by hand)."""
+    from types import SimpleNamespace
+
+    from tpjb.bearing.thermal import _largest_change
+
+    nodes = np.array([[0.0, 0.0], [1e-3, 2e-3], [4e-3, 5e-3]])
+    T = np.full((4, 3), 50.0)
+    T_new = T.copy()
+    T_new[2, 1] += 0.7
+    T_new[0, 2] -= 0.3
+    dT, rms, place = _largest_change(SimpleNamespace(nodes=nodes), T_new, T)
+    assert dT == pytest.approx(0.7)
+    assert rms == pytest.approx(np.sqrt((0.7**2 + 0.3**2) / 12))
+    assert place == "pad 3, y = 1.00 mm, z = 2.00 mm"

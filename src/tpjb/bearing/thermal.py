@@ -176,7 +176,8 @@ def thermal_equilibrium(model: BearingModel, *, surface_speed: float, load: floa
                         T0: tuple[np.ndarray, np.ndarray] | None = None,
                         anderson: int = ANDERSON_DEPTH, anderson_after: int = 2,
                         ) -> ThermalState:
-    """THD equilibrium of one operating point (module docstring).
+    """THD equilibrium of one operating point (module docstring; the options' measured effects on
+    the paper bearing are in docs/theory/energy.md §9).
 
     Parameters
     ----------
@@ -188,101 +189,66 @@ def thermal_equilibrium(model: BearingModel, *, surface_speed: float, load: floa
     first_equilibrium : an already solved equilibrium at μ(T_s) to start from (e.g. the lead's
         two-level solve); skips step 2 of the first iteration.
     relaxation : initial ω of the temperature update (default: the wall model's ``relaxation``,
-        0.8 for the adiabatic film); halved (down to ``min_relaxation``)
-        whenever the RMS of T_new − T grows by more than half from one outer iteration to the
-        next, and raised by half (up to ``relaxation``) after three shrinking updates in a row.
-        The RMS, not the largest nodal change, steers ω: one stagnation-zone node must not slow
-        the whole film down.
+        :data:`ADIABATIC_RELAXATION` for the adiabatic film), adapted on the RMS update down to
+        ``min_relaxation`` (:class:`~tpjb.bearing.accelerator.Relaxation`).
     tol_temperature : [K], bound on the RMS (over all film nodes) of the temperature update.
-    tol_temperature_max : [K], bound on its largest nodal value (and on the wall-state update).
-        Two bounds because a node next to a stagnation point where injected oil meets the
-        leading-edge inflow can wobble by a few tenths of a kelvin from one iteration to the next
-        while everything else — positions, h_min, T_max, the coefficients — is settled; the
+    tol_temperature_max : [K], bound on its largest nodal value (and on the wall-state update): a
+        stagnation-zone node may wobble by tenths of a kelvin while everything else is settled; the
         largest change left is reported in ``message`` and in ``history``.
     tol_position : relative to the natural scale of each coordinate (module docstring).
     tol_equilibrium : residual tolerance of the inner equilibria (scaled as in
-        :func:`~tpjb.bearing.equilibrium.solve_equilibrium`, whose own default is 1e-9). An outer
-        iteration changes μ and so the residual at the previous position by ~1e-4–1e-3; one Newton
-        step then reaches ~1e-7, a second one 1e-9 would move the coordinates by ~1e-6 of their
-        scale, far inside ``tol_position``. The converged state is polished to 1e-9 once at the end.
+        :func:`~tpjb.bearing.equilibrium.solve_equilibrium`); the converged state is polished to
+        1e-9 once at the end.
     max_iter : outer iterations.
     extra_thickness : (P, n) fixed thermal distortion/growth added to h [m] (ETHD hook).
     energy_options : keywords for :class:`FilmEnergy` (e.g. ``discontinuity_capturing``,
-        ``backflow_tolerance``). The loop passes each pad's previous inflow nodes as
-        ``leading_hint``, so a ``backflow_tolerance`` acts with hysteresis. With injection the loaded
-        pad can have a stagnation point on its leading edge that switches between inflow and
-        outflow from one outer iteration to the next: at 9000 rpm, 40 bar the default (strict
-        inflow) does not converge in 60 iterations, ``backflow_tolerance = 0.1`` converges in 53
-        (but then 4500 rpm, 20 bar does not, and the pad energy balance degrades to 2–3 %).
+        ``backflow_tolerance``); each pad's previous inflow nodes are passed as ``leading_hint``,
+        so a ``backflow_tolerance`` acts with hysteresis.
     growth : ETHD hook, ``growth(T, T_mix, T_shaft) -> extra_thickness`` (P, n) [m], called after
-        every temperature update (nodal film temperatures, groove temperatures [°C] and the
-        area-mean film temperature); its result replaces ``extra_thickness`` for the next equilibrium
-        (pad conduction and thermal distortion, shaft growth: :mod:`tpjb.bearing.thermoelastic`).
-    pseudo_time_transits : pseudo-time continuation: from the second outer iteration each energy
-        solve is one implicit-Euler step of the transient equation, Δt = this many transit times
-        R α0/U, from the current temperature (the storage term vanishes at convergence, so the
-        steady solution is unchanged). It damps the slow, weakly convected zones — the stagnation
-        region where injected oil meets the leading-edge inflow, whose temperature feeds back on
-        the flow through μ(T) — while well-convected zones settle within a step; None = steady
-        solves (plain relaxation). On the paper bearing at 9000 rpm, 40 bar (ETHD) 2 transits
-        converge in 22 iterations where steady solves keep a 2 K limit cycle.
+        every temperature update (nodal film, groove and shaft temperatures [°C]); its result
+        replaces ``extra_thickness`` for the next equilibrium (:mod:`tpjb.bearing.thermoelastic`).
+    pseudo_time_transits : from iteration ``pseudo_time_after`` + 1 on, each averaged energy solve
+        is one implicit-Euler step of Δt = this many transit times R α0/U from the current
+        temperature (the steady solution is unchanged; it damps slow stagnation zones); None =
+        steady solves.
     pseudo_time_after : outer iterations solved steady before the pseudo-time steps start.
-    T0 : start temperatures (film (P, n), grooves (P,)) [°C], e.g. a previous attempt's
-        (default: the supply temperature everywhere).
-    anderson : depth of the Anderson mixing of the state (film temperatures, groove temperatures,
-        shaft temperature — everything the next iteration depends on); 0 = plain relaxation. With
-        ``walls`` only where the model's ``anderson`` is true (its state is then mixed along;
-        otherwise the loop runs relaxed). Each step is bounded by three
-        relaxed steps (at least 1 K) and the history restarts when the residual grows by half or
-        the pseudo-time steps begin (the map changes).
-    anderson_after : outer iterations with the plain relaxed update before the mixing starts
-        (the first ones move the film by kelvins and the journal by a tenth of the clearance).
-    walls : two-way wall state (:class:`tpjb.bearing.thermoelastic.ConductiveWalls`, whose
-        ``energy_options(k)`` enter every averaged energy solve, or
-        :class:`~tpjb.bearing.thermoelastic.CrossFilmWalls`, whose ``make_energy`` builds the
-        cross-film equation) or None for the adiabatic film: ``update`` solves the
-        film-coupled pad conduction after every temperature update, and its journal temperature is
-        the shaft temperature passed to ``growth``; convergence then also needs the pad-face and
-        journal temperatures to settle (``tol_temperature``).
+    T0 : start temperatures (film (P, n), grooves (P,)) [°C] (default: the supply temperature).
+    anderson : depth of the Anderson mixing of the loop's state (film, groove and shaft
+        temperatures, and the wall state where the wall model's ``anderson`` is true; otherwise the
+        loop runs relaxed); 0 = plain relaxation (:class:`_OuterUpdate`).
+    anderson_after : outer iterations with the plain relaxed update before the mixing starts.
+    walls : two-way wall model (:class:`~tpjb.bearing.walls.WallModel`: conductive or cross-film)
+        or None for the adiabatic film; convergence then also needs its state to settle.
     """
     b = model.bearing
     P, mesh, rs = model.n_pads, model.mesh, model.reynolds
     law: ViscosityLaw = viscosity_law(b.oil.viscosity_points)
-    oil = oil_thermal(model)
     Ts = float(b.oil.supply_temperature_c)
     inj = b.pad_injection(injection_pressure)           # holes, orifice state (μ_inj) and T_inj
-    inj_state = None if inj is None else inj.state
-    Qg = b.oil.supply_flow / P
-    mix_model = b.thermal.mixing
-    lam = b.thermal.hot_oil_carry_over
     scale_x = model.coordinate_scales()
     opts = dict(energy_options or {})
     hints: list[np.ndarray | None] = [None] * P
-
     T = np.full((P, mesh.n_nodes), Ts) if T0 is None else np.array(T0[0], dtype=float)
     T_mix = np.full(P, Ts) if T0 is None else np.array(T0[1], dtype=float)
     X = None if X0 is None else np.array(X0, dtype=float)
     history: list[dict[str, float]] = []
     converged, message = False, f"THD loop did not converge in {max_iter} outer iterations"
-    eq = first_equilibrium
-    energies: list[EnergySolution] = []
-    mix: MixingResult | None = None
+    eq, energies, mix, place, it = first_equilibrium, [], None, "", 0
     mu_g = law(rs.at_gauss(T))
-    it, k_w, n_w = 0, 0, 0
-    acc = Anderson(anderson) if anderson and (walls is None or walls.anderson) else None
-    x_mix, x_shaft = T_mix.copy(), float(np.mean(T))
     if relaxation is None:
         relaxation = walls.relaxation if walls is not None else ADIABATIC_RELAXATION
-    relax = Relaxation(relaxation, min_relaxation)
-    omega = relax.omega
+    update = _OuterUpdate(Anderson(anderson) if anderson and (walls is None or walls.anderson) else None,
+                          Relaxation(relaxation, min_relaxation), walls, anderson_after, T_mix,
+                          float(np.mean(T)))
     monitor = ConvergenceMonitor(float(tol_temperature), float(tol_temperature_max), float(tol_position),
                                  float(tol_equilibrium), int(max_iter))
     dt_pseudo = (None if not pseudo_time_transits
                  else float(pseudo_time_transits) * mesh.arc_length / abs(surface_speed))
     for it in range(1, max_iter + 1):
         mu_g = law(rs.at_gauss(T))
-        cond = FilmConditions(surface_speed=surface_speed, viscosity=mu_g, injection=inj_state,
-                              cavitation=cavitation, extra_thickness=extra_thickness)
+        cond = FilmConditions(surface_speed=surface_speed, viscosity=mu_g,
+                              injection=None if inj is None else inj.state, cavitation=cavitation,
+                              extra_thickness=extra_thickness)
         if not (it == 1 and first_equilibrium is not None):
             eq = solve_equilibrium(model, cond, load=load, load_angle=load_angle, X0=X,
                                    scan_tilts=X is None, coefficients=False, tol=tol_equilibrium,
@@ -293,82 +259,32 @@ def thermal_equilibrium(model: BearingModel, *, surface_speed: float, load: floa
             break
         dX = math.inf if X is None else float(np.max(np.abs((eq.X - X) / scale_x)))
         X = eq.X.copy()
-        st = eq.state
-        mu_nodal = law(T)
-
         steps = dt_pseudo is not None and it > pseudo_time_after
-        if acc is not None and steps and it == pseudo_time_after + 1:
-            acc.reset()              # the map changes (steady → pseudo-time): old secants are stale
-        T_prev = T
-        opts_it = opts if it > 1 else {**opts, "backflow_tolerance": 0.0}   # strict at first
-        film_kw = [dict(T_guess=T[k] if it > 1 else None, leading_hint=hints[k], **opts_it,
-                        **({"time_step": dt_pseudo, "T_previous_c": T_prev[k]} if steps else {}))
-                   for k in range(P)]
-        if walls is not None:        # the wall model's energy problem (its own wall conditions)
-            pads = [walls.make_energy(k, mesh, st.h[k], st.p[k], mu_nodal[k], surface_speed, oil, inj,
-                                      p_injection=st.p_raw[k], film_options=film_kw[k])
-                    for k in range(P)]
-        else:
-            pads = [FilmEnergy.from_keywords(mesh, st.h[k], st.p[k], mu_nodal[k], surface_speed, oil, inj,
-                               p_injection=st.p_raw[k], **film_kw[k]) for k in range(P)]
+        if steps and it == pseudo_time_after + 1:
+            update.restart()         # the map changes (steady → pseudo-time): old secants are stale
+        pads = _energy_problems(model, walls, eq.state, law(T), T, hints, opts, it,
+                                dt_pseudo if steps else None, surface_speed, inj)
         hints = [getattr(fe, "dirichlet_leading", None) for fe in pads]
-        with warnings.catch_warnings():          # starvation is reported once, at the end
-            warnings.simplefilter("ignore", StarvationWarning)
-            mix = iterate_mixing(lambda k, Tle, pads=pads: pads[k].solve(Tle), P, Ts, Qg,
-                                 model=mix_model, carry_over=lam, T_start_c=T_mix)
+        mix = _mixed(pads, b, T_mix)
         energies = mix.solutions
         T_new = np.stack([s.T_c for s in energies])
-        dT = float(np.max(np.abs(T_new - T)))
-        dT_rms = float(np.sqrt(np.mean((T_new - T) ** 2)))
-        k_w, n_w = np.unravel_index(int(np.argmax(np.abs(T_new - T))), T.shape)
+        dT, dT_rms, place = _largest_change(mesh, T_new, T)
         T_mix = mix.T_mix_c.copy()
-        if walls is not None:                    # G of the wall state from the new film state
-            x_walls = walls.state()
-            dW = walls.update(T_new, T_mix, pads, solutions=energies)
-            g_walls = walls.state()
-        else:
-            dW = 0.0
-        omega = relax.update(dT_rms)      # adaptive, on the RMS update (Relaxation)
-        T_shaft = (walls.T_journal if walls is not None
-                   else float(np.mean([e.T_mean_c for e in energies])))
-        n_w = x_walls.size if walls is not None else 0
-        if acc is not None and it > anderson_after:
-            # the state the next iteration depends on: film, groove and shaft temperatures (and
-            # the walls' state where the wall model is mixed too)
-            x = np.concatenate([T.ravel(), x_mix, [x_shaft], x_walls if n_w else []])
-            f = np.concatenate([(T_new - T).ravel(), T_mix - x_mix, [T_shaft - x_shaft],
-                                g_walls - x_walls if n_w else []])
-            s = acc.step(x, f, omega, bound=max(3.0 * omega * float(np.abs(f).max()), 1.0))
-            T = T + s[:T.size].reshape(T.shape)
-            x_mix = x_mix + s[T.size:T.size + P]
-            x_shaft = x_shaft + float(s[T.size + P])
-            T_mix, T_shaft = x_mix.copy(), x_shaft
-            if n_w:
-                walls.set_state(x_walls + s[T.size + P + 1:])
-        else:
-            T = T + omega * (T_new - T)
-            x_mix, x_shaft = T_mix.copy(), T_shaft
-            if walls is not None:
-                walls.set_state(x_walls + omega * (g_walls - x_walls))
+        T, T_mix, T_shaft, dW = update.advance(it, T, T_new, T_mix, dT_rms, pads, energies)
         if growth is not None:
             extra_thickness = growth(T, T_mix, T_shaft)
-        history.append({"dT_k": dT, "dX": dX, "T_max_c": float(T_new.max()), "omega": omega,
+        history.append({"dT_k": dT, "dX": dX, "T_max_c": float(T_new.max()), "omega": update.omega,
                         "newton": float(eq.iterations), "mixing": float(mix.iterations),
                         "dT_walls_k": dW, "dT_rms_k": dT_rms})
         log.info("THD iteration %d: max|dT| = %.3g K (rms %.3g K), dX = %.3g, T_max = %.2f C, ω = %.2g",
-                 it, dT, dT_rms, dX, T_new.max(), omega)
+                 it, dT, dT_rms, dX, T_new.max(), update.omega)
         if monitor.check(it, dT=dT, dT_rms=dT_rms, dX=dX, dW=dW):
             converged, message = True, "converged"
             if dT >= tol_temperature:
-                y, z = mesh.nodes[n_w]
                 message = (f"converged (RMS temperature change {dT_rms:.2g} K; the largest, "
-                           f"{dT:.2g} K, at pad {k_w + 1}, y = {y * 1e3:.2f} mm, z = {z * 1e3:.2f} mm)")
+                           f"{dT:.2g} K, at {place})")
             T = T_new
-            if eq.residual > 1e-9:      # polish the reported equilibrium (tol_equilibrium)
-                polished = solve_equilibrium(model, cond, load=load, load_angle=load_angle, X0=eq.X,
-                                             scan_tilts=False, coefficients=False)
-                if polished.converged:
-                    eq = polished
+            eq = _polished(model, eq, cond, load, load_angle)
             break
         if not np.all(np.isfinite(T)):
             message = f"non-finite temperature at outer iteration {it}"
@@ -376,20 +292,122 @@ def thermal_equilibrium(model: BearingModel, *, surface_speed: float, load: floa
     if mix is None or eq is None:
         raise RuntimeError(message)
     if not converged and history and message.startswith("THD loop did not converge"):
-        y, z = mesh.nodes[n_w]
-        message += (f" (last max |dT| = {history[-1]['dT_k']:.3g} K at pad {k_w + 1}, "
-                    f"y = {y * 1e3:.2f} mm, z = {z * 1e3:.2f} mm; relaxation {omega:.2g})")
+        message += (f" (last max |dT| = {history[-1]['dT_k']:.3g} K at {place}; "
+                    f"relaxation {update.omega:.2g})")
     monitor.reason = message
     if not mix.converged:
         message += "; groove mixing not converged"
-    starved = [k + 1 for k, g in enumerate(mix.grooves) if g.starved]
-    if starved:
-        warnings.warn(f"groove(s) feeding pad(s) {starved} starved: the pads draw more oil than "
-                      "the upstream pad and the supply provide", StarvationWarning, stacklevel=2)
+    _warn_starved(mix)
     wall_info = walls.summary(energies) if walls is not None else {"film_walls": "adiabatic"}
     return ThermalState(equilibrium=eq, T=T, T_mix=T_mix, energies=energies, mixing=mix, mu_g=mu_g,
                         converged=converged, iterations=it, message=message, history=history,
-                         walls=wall_info, convergence=monitor.summary())
+                        walls=wall_info, convergence=monitor.summary())
+
+
+class _OuterUpdate:
+    """The outer loop's state update (:mod:`tpjb.bearing.accelerator`): relaxed, or — from iteration
+    ``after`` + 1 on, with an ``acc`` — Anderson-mixed over everything the next iteration depends
+    on: film, groove and shaft temperatures, and the wall state where the wall model is mixed along.
+    Each Anderson step is bounded by three relaxed steps (at least 1 K); the history restarts when
+    the residual grows by half or the pseudo-time steps begin."""
+
+    def __init__(self, acc: Anderson | None, relax: Relaxation, walls: WallModel | None, after: int,
+                 T_mix: np.ndarray, T_shaft: float) -> None:
+        self.acc, self.relax, self.walls, self.after = acc, relax, walls, int(after)
+        self.x_mix, self.x_shaft = T_mix.copy(), float(T_shaft)
+        self.omega = relax.omega
+
+    def restart(self) -> None:
+        if self.acc is not None:
+            self.acc.reset()
+
+    def advance(self, it: int, T: np.ndarray, T_new: np.ndarray, T_mix: np.ndarray, dT_rms: float,
+                pads: list, energies: list) -> tuple[np.ndarray, np.ndarray, float, float]:
+        """The next (T, T_mix, T_shaft) from the new film solution and the largest change of the
+        wall state [K] (its update runs first, from the new film state)."""
+        walls = self.walls
+        dW = 0.0
+        if walls is not None:
+            x_walls = walls.state()
+            dW = walls.update(T_new, T_mix, pads, solutions=energies)
+            g_walls = walls.state()
+        omega = self.omega = self.relax.update(dT_rms)      # adaptive, on the RMS update
+        T_shaft = walls.T_journal if walls is not None else float(np.mean([e.T_mean_c for e in energies]))
+        if self.acc is not None and it > self.after:
+            n_ws = x_walls.size if walls is not None else 0
+            x = np.concatenate([T.ravel(), self.x_mix, [self.x_shaft], x_walls if n_ws else []])
+            f = np.concatenate([(T_new - T).ravel(), T_mix - self.x_mix, [T_shaft - self.x_shaft],
+                                g_walls - x_walls if n_ws else []])
+            s = self.acc.step(x, f, omega, bound=max(3.0 * omega * float(np.abs(f).max()), 1.0))
+            P = T_mix.size
+            T = T + s[:T.size].reshape(T.shape)
+            self.x_mix = self.x_mix + s[T.size:T.size + P]
+            self.x_shaft = self.x_shaft + float(s[T.size + P])
+            T_mix, T_shaft = self.x_mix.copy(), self.x_shaft
+            if n_ws:
+                walls.set_state(x_walls + s[T.size + P + 1:])
+        else:
+            T = T + omega * (T_new - T)
+            self.x_mix, self.x_shaft = T_mix.copy(), T_shaft
+            if walls is not None:
+                walls.set_state(x_walls + omega * (g_walls - x_walls))
+        return T, T_mix, T_shaft, dW
+
+
+def _energy_problems(model: BearingModel, walls: WallModel | None, st: Any, mu_nodal: np.ndarray,
+                     T: np.ndarray, hints: list, opts: dict[str, Any], it: int, step: float | None,
+                     surface_speed: float, inj: Any) -> list:
+    """Each pad's energy problem for the frozen film state ``st``: the wall model's (its own wall
+    conditions) or the adiabatic averaged film; ``step`` the pseudo-time step [s] or None."""
+    mesh, oil = model.mesh, oil_thermal(model)
+    opts_it = opts if it > 1 else {**opts, "backflow_tolerance": 0.0}   # strict at first
+    film_kw = [dict(T_guess=T[k] if it > 1 else None, leading_hint=hints[k], **opts_it,
+                    **({"time_step": step, "T_previous_c": T[k]} if step is not None else {}))
+               for k in range(model.n_pads)]
+    if walls is not None:
+        return [walls.make_energy(k, mesh, st.h[k], st.p[k], mu_nodal[k], surface_speed, oil, inj,
+                                  p_injection=st.p_raw[k], film_options=film_kw[k])
+                for k in range(model.n_pads)]
+    return [FilmEnergy.from_keywords(mesh, st.h[k], st.p[k], mu_nodal[k], surface_speed, oil, inj,
+                                     p_injection=st.p_raw[k], **film_kw[k]) for k in range(model.n_pads)]
+
+
+def _mixed(pads: list, bearing: Any, T_mix: np.ndarray) -> MixingResult:
+    """The pads' energy solutions iterated with the groove mixing balance (starvation is reported
+    once, at the end of the loop)."""
+    P, oil = len(pads), bearing.oil
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", StarvationWarning)
+        return iterate_mixing(lambda k, Tle: pads[k].solve(Tle), P, float(oil.supply_temperature_c),
+                              oil.supply_flow / P, model=bearing.thermal.mixing,
+                              carry_over=bearing.thermal.hot_oil_carry_over, T_start_c=T_mix)
+
+
+def _largest_change(mesh: Any, T_new: np.ndarray, T: np.ndarray) -> tuple[float, float, str]:
+    """Largest and RMS nodal change of the film temperature [K] and where the largest is."""
+    d = np.abs(T_new - T)
+    k, n = np.unravel_index(int(np.argmax(d)), d.shape)
+    y, z = mesh.nodes[n]
+    return (float(d[k, n]), float(np.sqrt(np.mean(d**2))),
+            f"pad {k + 1}, y = {y * 1e3:.2f} mm, z = {z * 1e3:.2f} mm")
+
+
+def _polished(model: BearingModel, eq: Equilibrium, cond: FilmConditions, load: float,
+              load_angle: float) -> Equilibrium:
+    """The converged equilibrium polished to the solver's own tolerance (1e-9) where the loop's
+    looser one left it."""
+    if eq.residual <= 1e-9:
+        return eq
+    polished = solve_equilibrium(model, cond, load=load, load_angle=load_angle, X0=eq.X,
+                                 scan_tilts=False, coefficients=False)
+    return polished if polished.converged else eq
+
+
+def _warn_starved(mix: MixingResult) -> None:
+    starved = [k + 1 for k, g in enumerate(mix.grooves) if g.starved]
+    if starved:
+        warnings.warn(f"groove(s) feeding pad(s) {starved} starved: the pads draw more oil than "
+                      "the upstream pad and the supply provide", StarvationWarning, stacklevel=3)
 
 
 def solve_point_thd(bearing, *, speed_rpm: float, load_n: float, load_angle_deg: float = 270.0,
