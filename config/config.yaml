@@ -30,6 +30,7 @@ grid:
   # the bearing without holes too (the paper's baseline; 0 bar with open holes vents the film):
   # the same speeds and physics, 13 more points and its own pad thermal map (about +2 min CPU)
   passive: true
+  compare_film_walls: adiabatic  # the paper's averaged adiabatic film on the grid too (Fig. 8, dashed); null = skip
 
 design:                          # surrogate training points besides the grid, and held-out points
   n_points: 20

@@ -83,6 +83,13 @@ properties:
           into database/{bearing}_passive.nc, with the rotor studies *_passive.nc
         type: boolean
         default: true
+      compare_film_walls:
+        description: >-
+          with ETHD physics, also solve the grid with this film wall model (default the paper's
+          thickness-averaged adiabatic film) into database/{bearing}_{model}.nc, drawn dashed in
+          Fig. 8's counterpart beside the configured model; null skips it
+        enum: [null, adiabatic, conductive, cross_film]
+        default: adiabatic
   design:
     description: space-filling (scrambled Halton) points for the surrogate, and held-out points
     type: object

@@ -40,6 +40,21 @@ def test_passive_bearing_file_is_the_bearing_without_holes(tmp_path):
     assert case_label(None) == "passive" and case_label(20.0) == "20 bar"
 
 
+def test_film_walls_bearing_file_changes_only_the_wall_model(tmp_path):
+    from tpjb.baseline import write_film_walls_bearing
+    from tpjb.config import ConfigError, load_bearing
+
+    out = tmp_path / "adiabatic.yaml"
+    write_film_walls_bearing(PAPER, out, "adiabatic")
+    b, a = load_bearing(PAPER), load_bearing(out)
+    assert b.thermal.film_walls == "cross_film" and a.thermal.film_walls == "adiabatic"
+    assert a.name == b.name + "-adiabatic"
+    assert replace(a, name=b.name, source=b.source) == replace(b, thermal=replace(b.thermal,
+                                                                                 film_walls="adiabatic"))
+    with pytest.raises(ConfigError, match="film_walls"):
+        write_film_walls_bearing(PAPER, tmp_path / "bad.yaml", "porous")
+
+
 def test_passive_bearing_is_stiffer_than_open_holes_at_zero_gauge(tmp_path):
     """An open hole at 0 bar vents the film over its area: the bearing without holes carries the load
     at a smaller eccentricity, with more direct stiffness and damping, and injects nothing."""

@@ -159,8 +159,9 @@ def paper_figure_inputs(wildcards):
     fields = [point_file(name, rpm_key(s), p) for s in config["figures"]["field_speeds_rpm"]
               for p in PRESSURES_KPA]
     rotor = rotor_targets()
+    compared = compare_database(name)      # grid.compare_film_walls (workflow/rules/compare.smk)
     return {"database": f"{RESULTS}/database/{name}.nc", "surrogate": f"{RESULTS}/surrogate/{name}.nc",
-            "fields": fields, "rotor": rotor}
+            "fields": fields, "rotor": rotor, **({"compared": compared} if compared else {})}
 
 
 # Cheap bookkeeping rules run in the main Snakemake process on a cluster, not as SLURM jobs.

@@ -53,6 +53,7 @@ rule database:
     params:
         roles=point_roles(),
         settings=lambda wc: bearing_params(wc.bearing),
+        extra_attrs=lambda wc: {"film_walls": bearing_film_walls(wc.bearing)},
     log:
         f"{LOGS}/database/{{bearing}}.log",
     benchmark:

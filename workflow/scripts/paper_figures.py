@@ -24,7 +24,8 @@ for k, speed in enumerate(p.field_speeds_rpm):
     by_p = {float(ds["p_inj_bar"]): ds for ds in points if abs(float(ds["speed_rpm"]) - speed) < 0.5}
     save(paper.fields_figure(by_p, speed), f"fig{6 + k:02d}_fields_{int(speed)}rpm")
 db = database.read(snakemake.input.database)
-save(paper.performance_figure(db), "fig08_performance")
+compared = database.read(snakemake.input.compared) if "compared" in snakemake.input.keys() else None
+save(paper.performance_figure(db, compared), "fig08_performance")
 save(paper.coefficients_figure(db, surrogate.load(snakemake.input.surrogate)), "coefficients_vs_speed")
 rotor = [database.read(f) for f in snakemake.input.rotor]
 camp = [ds for ds, f in zip(rotor, snakemake.input.rotor, strict=True) if "campbell" in Path(f).name]

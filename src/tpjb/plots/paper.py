@@ -104,11 +104,13 @@ def fields_figure(points: Mapping[float, xr.Dataset], speed_rpm: float,
     return fig
 
 
-def performance_figure(db: xr.Dataset) -> Figure:
+def performance_figure(db: xr.Dataset, compared: xr.Dataset | None = None) -> Figure:
     """h_min, T_max and T_mean against speed, one curve per injection pressure (paper Fig. 8).
 
-    Without temperatures (isothermal physics) the last two panels show the power loss and the
-    injected flow.
+    ``compared``: the same grid solved with another film wall model (the pipeline's
+    ``database/{bearing}_{model}.nc``, ``grid.compare_film_walls``), drawn dashed in the same
+    colours, so that the figure shows what the paper's averaged adiabatic film changes. Without
+    temperatures (isothermal physics) the last two panels show the power loss and the injected flow.
     """
     fig = Figure(figsize=(12, 3.6), layout="constrained")
     axes = fig.subplots(1, 3)
@@ -130,6 +132,12 @@ def performance_figure(db: xr.Dataset) -> Figure:
                 raw = _raw(db, name, p_inj_bar=p)
                 mark_failed(ax, x, failed(db, p_inj_bar=p), col, None if raw is None else raw * sc,
                             label=not any(failed(db, p_inj_bar=q).any() for q in db["p_inj_bar"].values[:k]))
+                if compared is not None and name in compared and p in compared["p_inj_bar"].values:
+                    ax.plot(compared["speed_rpm"].values, compared[name].sel(p_inj_bar=p).values * sc,
+                            "--", lw=1.2, color=col)
+            if compared is not None:       # one legend entry per model for the line styles
+                ax.plot([], [], "k-", label=_walls_label(db))
+                ax.plot([], [], "k--", label=_walls_label(compared))
             ax.legend(fontsize=8)
         ax.set_xlabel("speed [rpm]")
         ax.set_ylabel(label)
@@ -137,6 +145,13 @@ def performance_figure(db: xr.Dataset) -> Figure:
     fig.suptitle(f"Bearing performance against speed ({db.attrs.get('physics', '')}, "
                  f"W = {db.attrs.get('load_n', float('nan')):.0f} N)")
     return fig
+
+
+def _walls_label(db: xr.Dataset) -> str:
+    """The film model of a database for a legend: its ``film_walls`` attribute, or the default's."""
+    walls = str(db.attrs.get("film_walls", "cross_film"))
+    return {"adiabatic": "averaged adiabatic film (paper)", "cross_film": "film resolved across (default)",
+            "conductive": "averaged film, conductive walls"}.get(walls, walls)
 
 
 def coefficients_figure(db: xr.Dataset, surrogate: Any = None) -> Figure:
