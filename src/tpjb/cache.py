@@ -50,15 +50,16 @@ def enabled() -> bool:
     return _ENABLED
 
 
-def _plain(obj: Any) -> Any:
+def plain(obj: Any) -> Any:
+    """``obj`` as plain JSON values (dataclasses as dicts, arrays as lists, floats by ``repr``)."""
     if is_dataclass(obj) and not isinstance(obj, type):
-        return _plain(asdict(obj))
+        return plain(asdict(obj))
     if isinstance(obj, dict):
-        return {str(k): _plain(v) for k, v in obj.items()}
+        return {str(k): plain(v) for k, v in obj.items()}
     if isinstance(obj, (list, tuple)):
-        return [_plain(v) for v in obj]
+        return [plain(v) for v in obj]
     if hasattr(obj, "tolist"):
-        return _plain(obj.tolist())
+        return plain(obj.tolist())
     if isinstance(obj, float):
         return repr(obj)            # every digit: 0.1 and 0.1000000001 are different inputs
     return obj
@@ -66,7 +67,7 @@ def _plain(obj: Any) -> Any:
 
 def fingerprint(kind: str, inputs: dict[str, Any]) -> str:
     """SHA-256 (hex) of the canonical JSON of ``kind``, :data:`FORMAT` and ``inputs``."""
-    text = json.dumps({"kind": kind, "format": FORMAT, "inputs": _plain(inputs)}, sort_keys=True)
+    text = json.dumps({"kind": kind, "format": FORMAT, "inputs": plain(inputs)}, sort_keys=True)
     return hashlib.sha256(text.encode()).hexdigest()
 
 

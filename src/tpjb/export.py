@@ -23,6 +23,7 @@ import numpy as np
 import xarray as xr
 
 from tpjb import __version__
+from tpjb.io.netcdf import CONVENTIONS
 from tpjb.rotor.sources import at_pressure as _at_pressure
 from tpjb.rotor.sources import load_sources, rotor_bearing_model, rotor_system
 from tpjb.units import RPM
@@ -101,10 +102,11 @@ def coefficient_table(dataset: xr.Dataset) -> str:
 # rotor results as Datasets
 
 
-def _attrs(title: str, extra: Mapping[str, Any] | None) -> dict[str, Any]:
-    a = {"Conventions": "CF-1.10", "title": title, "source": f"tpjb {__version__} tpjb.rotor",
+def _attrs(title: str, extra: Mapping[str, Any] | None, kind: str) -> dict[str, Any]:
+    a = {"Conventions": CONVENTIONS, "title": title, "source": f"tpjb {__version__} tpjb.rotor",
          "history": f"created by tpjb {__version__} tpjb.export", "tpjb_version": __version__}
     a.update({k: v for k, v in (extra or {}).items() if isinstance(v, (str, int, float))})
+    a["kind"] = kind
     return a
 
 
@@ -136,7 +138,7 @@ def campbell_dataset(camp: Any, p_inj_bar: float, attrs: Mapping[str, Any] | Non
         coords={"speed_rpm": ("speed_rpm", s, {"units": "1/min", "long_name": "rotor speed"}),
                 "mode": ("mode", m, {"long_name": "tracked mode number"})})
     ds.attrs = _attrs("tpjb Campbell diagram", {**(attrs or {}), "p_inj_bar": float(p_inj_bar),
-                      "critical_max_damping_ratio": API_MAX_DAMPING_RATIO})
+                      "critical_max_damping_ratio": API_MAX_DAMPING_RATIO}, "campbell")
     ds.attrs.update({
         "critical_speeds_rpm": np.array([c.speed_rpm for c in crit], float),
         "critical_log_decrements": np.array([c.log_decrement for c in crit], float),
@@ -159,7 +161,7 @@ def stability_dataset(smap: Any, attrs: Mapping[str, Any] | None = None) -> xr.D
                               {"units": "bar", "long_name": "injection pressure"}),
                 "speed_rpm": ("speed_rpm", np.asarray(smap.speeds_rpm, float),
                               {"units": "1/min", "long_name": "rotor speed"})})
-    ds.attrs = _attrs("tpjb stability map", attrs)
+    ds.attrs = _attrs("tpjb stability map", attrs, "stability")
     return ds
 
 
@@ -189,21 +191,17 @@ def unbalance_dataset(responses: Mapping[str, Any], reports: Mapping[str, Any], 
             f"{v:.1f}" for v in r.separation_margins_percent) or "none"
         extra[f"{c}_max_amplitude_um_pkpk"] = float(r.max_amplitude_um_pkpk)
         extra[f"{c}_api_passes"] = int(r.passes)
-    ds.attrs = _attrs("tpjb unbalance response", {**(attrs or {}), **extra})
+    ds.attrs = _attrs("tpjb unbalance response", {**(attrs or {}), **extra}, "unbalance")
     return ds
 
 
 def write_dataset(ds: xr.Dataset, path: str, *, fill_nan: bool = True) -> None:
-    """Write a Dataset to NetCDF4 with NaN as the fill value of float variables, atomically."""
-    from pathlib import Path
+    """Write a rotor result Dataset (:func:`tpjb.io.netcdf.write_netcdf`: NetCDF4, NaN as the fill
+    value of float variables, atomically; ``kind`` from the dataset's attribute). ``fill_nan`` is
+    kept for callers; the one writer always uses NaN."""
+    from tpjb.io.netcdf import write_netcdf
 
-    from tpjb.io.atomic import atomic_path
-
-    Path(path).parent.mkdir(parents=True, exist_ok=True)
-    enc = {str(k): {"_FillValue": np.nan} for k, v in ds.variables.items()
-           if fill_nan and np.issubdtype(v.dtype, np.floating)}
-    with atomic_path(path) as tmp:
-        ds.to_netcdf(tmp, engine="netcdf4", encoding=enc)
+    write_netcdf(ds, path)
 
 
 def sequence_str(values: Sequence[float]) -> str:
@@ -248,7 +246,7 @@ def onset_dataset(maps: Mapping[str, Any], q0_n_m: Mapping[str, float],
                                        {"units": "N m-1", "long_name": "total destabilising cross-coupling"}),
                 "speed_rpm": ("speed_rpm", np.asarray(first.speeds_rpm, float),
                               {**rpm, "long_name": "rotor speed"})})
-    ds.attrs = _attrs("tpjb instability onset map", attrs)
+    ds.attrs = _attrs("tpjb instability onset map", attrs, "onset")
     return ds
 
 

@@ -51,7 +51,7 @@ from sklearn.gaussian_process.kernels import ConstantKernel, Kernel, Matern, Whi
 
 from tpjb import __version__
 from tpjb.config.errors import ConfigError
-from tpjb.io.atomic import atomic_path
+from tpjb.io.netcdf import CONVENTIONS, read_netcdf, write_netcdf
 
 log = logging.getLogger(__name__)
 
@@ -273,7 +273,7 @@ class Surrogate:
             coords={"input": list(INPUTS), "output": np.array(self.outputs, dtype=str),
                     "hyperparameter": np.arange(n_theta)},
         )
-        ds.attrs = {**self.attrs, "kind": KIND, "Conventions": "CF-1.10",
+        ds.attrs = {**self.attrs, "kind": KIND, "Conventions": CONVENTIONS,
                     "title": "tpjb Gaussian-process surrogate",
                     "source": f"tpjb {__version__} tpjb.surrogate",
                     "kernel": str(self.kernel_spec.build()),
@@ -283,10 +283,7 @@ class Surrogate:
 
     def save(self, path: str | Path) -> None:
         """Write the surrogate to NetCDF (no pickle), atomically (a temporary file renamed)."""
-        path = Path(path)
-        path.parent.mkdir(parents=True, exist_ok=True)
-        with atomic_path(path) as tmp:
-            self.to_dataset().to_netcdf(tmp, engine="netcdf4")
+        write_netcdf(self.to_dataset(), path, kind=KIND)
 
 
 def _scalar_attrs(attrs: Mapping[str, Any]) -> dict[str, Any]:
@@ -459,8 +456,7 @@ def load(path: str | Path) -> Surrogate:
     if p.stat().st_size == 0:
         raise SurrogateFileError(path, "empty file")
     try:
-        with xr.open_dataset(p, engine="netcdf4") as ds:
-            ds = ds.load()
+        ds = read_netcdf(p)
     except (OSError, ValueError, RuntimeError, KeyError) as err:
         why = str(err).splitlines()[0] if str(err) else type(err).__name__
         raise SurrogateFileError(path, f"not a readable NetCDF file (truncated or foreign: {why})") from None

@@ -159,6 +159,7 @@ class PadBasis:
         ds.attrs.update({
             "Conventions": "CF-1.8",
             "title": "tpjb pad pseudo-modal basis",
+            "kind": "pad_basis",
             "source": f"tpjb {tpjb.__version__} tpjb.pad.basis.build_pad_basis (Hex20 FE)",
             "history": "computed by tpjb.pad.build_pad_basis",
             "n_radial": int(self.n_radial),
@@ -171,8 +172,10 @@ class PadBasis:
         return ds
 
     def to_netcdf(self, path: str | Path) -> None:
-        """Write the basis to a NetCDF file."""
-        self.to_dataset().to_netcdf(path)
+        """Write the basis to a NetCDF file (:func:`tpjb.io.netcdf.write_netcdf`, ``kind = "pad_basis"``)."""
+        from tpjb.io.netcdf import write_netcdf  # lazy: keeps xarray out of the solver's start-up
+
+        write_netcdf(self.to_dataset(), path, kind="pad_basis")
 
     @classmethod
     def from_dataset(cls, ds: xr.Dataset) -> PadBasis:
@@ -190,10 +193,9 @@ class PadBasis:
     @classmethod
     def from_netcdf(cls, path: str | Path) -> PadBasis:
         """Read a basis written by :meth:`to_netcdf`."""
-        import xarray as xr
+        from tpjb.io.netcdf import read_netcdf
 
-        with xr.open_dataset(path) as ds:
-            return cls.from_dataset(ds.load())
+        return cls.from_dataset(read_netcdf(path))
 
     def equals(self, other: PadBasis, rtol: float = 0.0) -> bool:
         """Field-by-field comparison (arrays with ``np.allclose(rtol)``)."""

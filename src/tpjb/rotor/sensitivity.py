@@ -128,7 +128,8 @@ def sensitivity_dataset(rows: Sequence[tuple[str, dict[str, Any]]], attrs: Mappi
     ds = xr.Dataset(data, coords={"variant": ("variant", np.array(variants, dtype=str)),
                                   "case": ("case", np.array(cases, dtype=str)),
                                   "conclusion": ("conclusion", np.array(CONCLUSIONS, dtype=str))})
-    ds.attrs = {"title": "tpjb sensitivity of the rotor conclusions to the assumed rotor", **(attrs or {})}
+    ds.attrs = {"title": "tpjb sensitivity of the rotor conclusions to the assumed rotor", **(attrs or {}),
+                "kind": "sensitivity"}
     return ds
 
 

@@ -145,7 +145,8 @@ def schedule_dataset(sch: Schedule, attrs: Mapping[str, Any] | None = None,
             if k != "speed_rpm":
                 data[k] = _var(("confirm_speed_rpm",), np.asarray(v, float), "1", f"{k} (direct solve)")
     ds = xr.Dataset(data, coords=coords)
-    a = {"title": "tpjb scheduled injection pressure", "p_inj_max_bar": float(sch.p_inj_max_bar),
+    a = {"title": "tpjb scheduled injection pressure", "kind": "schedule",
+         "p_inj_max_bar": float(sch.p_inj_max_bar),
          "objective": AMPLITUDE}
     for c in sch.constraints:
         suffix = "m" if c.quantity == "h_min" else "c" if c.quantity.startswith("T") else ""
@@ -236,7 +237,8 @@ def closed_loop_study(system: RotorSystem, controllers: Sequence[Any], speeds_rp
                             "bias injection pressure")},
         coords={"loop": ("loop", np.array(rows, dtype=str)),
                 "speed_rpm": ("speed_rpm", sp, {"units": "1/min", "long_name": "rotor speed"})})
-    ds.attrs = {"title": "tpjb closed-loop active lubrication", "q0_speed_rpm": float(q0_speed_rpm),
+    ds.attrs = {"title": "tpjb closed-loop active lubrication", "kind": "closed_loop",
+                "q0_speed_rpm": float(q0_speed_rpm),
                 "cross_coupling_nodes": ", ".join(str(n) for n in nodes), "probe_node": int(probe_node)}
     return ds
 #: The two physical modes compared across cases by :func:`compare_modes`.
@@ -324,7 +326,8 @@ def compare_modes(cases: Mapping[str, tuple[RotorSystem, float]], reference: str
                     coords={"kind": ("kind", np.array(MODE_KINDS, dtype=str)),
                             "case": ("case", np.array(names, dtype=str)),
                             "speed_rpm": ("speed_rpm", sp, {"units": "1/min", "long_name": "rotor speed"})})
-    ds.attrs = {"title": "tpjb physical modes compared across cases", "reference_case": reference,
+    ds.attrs = {"title": "tpjb physical modes compared across cases", "kind": "modes_compared",
+                "reference_case": reference,
                 "q_ref_n_m": float(q_ref_n_m), "reference_onset_speed_rpm": float(onset_speed_rpm),
                 "cross_coupling_nodes": ", ".join(str(n) for n in nodes)}
     return ds
