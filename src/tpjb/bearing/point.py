@@ -26,6 +26,7 @@ from tpjb.bearing.model import BearingModel, PadCoordinates, film_mesh_for
 from tpjb.coefficients import BearingCoefficients
 from tpjb.config.bearing import Bearing
 from tpjb.config.errors import check_number
+from tpjb.digest import content_digest
 from tpjb.units import BAR
 
 PHYSICS_MODELS = ("isothermal", "thd", "ethd")
@@ -184,12 +185,16 @@ class BearingResult:
         }
 
 
-_MODELS: dict[tuple[Any, ...], BearingModel] = {}
+_MODELS: dict[tuple[Any, ...], BearingModel] = {}   # keyed on content: the bearing (frozen) and the modes
 
 
 def bearing_model(bearing: Bearing, level: str = "fine", modes: PadCoordinates | None = None) -> BearingModel:
-    """Cached discrete model of ``bearing`` (``level`` "fine" = its mesh, "coarse" = a third)."""
-    key = (bearing, level, id(modes) if modes is not None else None)
+    """Cached discrete model of ``bearing`` (``level`` "fine" = its mesh, "coarse" = a third).
+
+    The cache key is the bearing (a frozen dataclass, compared by value) and a digest of the pad
+    coordinates' content (:func:`tpjb.digest.content_digest`), never an object's identity."""
+    digest = None if modes is None else content_digest(modes.names, modes.fields, modes.stiffness, modes.mass)
+    key = (bearing, level, digest)
     if key not in _MODELS:
         if level == "coarse":
             spec = bearing.mesh

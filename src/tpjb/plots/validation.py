@@ -73,25 +73,3 @@ def dataset_figure(name: str, table: Mapping[str, np.ndarray], rows: Sequence[Ma
     axes[0].legend(fontsize=7)
     fig.suptitle(name + ("" if rows else " (reference data only: comparison not computed)"), fontsize=10)
     return fig
-
-
-def two_axial_groove_rows(results: Sequence[Mapping[str, Any]], tolerances: Mapping[str, float]
-                          ) -> list[dict[str, Any]]:
-    """Comparison rows (``quantity, x, reference, computed, abs_error, rel_error, tolerance,
-    passes``) from ``tpjb.validation.two_axial_groove_table`` results.
-
-    ``x`` is the Sommerfeld number; ``eps`` and ``phi_deg`` are judged on their absolute errors
-    (``tolerances["eps"]``, ``["phi_deg"]``), the coefficients on the error relative to the row's
-    largest direct term (``tolerances["coefficient"]``), as ``tpjb.validation`` defines them.
-    """
-    rows = []
-    for r in results:
-        for q, ref in r["reference"].items():
-            err = float(r["error"][q])
-            tol = float(tolerances.get(q, tolerances["coefficient"]))
-            comp = float(r["tpjb"][q])
-            rows.append({"quantity": q, "x": float(r["S"]), "reference": float(ref), "computed": comp,
-                         "abs_error": comp - float(ref), "rel_error": err, "tolerance": tol,
-                         "passes": bool(abs(err) <= tol and r.get("converged", True)),
-                         "converged": bool(r.get("converged", True))})
-    return rows

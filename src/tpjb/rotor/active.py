@@ -463,7 +463,7 @@ def closed_loop(system: RotorSystem, speed_rpm: float, controller,
     law = controller.law
     if hasattr(law, "kp"):
         return ClosedLoop(plant, pd_gain(plant, law.kp, law.kd))
-    key = (float(speed_rpm), id(controller))
+    key = (float(speed_rpm), controller)   # a frozen dataclass: equal content, same design
     if designs is not None and key in designs:
         return ClosedLoop(plant, lqr_feedback(plant, designs[key]))
     w = None if law.design_frequency_hz is None else 2 * np.pi * law.design_frequency_hz

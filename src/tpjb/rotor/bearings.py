@@ -152,10 +152,7 @@ class SolvedBearing:
         """The solver's result object at the point (cached)."""
         key = (round(float(speed_rpm), 6), round(float(load_n), 6), round(float(p_inj_bar), 6))
         if key not in self._cache:
-            try:
-                from tpjb.bearing import solve_point
-            except ImportError:          # tpjb.bearing without a package __init__
-                from tpjb.bearing.solve import solve_point
+            from tpjb.bearing import solve_point
 
             angle = self.load_angle_deg if load_n >= 0 else (self.load_angle_deg + 180.0) % 360.0
             res = solve_point(self.bearing, speed_rpm=float(speed_rpm), load_n=abs(float(load_n)),

@@ -25,7 +25,7 @@ import numpy as np
 from tpjb.bearing.solve import solve_point
 from tpjb.config.bearing import Bearing, bearing_from_dict
 
-DATA = Path(__file__).resolve().parents[2] / "data" / "literature"
+DATA = Path(__file__).resolve().parents[3] / "data" / "literature"
 
 
 def plain_bearing(*, radius: float = 0.05, clearance: float = 1e-4, length: float = 0.05,
