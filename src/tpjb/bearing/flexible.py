@@ -31,15 +31,10 @@ def pad_basis_for(bearing: Bearing, n_modes: int) -> PadBasis:
     key = (bearing, int(n_modes))
     if key not in _BASES:
         mesh = film_mesh_for(bearing)
-        mat = bearing.pad_material
 
         def build() -> PadBasis:
-            return build_pad_basis(
-                radius=bearing.journal_radius, pad_clearance=bearing.pad_clearance,
-                assembled_clearance=bearing.assembled_clearance, arc=bearing.pads.arc,
-                offset=bearing.pads.offset, thickness=bearing.pads.thickness, width=bearing.pads.width,
-                youngs_modulus=mat.youngs_modulus, poisson_ratio=mat.poisson_ratio, density=mat.density,
-                film_mesh=mesh, n_radial=bearing.mesh.radial, n_modes=n_modes)
+            return build_pad_basis(**basis_scalars(bearing), film_mesh=mesh, n_radial=bearing.mesh.radial,
+                                   n_modes=n_modes)
 
         def load(path) -> PadBasis:
             basis = PadBasis.from_netcdf(path)
@@ -84,8 +79,21 @@ def _pad_modes(bearing: Bearing, basis: PadBasis, n: int) -> PadCoordinates:
     if not basis.matches(mesh):
         raise ConfigError("modal basis", "film mesh", "was computed on another film mesh than the "
                           "bearing's (rebuild it for this bearing file and mesh level)")
+    differ = basis.differences(basis_scalars(bearing))
+    if differ:
+        raise ConfigError("modal basis", differ[0], "was computed for another pad (rebuild it for this "
+                          "bearing file)")
     names = ("tilt",) + tuple(f"mode{k}" for k in range(1, n))
     stiffness = np.array(basis.modal_stiffness[:n], dtype=float)
     stiffness[0] = bearing.pads.pivot_stiffness
     return PadCoordinates(names=names, fields=np.array(basis.phi_r[:n], dtype=float), stiffness=stiffness,
                     mass=np.array(basis.modal_mass[:n], dtype=float))
+
+
+def basis_scalars(bearing: Bearing) -> dict[str, float]:
+    """The pad's geometry and material as :class:`~tpjb.pad.basis.PadBasis` records them [SI]."""
+    mat = bearing.pad_material
+    return {"radius": bearing.journal_radius, "pad_clearance": bearing.pad_clearance,
+            "assembled_clearance": bearing.assembled_clearance, "arc": bearing.pads.arc,
+            "offset": bearing.pads.offset, "thickness": bearing.pads.thickness, "width": bearing.pads.width,
+            "youngs_modulus": mat.youngs_modulus, "poisson_ratio": mat.poisson_ratio, "density": mat.density}

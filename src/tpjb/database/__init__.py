@@ -35,6 +35,7 @@ from tpjb.database.artefacts import (
     check_inputs,
     modal_dataset,
     pad_basis,
+    stamp_inputs,
     thermal_influence,
     thermal_influence_dataset,
     thermal_influence_inputs,
@@ -79,5 +80,5 @@ __all__ = ["AXES", "CONVENTIONS", "FILM_MESH_KIND", "KIND", "PAD_BASIS_KIND", "P
            "combine_points", "config_hash", "control_dataarray", "control_from_json", "failed_points",
            "fields_dataarrays", "film_mesh_dataset", "from_json_files", "global_attrs", "is_finite_number",
            "modal_dataset", "pad_basis", "point_dataset", "read", "read_point", "solve_command",
-           "solve_point_dataset", "thermal_influence", "thermal_influence_dataset",
+           "solve_point_dataset", "stamp_inputs", "thermal_influence", "thermal_influence_dataset",
            "thermal_influence_inputs", "to_grid", "unreadable_reason", "write"]

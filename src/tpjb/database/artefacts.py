@@ -37,7 +37,8 @@ def thermal_influence_inputs(bearing: Any) -> dict[str, Any]:
     return {**inputs, "thermal": bearing.thermal, "rotation": bearing.rotation}
 
 
-def _stamp(ds: xr.Dataset, kind: str, inputs: dict[str, Any]) -> None:
+def stamp_inputs(ds: xr.Dataset, kind: str, inputs: dict[str, Any]) -> None:
+    """Record ``kind``, the ``inputs`` (canonical JSON) and their fingerprint in ``ds.attrs``."""
     ds.attrs["kind"] = kind
     ds.attrs["inputs"] = json.dumps(plain(inputs), sort_keys=True)
     ds.attrs["inputs_fingerprint"] = fingerprint(kind, inputs)
@@ -78,7 +79,7 @@ def modal_dataset(bearing: Any, modes_per_pad: int) -> xr.Dataset:
     ds = pad_basis_for(bearing, int(modes_per_pad)).to_dataset()
     ds.attrs["status"] = f"pseudo-modal basis from tpjb.pad, {int(modes_per_pad)} coordinate(s) per pad"
     ds.attrs["bearing"] = bearing.name
-    _stamp(ds, PAD_BASIS_KIND, pad_basis_inputs(bearing, int(modes_per_pad)))
+    stamp_inputs(ds, PAD_BASIS_KIND, pad_basis_inputs(bearing, int(modes_per_pad)))
     return ds
 
 
@@ -105,7 +106,7 @@ def thermal_influence_dataset(bearing: Any) -> xr.Dataset:
                "reference_temperature_c": float(inf.reference_temperature),
                "fingerprint": inf.fingerprint, "tpjb_version": __version__,
                "build_time_s": round(time.perf_counter() - t0, 2)})
-    _stamp(ds, THERMAL_INFLUENCE_KIND, thermal_influence_inputs(bearing))
+    stamp_inputs(ds, THERMAL_INFLUENCE_KIND, thermal_influence_inputs(bearing))
     return ds
 
 

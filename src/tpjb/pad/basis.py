@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import logging
 import time
+from collections.abc import Mapping
 from dataclasses import dataclass, fields
 from functools import cached_property
 from pathlib import Path
@@ -123,6 +124,16 @@ class PadBasis:
                 and film_mesh.z_lines.shape == self.z_lines.shape
                 and np.allclose(film_mesh.y_lines, self.y_lines, rtol=rtol, atol=0)
                 and np.allclose(film_mesh.z_lines, self.z_lines, rtol=rtol, atol=0))
+
+    def differences(self, expected: Mapping[str, float], rtol: float = 1e-12) -> list[str]:
+        """The scalars of this basis (names of :data:`_SCALARS`, e.g. ``pad_clearance``) that differ
+        from ``expected`` by more than ``rtol``, as ``"name: basis …, expected …"``."""
+        out = []
+        for name, want in expected.items():
+            have = float(getattr(self, name))
+            if not np.isclose(have, float(want), rtol=rtol, atol=0.0):
+                out.append(f"{name}: basis {have:.6g} {_SCALARS[name][0]}, expected {float(want):.6g}")
+        return out
 
     @cached_property
     def fingerprint(self) -> str:

@@ -12,7 +12,9 @@ surrogate file (:mod:`tpjb.surrogate`, ``kind = "surrogate"``) predicts the redu
 * :func:`database_bearing`, :func:`rotor_bearing_model` — bearing models from a database Dataset
   (the latter at one stored pressure, or from a surrogate);
 * :func:`read_source`, :func:`load_sources`, :func:`model_from_file` — files to sources and models,
-  told apart by their ``kind`` attribute;
+  told apart by their ``kind`` attribute (``database``, ``surrogate``, ``solved``: one point file,
+  whose coefficient set :func:`solved_bearing` uses at every speed; files written before ``kind``
+  existed by their layout);
 * :func:`rotor_system` — a rotor file's rotor on bearing models from such sources.
 
 The database is computed for one static load (attribute ``load_n``); a rotor that puts a
@@ -31,6 +33,7 @@ import numpy as np
 import xarray as xr
 
 from tpjb.coefficients import BearingCoefficients
+from tpjb.io.netcdf import read_netcdf
 from tpjb.rotor.bearings import FullSetBearing, SurrogateBearing, TabulatedBearing, _interp, held, warn_load
 
 log = logging.getLogger(__name__)
@@ -39,6 +42,8 @@ log = logging.getLogger(__name__)
 DATABASE_KIND = "database"
 #: ``kind`` attribute of a surrogate file.
 SURROGATE_KIND = "surrogate"
+#: ``kind`` attribute of one solved operating point (a pipeline point file).
+SOLVED_KIND = "solved"
 @dataclass
 class GridBearing:
     """Coefficient sets on a speed × injection-pressure grid, interpolated bilinearly.
@@ -194,8 +199,20 @@ def rotor_bearing_model(source: Any, p_inj_bar: float, *, reduced: bool = False)
     return FullSetBearing(sets=sets, speeds_rpm=tuple(speeds))
 
 
+def solved_bearing(ds: xr.Dataset, label: str = "solved point") -> FullSetBearing:
+    """The coefficient set of one solved point file (``kind = "solved"``), used at every speed and
+    pressure (``ValueError`` for a point that did not converge)."""
+    if not int(ds["converged"]) or "K_full" not in ds:
+        raise ValueError(f"{label}: the point did not converge (no coefficient set)")
+    dofs = tuple(str(d) for d in ds["dof_row"].values)
+    full = {k: ds[f"{k}_full"].transpose("dof_row", "dof_col").values.astype(float) for k in ("K", "C", "M")}
+    return FullSetBearing(sets=(BearingCoefficients(dofs=dofs, **full),),
+                          speeds_rpm=(float(ds["speed_rpm"]),))
+
+
 def file_kind(ds: xr.Dataset) -> str:
-    """``"surrogate"`` or ``"database"`` from the ``kind`` attribute (older files: their layout)."""
+    """The file's ``kind`` attribute (``"database"``, ``"surrogate"``, ``"solved"``, ...); older
+    files without one: ``"surrogate"`` or ``"database"`` by their layout, else ``"unknown"``."""
     kind = str(ds.attrs.get("kind", ""))
     if kind:
         return kind
@@ -205,9 +222,8 @@ def file_kind(ds: xr.Dataset) -> str:
 
 
 def read_source(path: str | Path) -> tuple[str, Any]:
-    """(kind, Dataset or :class:`tpjb.surrogate.Surrogate`) of a database or surrogate file."""
-    with xr.open_dataset(path, engine="netcdf4") as ds:
-        data = ds.load()
+    """(kind, Dataset or :class:`tpjb.surrogate.Surrogate`) of a database, surrogate or solved file."""
+    data = read_netcdf(path)
     kind = file_kind(data)
     if kind == SURROGATE_KIND:
         from tpjb.surrogate import from_dataset
@@ -225,8 +241,11 @@ def model_from_source(kind: str, source: Any, label: str, *, reduced: bool = Fal
     """A bearing model from :func:`read_source`'s result; ``ValueError`` for any other file kind."""
     if kind == SURROGATE_KIND:
         return SurrogateBearing(source, load_n=_stored_load(source), label=label)
+    if kind == SOLVED_KIND:
+        return solved_bearing(source, label)
     if kind != DATABASE_KIND:
-        raise ValueError(f"{label}: kind {kind!r} is neither a coefficient database nor a surrogate")
+        raise ValueError(f"{label}: kind {kind!r} is not a coefficient database, a surrogate or a solved "
+                         "point")
     return database_bearing(source, reduced=reduced, label=label)
 
 
