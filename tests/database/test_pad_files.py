@@ -72,3 +72,13 @@ def test_thermal_influence_inputs_name_what_differs():
     with pytest.raises(database.PadFileError, match=r"t\.nc: thermal_influence .*rotation"):
         database.check_inputs(ds, "t.nc", database.THERMAL_INFLUENCE_KIND,
                               database.thermal_influence_inputs(other))
+
+
+def test_the_mesh_stage_file_is_the_basis_mesh(tmp_path):
+    bearing = load_bearing(PAPER, mesh=COARSE)
+    path = tmp_path / "mesh.nc"
+    database.write(database.film_mesh_dataset(bearing), path)
+    database.check_film_mesh(path, bearing)                             # the solver's own mesh
+    finer = load_bearing(PAPER, mesh={**COARSE, "circumferential": 10})
+    with pytest.raises(database.PadFileError, match=r"mesh\.nc: film mesh of \d+ nodes"):
+        database.modal_dataset(finer, 2, mesh_file=path)

@@ -32,6 +32,7 @@ from tpjb.database.artefacts import (
     PAD_BASIS_KIND,
     THERMAL_INFLUENCE_KIND,
     PadFileError,
+    check_film_mesh,
     check_inputs,
     modal_dataset,
     pad_basis,
@@ -76,9 +77,10 @@ from tpjb.database.schema import (
 
 __all__ = ["AXES", "CONVENTIONS", "FILM_MESH_KIND", "KIND", "PAD_BASIS_KIND", "POINTS_KIND", "POINT_KEYS",
            "POINT_KIND", "REPRO_ATTRS", "THERMAL_INFLUENCE_KIND", "VARIABLES", "VARIABLE_BY_NAME",
-           "PadFileError", "PointFileError", "Variable", "bearing_attrs", "build", "check_inputs",
-           "combine_points", "config_hash", "control_dataarray", "control_from_json", "failed_points",
-           "fields_dataarrays", "film_mesh_dataset", "from_json_files", "global_attrs", "is_finite_number",
-           "modal_dataset", "pad_basis", "point_dataset", "read", "read_point", "solve_command",
-           "solve_point_dataset", "stamp_inputs", "thermal_influence", "thermal_influence_dataset",
-           "thermal_influence_inputs", "to_grid", "unreadable_reason", "write"]
+           "PadFileError", "PointFileError", "Variable", "bearing_attrs", "build", "check_film_mesh",
+           "check_inputs", "combine_points", "config_hash", "control_dataarray", "control_from_json",
+           "failed_points", "fields_dataarrays", "film_mesh_dataset", "from_json_files", "global_attrs",
+           "is_finite_number", "modal_dataset", "pad_basis", "point_dataset", "read", "read_point",
+           "solve_command", "solve_point_dataset", "stamp_inputs", "thermal_influence",
+           "thermal_influence_dataset", "thermal_influence_inputs", "to_grid", "unreadable_reason",
+           "write"]

@@ -15,6 +15,7 @@ import time
 from pathlib import Path
 from typing import Any
 
+import numpy as np
 import xarray as xr
 
 from tpjb import __version__
@@ -66,15 +67,33 @@ def check_inputs(ds: xr.Dataset, path: str | Path, kind: str, inputs: dict[str, 
     raise PadFileError(f"{path}: {kind} built for another bearing ({what}); rebuild it for this bearing")
 
 
-def modal_dataset(bearing: Any, modes_per_pad: int) -> xr.Dataset:
+def check_film_mesh(mesh_file: str | Path, bearing: Any) -> None:
+    """Refuse (:class:`PadFileError`) a film mesh file (:func:`tpjb.database.film_mesh.film_mesh_dataset`)
+    whose nodes are not those of the bearing's film mesh, on which its pad files are built."""
+    from tpjb.bearing.model import film_mesh_for
+
+    ds = read_netcdf(mesh_file)
+    nodes = film_mesh_for(bearing).nodes
+    stored = np.column_stack([ds["node_y"].values, ds["node_z"].values])
+    if stored.shape != nodes.shape or not np.array_equal(stored, nodes):
+        raise PadFileError(f"{mesh_file}: film mesh of {stored.shape[0]} nodes is not the bearing's "
+                           f"({nodes.shape[0]} nodes); rebuild it for this bearing and mesh")
+
+
+def modal_dataset(bearing: Any, modes_per_pad: int, mesh_file: str | Path | None = None) -> xr.Dataset:
     """The pad pseudo-modal basis of the bearing (``tpjb.pad.PadBasis.to_dataset``), stamped with
     its inputs (module docstring).
 
     Built by ``tpjb.bearing.flexible.pad_basis_for(bearing, modes_per_pad)`` on the bearing's own
     film mesh (tilt + bending modes, full-pad modal masses and stiffnesses, film-face radial
     shapes), readable back with :func:`pad_basis` (checked) or ``tpjb.pad.PadBasis.from_netcdf``.
+    ``mesh_file``: the mesh stage's film mesh, checked to be the one the basis is built on
+    (:func:`check_film_mesh`).
     """
     from tpjb.bearing.flexible import pad_basis_for
+
+    if mesh_file is not None:
+        check_film_mesh(mesh_file, bearing)
 
     ds = pad_basis_for(bearing, int(modes_per_pad)).to_dataset()
     ds.attrs["status"] = f"pseudo-modal basis from tpjb.pad, {int(modes_per_pad)} coordinate(s) per pad"
