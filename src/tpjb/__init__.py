@@ -17,10 +17,14 @@ module                     owns
 ``tpjb.pad``               pad elasticity, eigenmodes, pseudo-modal basis, heat conduction
 ``tpjb.bearing``           assembled TPJB: film thickness, equilibrium, THD/ETHD loop, results
 ``tpjb.coefficients``      full and frequency-reduced dynamic coefficients
-``tpjb.database``          xarray/NetCDF coefficient database
+``tpjb.io``                atomic output files; the one CF-NetCDF writer and reader (``kind``)
+``tpjb.database``          xarray/NetCDF coefficient database: schema, points, grid, pad files
 ``tpjb.surrogate``         Gaussian-process surrogate of the database
 ``tpjb.rotor``             Nelson shaft elements, disks, bearings, Campbell, stability, unbalance
+``tpjb.validation``        comparisons with published tables; which is compared how (``compare``)
 ``tpjb.plots``             matplotlib figures
+``tpjb.stages``            the pipeline's rotor, active and figure stages as library functions
+``tpjb.report``            the pipeline's report and literature summary
 ``tpjb.cli``               the ``tpjb`` command line
 =========================  =====================================================================
 """
