@@ -8,7 +8,7 @@ import numpy as np
 
 from tpjb import database
 
-PAPER = Path(__file__).parents[1] / "config" / "bearings" / "cerda-varela-santos-2012.yaml"
+PAPER = Path(__file__).parents[2] / "config" / "bearings" / "cerda-varela-santos-2012.yaml"
 KW = {"speed_rpm": 9000.0, "load_n": 1918.0, "physics": "isothermal", "viscosity_pa_s": 0.014,
       "mesh": {"circumferential": 20, "axial": 6, "radial": 2}}
 
@@ -74,7 +74,7 @@ def test_database_bearing_carries_the_control_coefficients_to_the_closed_loop(tm
         args = parser.parse_args(argv)
         return args.func(args)
 
-    rotor = Path(__file__).parents[1] / "config" / "rotors" / "compressor-391kg.yaml"
+    rotor = Path(__file__).parents[2] / "config" / "rotors" / "compressor-391kg.yaml"
     law = {"zero": (0.0, 0.0), "pd": (0.0, 5.0e4)}
     out = {}
     for name, (kp, kd) in law.items():

@@ -92,7 +92,7 @@ def test_fits_a_database_grid():
     try:
         from test_database import synthetic_result
     except ImportError:  # tests/ as a package
-        from tests.test_database import synthetic_result
+        from tests.database.test_database import synthetic_result
 
     attrs = db.global_attrs(bearing_file="b.yaml", load_n=1918.0)
     pts = [db.point_dataset(synthetic_result(r, p), speed_rpm=r, p_inj_bar=p, attrs=attrs)
@@ -189,7 +189,7 @@ def test_training_point_reproduced_from_the_file_attributes_alone(tmp_path):
     from tpjb.bearing.solve import solve_point
     from tpjb.config import load_bearing
 
-    root = Path(__file__).resolve().parents[1]
+    root = Path(__file__).resolve().parents[2]
     settings = dict(bearing_file=str(root / "config/bearings/cerda-varela-santos-2012.yaml"), load_n=1918.0,
                     physics="isothermal", modes_per_pad=2, viscosity_pa_s=0.014,
                     mesh={"circumferential": 16, "axial": 4, "radial": 1})

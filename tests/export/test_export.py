@@ -11,7 +11,7 @@ from tpjb import export
 try:
     from test_database import synthetic_result
 except ImportError:  # tests/ as a package
-    from tests.test_database import synthetic_result
+    from tests.database.test_database import synthetic_result
 
 
 @pytest.fixture
