@@ -8,7 +8,7 @@ VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed-stamp
 LOCK   := constraints.txt
-EXTRAS := pipeline,slurm,test
+EXTRAS := pipeline,slurm,test,ross
 CORES  ?= 2
 
 .PHONY: run test test-slow test-latest test-cluster lock bench lint clean-env
