@@ -11,12 +11,11 @@ from __future__ import annotations
 import math
 import time
 from dataclasses import replace
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from tpjb.bearing.equilibrium import FilmConditions, solve_equilibrium, tangent
-from tpjb.bearing.ethd import solve_point_ethd
-from tpjb.bearing.flexible import pad_basis_for, pad_modes_from_basis
 from tpjb.bearing.limits import limit_warnings, result_beyond_capacity
 from tpjb.bearing.point import (
     _MODELS,
@@ -31,11 +30,12 @@ from tpjb.bearing.point import (
     result_from_equilibrium,
     two_level_equilibrium,
 )
-from tpjb.bearing.thermal import solve_point_thd
 from tpjb.config.bearing import Bearing
 from tpjb.config.errors import ConfigError, check_number, one_line
 from tpjb.film.reynolds import CAVITATION_MODELS, InjectionState
-from tpjb.pad.basis import PadBasis
+
+if TYPE_CHECKING:
+    from tpjb.pad.basis import PadBasis
 
 __all__ = ["BAR", "PHYSICS_MODELS", "BearingResult", "OperatingPoint", "StartState", "bearing_model",
            "mirrored", "solve_point", "_MODELS"]
@@ -83,7 +83,11 @@ def solve_point(bearing: Bearing, *, speed_rpm: float, load_n: float, load_angle
         if physics == "thd" and modes_per_pad != 1:
             raise ConfigError("modes_per_pad", modes_per_pad, "thd physics has rigid pads; use 1 "
                               "(or physics 'ethd' for flexible, conducting pads)")
-        driver = solve_point_thd if physics == "thd" else solve_point_ethd
+        # the thermal drivers (and the pad models they pull in) are imported only when asked for
+        if physics == "thd":
+            from tpjb.bearing.thermal import solve_point_thd as driver
+        else:
+            from tpjb.bearing.ethd import solve_point_ethd as driver
         extra = {"start": start} if start is not None else {}
         if physics == "ethd":
             extra.update(modes_per_pad=modes_per_pad, basis=basis, thermal_influence=thermal_influence)
@@ -117,6 +121,8 @@ def solve_point(bearing: Bearing, *, speed_rpm: float, load_n: float, load_angle
         raise ConfigError("modes_per_pad", modes_per_pad, "fixed pads are rigid; use 1")
     modes = None
     if bearing.pads.type == "tilting" and (modes_per_pad > 1 or basis is not None):
+        from tpjb.bearing.flexible import pad_basis_for, pad_modes_from_basis
+
         modes = pad_modes_from_basis(bearing, basis or pad_basis_for(bearing, modes_per_pad),
                                      modes_per_pad)
     if viscosity_pa_s is None:

@@ -31,8 +31,6 @@ import warnings
 from pathlib import Path
 from typing import Any
 
-import numpy as np
-
 from tpjb.cli.boundary import (
     check_output,
     emit_json,
@@ -248,14 +246,16 @@ def _common_info(rf, system, args) -> dict[str, Any]:
         "bearing_loads_n": {s.name or f"support{i + 1}": w
                             for i, (s, w) in enumerate(zip(system.supports, system.loads_n, strict=True))},
         "rayleigh": {"alpha_1_s": system.damping.alpha, "beta_s": system.damping.beta,
-                     "target_frequencies_hz": [system.damping.omega1 / (2 * np.pi),
-                                               system.damping.omega2 / (2 * np.pi)],
+                     "target_frequencies_hz": [system.damping.omega1 / (2 * math.pi),
+                                               system.damping.omega2 / (2 * math.pi)],
                      "damping_ratio": system.damping.zeta},
         "speed_range_rpm": list(rf.speed_range_rpm),
     }
 
 
 def run_modes(args: argparse.Namespace) -> int:
+    import numpy as np
+
     from tpjb.rotor.modal import API_MAX_DAMPING_RATIO, campbell, crossing
 
     speeds = parse_speeds(args.speeds_rpm)
@@ -442,6 +442,8 @@ def _closed_campbell(system: Any, speeds: list[float], ctl: Any, n_modes: int) -
 
 def _closed_unbalance(system: Any, speeds: list[float], ctl: Any, case: Any, probe: int) -> tuple[Any, dict]:
     """Closed-loop unbalance response at the probe and the valves' pressure amplitudes per speed."""
+    import numpy as np
+
     from tpjb.rotor.active import closed_loop, closed_loop_unbalance, solved_control
     from tpjb.rotor.unbalance import UnbalanceResponse
 
