@@ -22,8 +22,9 @@ $(STAMP): pyproject.toml $(LOCK)
 run: $(STAMP)
 	$(BIN)/snakemake --cores $(CORES) --workflow-profile workflow/profiles/default
 
+# TPJB_REQUIRE_ROSS: the ROSS tests (tests/cli/test_ross.py) fail instead of skipping without ROSS
 test: $(STAMP)
-	$(BIN)/python -m pytest -q
+	TPJB_REQUIRE_ROSS=1 $(BIN)/python -m pytest -q
 
 test-slow: $(STAMP)
 	$(BIN)/python -m pytest -q -m slow

@@ -1,15 +1,12 @@
 """Export of bearing coefficients and rotor results: ROSS, CSV, rotor models, NetCDF.
 
-* :func:`to_ross_bearing` — a ROSS ``BearingElement`` (speed-dependent 2×2 reduced K, C) from a
-  database at one injection pressure (ROSS is optional, imported here only);
+* :func:`to_ross_bearing`, :func:`to_ross_bearing_at_speed` — ROSS bearing elements from a
+  database at one injection pressure (defined in :mod:`tpjb.interop.ross`, importable from here);
 * :func:`coefficient_table` — the reduced coefficients of a database as plain CSV;
 * :func:`rotor_bearing_model`, :func:`rotor_system`, :func:`load_sources` — rotor bearing models
   from databases and surrogates (defined in :mod:`tpjb.rotor.sources`, importable from here);
 * :func:`campbell_dataset`, :func:`stability_dataset`, :func:`unbalance_dataset` — rotor results
   as CF-style xarray Datasets for NetCDF.
-
-Frames: the database's x horizontal, y up (docs/conventions.md); ROSS's bearing element uses the same
-x/y naming and the same sign convention ``f = −K q − C q'``.
 """
 
 from __future__ import annotations
@@ -23,49 +20,12 @@ import numpy as np
 import xarray as xr
 
 from tpjb import __version__
-from tpjb.rotor.sources import at_pressure as _at_pressure
+from tpjb.interop.ross import ross_tag, to_ross_bearing, to_ross_bearing_at_speed
 from tpjb.rotor.sources import load_sources, rotor_bearing_model, rotor_system
-from tpjb.units import RPM
 
 __all__ = ["campbell_dataset", "coefficient_table", "load_sources", "rotor_bearing_model", "rotor_system",
-           "ross_tag", "sequence_str", "stability_dataset", "to_ross_bearing", "unbalance_dataset",
-           "write_dataset"]
-
-
-def ross_tag(dataset: xr.Dataset, node: int, p_inj_bar: float) -> str:
-    """Default ROSS tag of a bearing exported from ``dataset``: unique per node and pressure."""
-    name = str(dataset.attrs.get("bearing_file", "")).rsplit("/", 1)[-1] or "bearing"
-    return f"tpjb {name} node {int(node)} {p_inj_bar:g} bar"
-
-
-def to_ross_bearing(dataset: xr.Dataset, node: int, p_inj_bar: float, **kwargs: Any) -> Any:
-    """A ROSS ``BearingElement`` with the synchronously reduced coefficients against speed.
-
-    Parameters
-    ----------
-    dataset : grid database (:mod:`tpjb.database`), dims ``(speed_rpm, p_inj_bar, row, col)``.
-    node : ROSS shaft node number (ROSS numbers nodes from 0).
-    p_inj_bar : injection pressure [bar], one of the database's.
-    kwargs : passed to ``ross.BearingElement`` (e.g. ``tag``, ``scale_factor``); the default tag
-        (:func:`ross_tag`) names the bearing file, the node and the pressure, so that bearings
-        exported from one database at different nodes get different tags (ROSS requires it).
-
-    Returns
-    -------
-    ``ross.BearingElement`` with ``frequency`` in rad/s and K [N/m], C [N s/m] at each converged
-    speed of the pressure (non-converged points are left out).
-    """
-    import ross
-
-    sub = _at_pressure(dataset, p_inj_bar)
-    K = sub["K_reduced"].transpose("speed_rpm", "row", "col").values
-    C = sub["C_reduced"].transpose("speed_rpm", "row", "col").values
-    freq = sub["speed_rpm"].values * RPM
-    kwargs.setdefault("tag", ross_tag(dataset, node, p_inj_bar))
-    return ross.BearingElement(
-        n=int(node), frequency=freq,
-        kxx=K[:, 0, 0], kxy=K[:, 0, 1], kyx=K[:, 1, 0], kyy=K[:, 1, 1],
-        cxx=C[:, 0, 0], cxy=C[:, 0, 1], cyx=C[:, 1, 0], cyy=C[:, 1, 1], **kwargs)
+           "ross_tag", "sequence_str", "stability_dataset", "to_ross_bearing", "to_ross_bearing_at_speed",
+           "unbalance_dataset", "write_dataset"]
 
 
 def coefficient_table(dataset: xr.Dataset) -> str:

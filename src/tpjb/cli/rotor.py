@@ -1,4 +1,5 @@
-"""``tpjb rotor modes|stability|unbalance`` — rotor analyses from a rotor file (docs/contracts.md).
+"""``tpjb rotor modes|stability|unbalance`` — rotor analyses from a rotor file (docs/contracts.md);
+``tpjb rotor import-ross`` (:mod:`tpjb.cli.import_ross`) converts a ROSS rotor into one.
 
 ``modes`` writes, in SI and with the keys of docs/contracts.md: ``speed_rpm`` (list) and per speed the
 lists ``frequencies_hz`` (damped, ascending, positive), ``log_decrements``, ``damping_ratios``,
@@ -132,6 +133,10 @@ def add_parser(subparsers: Any) -> None:
     s.add_argument("--level1-q-n-m", default="0:2e7:1e6",
                    help="cross-coupled stiffnesses start:stop:step or a,b,c [N/m]")
     s.set_defaults(func=run_stability)
+
+    from tpjb.cli import import_ross
+
+    import_ross.add_parser(sub)
 
 
 def _controller(args: argparse.Namespace, system: Any) -> Any:
