@@ -212,3 +212,21 @@ def test_added_mass_export_from_the_database(rs, database):
     rotor = rs.Rotor(_shaft(rs), [], [brg, ir.to_ross_bearing(database, node=10, p_inj_bar=0.0,
                                                                added_mass=True)])
     assert np.all(np.isfinite(rotor.run_campbell(np.array(SPEEDS_RPM) * RPM, frequencies=4).wd))
+
+
+def test_the_ross_page_runs(rs, database, tmp_path):
+    """The ``python`` blocks of docs/ross.md, in order, as one script beside the test database."""
+    import re
+    import subprocess
+    import sys
+
+    blocks = re.findall(r"```python\n(.*?)```", (ROOT / "docs/ross.md").read_text(), re.S)
+    assert len(blocks) >= 2
+    (tmp_path / "results/sweep").mkdir(parents=True)
+    database.to_netcdf(tmp_path / "results/sweep/db.nc")
+    env = {**os.environ, "OPENBLAS_NUM_THREADS": "1",
+           "PYTHONPATH": os.pathsep.join(p for p in (str(ROOT / "src"), os.environ.get("PYTHONPATH", "")) if p)}
+    out = subprocess.run([sys.executable, "-c", "\n".join(blocks)], cwd=tmp_path, capture_output=True,
+                         text=True, env=env, timeout=600)
+    assert out.returncode == 0, out.stderr[-3000:]
+    assert "first mode at 6000 rpm" in out.stdout
