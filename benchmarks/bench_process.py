@@ -61,7 +61,8 @@ def main() -> None:
         load_before = os.getloadavg()
         cpu, wall, rc = _best(solve, env, args.runs)
         solve_wall = json.loads(out.read_text())["wall_time_s"] if out.exists() else float("nan")
-        stack = _best([sys.executable, "-c", "import numpy, scipy.sparse, scipy.linalg, yaml"], env, args.runs)
+        floor = "import numpy, scipy.sparse, scipy.linalg, yaml"
+        stack = _best([sys.executable, "-c", floor], env, args.runs)
         tpjb = _best([sys.executable, "-c", "import tpjb.bearing.solve"], env, args.runs)
         bare = _best([sys.executable, "-c", "pass"], env, args.runs)
         load_after = os.getloadavg()

@@ -126,10 +126,11 @@ def test_import_refuses_what_the_rotor_file_cannot_hold(rs, tmp_path, capsys):
              for i in range(3)]
     brgs = [rs.BearingElement(n=0, kxx=1e6, cxx=0.0), rs.BearingElement(n=3, kxx=1e6, cxx=0.0)]
     rs.Rotor(shaft, [], brgs, min_w=10.0, max_w=100.0).save(tmp_path / "tapered.toml")
-    assert main(["rotor", "import-ross", str(tmp_path / "tapered.toml"), "--out", str(tmp_path / "r.yaml")]) == 2
+    out = ["--out", str(tmp_path / "r.yaml")]
+    assert main(["rotor", "import-ross", str(tmp_path / "tapered.toml"), *out]) == 2
     err = capsys.readouterr().err.strip()
     assert "\n" not in err and "tapered" in err and "shaft element 1" in err
-    assert main(["rotor", "import-ross", str(tmp_path / "missing.toml"), "--out", str(tmp_path / "r.yaml")]) == 2
+    assert main(["rotor", "import-ross", str(tmp_path / "missing.toml"), *out]) == 2
     assert not (tmp_path / "r.yaml").exists()
 
 
@@ -203,7 +204,8 @@ def test_added_mass_export_from_the_database(rs, database):
         m = np.array([[brg.mxx[i], brg.mxy[i]], [brg.myx[i], brg.myy[i]]], float)
         scale = np.abs(np.diag(pt["K_reduced"].values)).max()
         np.testing.assert_allclose(k - omega**2 * m, pt["K_reduced"].values, atol=1e-9 * scale)
-        np.testing.assert_allclose(c, pt["C_reduced"].values, atol=1e-9 * np.abs(pt["C_reduced"].values).max())
+        c_ref = pt["C_reduced"].values
+        np.testing.assert_allclose(c, c_ref, atol=1e-9 * np.abs(c_ref).max())
         h = 1e-3 * omega
         dre = (full.sets[i].reduced_impedance(1j * (omega + h)).real
                - full.sets[i].reduced_impedance(1j * (omega - h)).real) / (2 * h)
@@ -224,8 +226,8 @@ def test_the_ross_page_runs(rs, database, tmp_path):
     assert len(blocks) >= 2
     (tmp_path / "results/sweep").mkdir(parents=True)
     database.to_netcdf(tmp_path / "results/sweep/db.nc")
-    env = {**os.environ, "OPENBLAS_NUM_THREADS": "1",
-           "PYTHONPATH": os.pathsep.join(p for p in (str(ROOT / "src"), os.environ.get("PYTHONPATH", "")) if p)}
+    path = os.pathsep.join(p for p in (str(ROOT / "src"), os.environ.get("PYTHONPATH", "")) if p)
+    env = {**os.environ, "OPENBLAS_NUM_THREADS": "1", "PYTHONPATH": path}
     out = subprocess.run([sys.executable, "-c", "\n".join(blocks)], cwd=tmp_path, capture_output=True,
                          text=True, env=env, timeout=600)
     assert out.returncode == 0, out.stderr[-3000:]

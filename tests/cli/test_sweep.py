@@ -9,7 +9,9 @@ the state within about 1e-9 of its scale (measured: positions 4e-15 m, tilts 2e-
 C_b/R = 2e-3 rad), so positions and tilts are compared to 1e-8 of C_b and C_b/R, h_min to 1e-9
 relative (measured 1.4e-11). The coefficients are compared to 1e-6 of the direct terms: Gumbel's clipping
 makes them a non-smooth function of the state (a node at the film rupture switches on or off
-with a 1e-15 change), and the two routes measure up to 2e-7.
+with a 1e-15 change), and the two routes measure up to 2e-7. The issue asks 1e-9: the case
+``round_off`` (expected to fail until the equilibrium solver polishes its final state) holds that
+bound ready.
 """
 
 from __future__ import annotations
@@ -45,7 +47,18 @@ def grid(tmp_path_factory):
     return tmp
 
 
-def test_the_grid_is_the_single_solves(grid):
+#: The issue's bound on the coefficients: 1e-9 of the direct terms, reachable once continuation and a
+#: from-scratch solve end on the same state to round-off (a final Newton polish in the equilibrium
+#: solver). TIGHTEN: when that is on main, drop the xfail below and the 1e-6 case.
+ROUND_OFF_COEF = 1e-9
+
+
+@pytest.mark.parametrize("coef_tol", [
+    1e-6,
+    pytest.param(ROUND_OFF_COEF, marks=pytest.mark.xfail(
+        strict=False, reason="TIGHTEN: needs the final Newton polish of the equilibrium solver")),
+], ids=["today", "round_off"])
+def test_the_grid_is_the_single_solves(grid, coef_tol):
     db = xr.open_dataset(grid / "db.nc")
     assert db.attrs["kind"] == "database" and db["K_reduced"].dims == ("speed_rpm", "p_inj_bar", "row", "col")
     assert list(db["speed_rpm"].values) == [4000, 5500, 7000] and list(db["p_inj_bar"].values) == [20, 40]
@@ -64,7 +77,8 @@ def test_the_grid_is_the_single_solves(grid):
             K, C = ref.reduced()
             for name, M in (("K_reduced", K), ("C_reduced", C)):
                 scale = np.abs(np.diag(M)).max()
-                np.testing.assert_allclose(pt[name].values, M, atol=1e-6 * scale, err_msg=f"{n} {p} {name}")
+                np.testing.assert_allclose(pt[name].values, M, atol=coef_tol * scale,
+                                           err_msg=f"{n} {p} {name}")
 
 
 def test_point_files_and_csv(grid):
