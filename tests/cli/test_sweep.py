@@ -59,7 +59,7 @@ ROUND_OFF_COEF = 1e-9
         strict=False, reason="TIGHTEN: needs the final Newton polish of the equilibrium solver")),
 ], ids=["today", "round_off"])
 def test_the_grid_is_the_single_solves(grid, coef_tol):
-    db = xr.open_dataset(grid / "db.nc")
+    db = xr.load_dataset(grid / "db.nc")
     assert db.attrs["kind"] == "database" and db["K_reduced"].dims == ("speed_rpm", "p_inj_bar", "row", "col")
     assert list(db["speed_rpm"].values) == [4000, 5500, 7000] and list(db["p_inj_bar"].values) == [20, 40]
     bearing = load_bearing(BEARING, mesh=MESH)
@@ -90,7 +90,7 @@ def test_point_files_and_csv(grid):
         assert key in data
     rows = (grid / "table.csv").read_text().splitlines()
     assert rows[0].startswith("speed_rpm,p_inj_bar,converged,kxx") and len(rows) == 7
-    db = xr.open_dataset(grid / "db.nc")
+    db = xr.load_dataset(grid / "db.nc")
     first = rows[1].split(",")
     assert float(first[0]) == 4000 and float(first[1]) == 20
     assert float(first[6]) == pytest.approx(float(db["K_reduced"].sel(speed_rpm=4000, p_inj_bar=20,
@@ -135,7 +135,7 @@ def test_interrupted_and_rerun_solves_only_what_is_missing(grid, tmp_path, monke
     assert solved == [[(5500.0, 40.0)]]
     for f in (tmp_path / "db.points").glob("*.json"):
         assert f.name == middle.name or f.stat().st_mtime_ns == stamps[f.name]
-    a, b = xr.open_dataset(grid / "db.nc"), xr.open_dataset(tmp_path / "db.nc")
+    a, b = xr.load_dataset(grid / "db.nc"), xr.load_dataset(tmp_path / "db.nc")
     scale = float(np.abs(a["K_reduced"]).max())
     np.testing.assert_allclose(b["K_reduced"].values, a["K_reduced"].values, atol=1e-6 * scale)
     solved.clear()
@@ -145,7 +145,7 @@ def test_interrupted_and_rerun_solves_only_what_is_missing(grid, tmp_path, monke
 
 def test_jobs_two_gives_the_same_database(grid, tmp_path):
     assert sweep(tmp_path, "--jobs", "2") == 0
-    a, b = xr.open_dataset(grid / "db.nc"), xr.open_dataset(tmp_path / "db.nc")
+    a, b = xr.load_dataset(grid / "db.nc"), xr.load_dataset(tmp_path / "db.nc")
     for name in ("K_reduced", "C_reduced", "h_min", "journal_position"):
         np.testing.assert_array_equal(a[name].values, b[name].values)
 
@@ -159,7 +159,7 @@ def test_load_ramp_keeps_the_point_beyond_capacity(tmp_path, capsys):
     table = [line.split() for line in err.splitlines() if line.startswith("6000")]
     assert [row[:4] for row in table] == [["6000", "0", "1918", "yes"], ["6000", "0", "3e+06", "NO"]]
     assert "capacity" in " ".join(table[1])
-    db = xr.open_dataset(tmp_path / "db.nc")
+    db = xr.load_dataset(tmp_path / "db.nc")
     assert db.attrs["kind"] == "load_ramp" and list(db["load_n"].values) == [1918, 3e6]
     assert list(db["converged"].values) == [1, 0] and np.isnan(float(db["h_min"][1]))
     assert "capacity" in str(db["error"].values[1])

@@ -21,7 +21,9 @@ def add_parser(rotor_sub: Any) -> None:
     """Register ``tpjb rotor import-ross`` under the ``rotor`` subcommands."""
     p = rotor_sub.add_parser(
         "import-ross", help="convert a ROSS rotor file (.toml/.json) into a tpjb rotor file",
-        description=__doc__.splitlines()[0])
+        description="Convert a rotor saved by ROSS (ross.Rotor.save, .toml or .json) into a tpjb rotor file: "
+                    "shaft elements, disks, bearings and seals with given coefficients (docs/ross.md). "
+                    "An element the rotor file cannot hold is a one-line error, exit 2.")
     p.add_argument("ross_file", metavar="ROSS_FILE", help="rotor saved by ross.Rotor.save (.toml, .json)")
     p.add_argument("--out", required=True, help="tpjb rotor file to write (YAML)")
     p.add_argument("--speed-range-rpm", default=None, metavar="MIN,MAX",
