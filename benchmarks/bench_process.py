@@ -16,7 +16,6 @@ average: on a shared machine the wall figures rise with it. One core: ``OPENBLAS
 import argparse
 import json
 import os
-import resource
 import subprocess
 import sys
 import tempfile
@@ -27,13 +26,13 @@ ROOT = Path(__file__).resolve().parents[1]
 
 
 def _run(cmd: list[str], env: dict[str, str]) -> tuple[float, float, int]:
-    before = resource.getrusage(resource.RUSAGE_CHILDREN)
+    """CPU seconds (user + system, this child's own ``wait4`` usage), wall seconds, exit status."""
     t0 = time.perf_counter()
-    rc = subprocess.run(cmd, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE).returncode
+    child = subprocess.Popen(cmd, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    _, status, usage = os.wait4(child.pid, 0)
     wall = time.perf_counter() - t0
-    after = resource.getrusage(resource.RUSAGE_CHILDREN)
-    cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
-    return cpu, wall, rc
+    child.returncode = os.waitstatus_to_exitcode(status)
+    return usage.ru_utime + usage.ru_stime, wall, child.returncode
 
 
 def _best(cmd: list[str], env: dict[str, str], runs: int) -> tuple[float, float, int]:
