@@ -8,7 +8,7 @@ VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed-stamp
 LOCK   := constraints.txt
-EXTRAS := pipeline,slurm,test
+EXTRAS := pipeline,slurm,test,ross
 CORES  ?= 2
 
 .PHONY: run test test-slow test-latest test-cluster lock bench lint clean-env
@@ -22,8 +22,9 @@ $(STAMP): pyproject.toml $(LOCK)
 run: $(STAMP)
 	$(BIN)/snakemake --cores $(CORES) --workflow-profile workflow/profiles/default
 
+# TPJB_REQUIRE_ROSS: the ROSS tests (tests/cli/test_ross.py) fail instead of skipping without ROSS
 test: $(STAMP)
-	$(BIN)/python -m pytest -q
+	TPJB_REQUIRE_ROSS=1 $(BIN)/python -m pytest -q
 
 test-slow: $(STAMP)
 	$(BIN)/python -m pytest -q -m slow

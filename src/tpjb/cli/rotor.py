@@ -1,4 +1,5 @@
-"""``tpjb rotor modes|stability|unbalance`` — rotor analyses from a rotor file (docs/contracts.md).
+"""``tpjb rotor modes|stability|unbalance`` — rotor analyses from a rotor file (docs/contracts.md);
+``tpjb rotor import-ross`` (:mod:`tpjb.cli.import_ross`) converts a ROSS rotor into one.
 
 ``modes`` writes, in SI and with the keys of docs/contracts.md: ``speed_rpm`` (list) and per speed the
 lists ``frequencies_hz`` (damped, ascending, positive), ``log_decrements``, ``damping_ratios``,
@@ -30,8 +31,6 @@ import math
 import warnings
 from pathlib import Path
 from typing import Any
-
-import numpy as np
 
 from tpjb.cli.boundary import (
     check_output,
@@ -134,6 +133,10 @@ def add_parser(subparsers: Any) -> None:
     s.add_argument("--level1-q-n-m", default="0:2e7:1e6",
                    help="cross-coupled stiffnesses start:stop:step or a,b,c [N/m]")
     s.set_defaults(func=run_stability)
+
+    from tpjb.cli import import_ross
+
+    import_ross.add_parser(sub)
 
 
 def _controller(args: argparse.Namespace, system: Any) -> Any:
@@ -248,14 +251,16 @@ def _common_info(rf, system, args) -> dict[str, Any]:
         "bearing_loads_n": {s.name or f"support{i + 1}": w
                             for i, (s, w) in enumerate(zip(system.supports, system.loads_n, strict=True))},
         "rayleigh": {"alpha_1_s": system.damping.alpha, "beta_s": system.damping.beta,
-                     "target_frequencies_hz": [system.damping.omega1 / (2 * np.pi),
-                                               system.damping.omega2 / (2 * np.pi)],
+                     "target_frequencies_hz": [system.damping.omega1 / (2 * math.pi),
+                                               system.damping.omega2 / (2 * math.pi)],
                      "damping_ratio": system.damping.zeta},
         "speed_range_rpm": list(rf.speed_range_rpm),
     }
 
 
 def run_modes(args: argparse.Namespace) -> int:
+    import numpy as np
+
     from tpjb.rotor.modal import API_MAX_DAMPING_RATIO, campbell, crossing
 
     speeds = parse_speeds(args.speeds_rpm)
@@ -442,6 +447,8 @@ def _closed_campbell(system: Any, speeds: list[float], ctl: Any, n_modes: int) -
 
 def _closed_unbalance(system: Any, speeds: list[float], ctl: Any, case: Any, probe: int) -> tuple[Any, dict]:
     """Closed-loop unbalance response at the probe and the valves' pressure amplitudes per speed."""
+    import numpy as np
+
     from tpjb.rotor.active import closed_loop, closed_loop_unbalance, solved_control
     from tpjb.rotor.unbalance import UnbalanceResponse
 
