@@ -1,7 +1,8 @@
 """THD and ETHD continuation along speed (docs/theory/equilibrium.md §3), on a coarse mesh.
 
 The paper's bearing at 20 bar, film mesh 20 × 6 × 2 layers: THD (adiabatic pads) at 6000–9000 rpm,
-ETHD (conducting, flexible pads) at 7500 and 9000 rpm (marked slow: it builds the pad model).
+ETHD (conducting, flexible pads: tilt and one bending mode, the paper's two coordinates per pad) at
+7500 and 9000 rpm (marked slow: it builds the pad model).
 Every continued point starts from its neighbour's converged state, temperatures included
 (``StartState.thermal``). Reference: the same points solved independently from the default start —
 the THD fixed point does not depend on where its iteration starts, so both must agree to the loop's
@@ -22,6 +23,7 @@ from tpjb.config import load_bearing
 
 ROOT = Path(__file__).resolve().parents[2]
 SPEEDS = {"thd": (6000.0, 7500.0, 9000.0), "ethd": (7500.0, 9000.0)}
+MODES = {"thd": 1, "ethd": 2}
 
 
 @pytest.fixture(scope="module")
@@ -40,12 +42,14 @@ def test_thermal_speed_sweep_carries_temperatures(coarse, monkeypatch, physics) 
         return solve(*args, **kwargs)
 
     monkeypatch.setattr(continuation, "solve_point", spy)
-    rs = continuation.speed_sweep(coarse, SPEEDS[physics], load_n=1918, p_inj_bar=20.0, physics=physics)
+    rs = continuation.speed_sweep(coarse, SPEEDS[physics], load_n=1918, p_inj_bar=20.0, physics=physics,
+                                  modes_per_pad=MODES[physics])
     assert all(r.converged and not r.warnings for r in rs), [(r.message, r.warnings) for r in rs]
     assert starts[1:] and all(s is not None and s.thermal is not None and s.thermal.get("T") is not None
                               for s in starts[1:])
     for n, r in zip(SPEEDS[physics], rs, strict=True):
-        d = solve_point(coarse, speed_rpm=n, load_n=1918, p_inj_bar=20.0, physics=physics)
+        d = solve_point(coarse, speed_rpm=n, load_n=1918, p_inj_bar=20.0, physics=physics,
+                        modes_per_pad=MODES[physics])
         assert d.converged
         (K, C), (Kd, Cd) = r.reduced(), d.reduced()
         assert np.max(np.abs(K - Kd) / np.abs(np.diag(Kd))[:, None]) < 1e-3

@@ -25,7 +25,7 @@ from typing import Any
 
 import numpy as np
 
-from tpjb.bearing.point import BearingResult, StartState, bearing_model, mirrored
+from tpjb.bearing.point import BearingResult, StartState
 from tpjb.bearing.solve import solve_point
 from tpjb.config.bearing import Bearing
 
@@ -89,11 +89,6 @@ def continuation(bearing: Bearing, points: Sequence[Point], *, physics: str = "i
     start : state to start the first point from (default: solved from scratch).
     solve_options : passed on to :func:`tpjb.bearing.solve.solve_point` (viscosity, cavitation...).
     """
-    solved = mirrored(bearing) if bearing.rotation == "cw" else bearing
-    fine = bearing_model(solved, "fine")
-    scale = fine.coordinate_scales()
-    pad_coords = fine.modes.count if bearing.pads.type == "tilting" else 0
-
     def solve(p: Point, st: StartState | None) -> BearingResult:
         return solve_point(bearing, **p.kwargs(), physics=physics, start=st, fallback=False, **solve_options)
 
@@ -103,10 +98,23 @@ def continuation(bearing: Bearing, points: Sequence[Point], *, physics: str = "i
     results = [first]
     history: list[tuple] = [] if first.start_state is None else [(0.0, first.start_state, points[0])]
     for i in range(1, len(points)):
+        # the scales of the states' own coordinates (flexible pads: tilt and bending modes)
+        scale, pad_coords = _coordinate_scales(bearing, history[-1][1].X.size if history else 2)
         results.append(_advance(points[i - 1], points[i], float(i - 1), history, solve, scale,
                                 jump_tol, min_step, pad_coords))
         _check_stiffness_sign(results[-2], results[-1])
     return results
+
+
+def _coordinate_scales(bearing: Bearing, n_coords: int) -> tuple[np.ndarray, int]:
+    """Natural size of each of a state's ``n_coords`` coordinates (as
+    :meth:`~tpjb.bearing.model.BearingModel.coordinate_scales`: C_b for the journal and bending
+    modes, C_b/R_piv for the tilt, the first coordinate of each pad) and the coordinates per pad."""
+    Cb = bearing.assembled_clearance
+    per_pad = (n_coords - 2) // bearing.pads.count if bearing.pads.type == "tilting" else 0
+    pad = np.full(per_pad, Cb)
+    pad[:1] = Cb / bearing.pivot_radius
+    return np.concatenate([[Cb, Cb], np.tile(pad, bearing.pads.count)]), per_pad
 
 
 def _predict(history: list[tuple], s: float, order: int = 2, target: Point | None = None) -> StartState:

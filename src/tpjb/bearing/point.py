@@ -25,7 +25,7 @@ from tpjb.bearing.limits import capacity_exceeded
 from tpjb.bearing.model import BearingModel, PadCoordinates, film_mesh_for
 from tpjb.coefficients import BearingCoefficients
 from tpjb.config.bearing import Bearing
-from tpjb.config.errors import check_number
+from tpjb.config.errors import ConfigError, check_number
 from tpjb.units import BAR
 
 PHYSICS_MODELS = ("isothermal", "thd", "ethd")
@@ -51,6 +51,24 @@ class StartState:
     thermal: Any = None
     K: np.ndarray | None = None
     dX: dict[str, np.ndarray] | None = None
+
+
+def start_coordinates(model: BearingModel, X: np.ndarray) -> np.ndarray:
+    """A start state's coordinates on ``model``: as they are when the counts match, else the journal
+    position and the tilts, the bending modes at zero (e.g. a rigid-pad isothermal pass starting
+    flexible-pad points). A state that fits neither way is bad input (:class:`ConfigError`)."""
+    X = np.asarray(X, dtype=float)
+    if X.shape == (model.n_coords,):
+        return X.copy()
+    n_pads, m = model.n_pads, model.modes.count
+    m_start, rest = divmod(X.size - 2, n_pads)
+    if X.ndim != 1 or rest or m_start < 1 or m < 1:
+        raise ConfigError("start", f"X of shape {X.shape}", f"must have shape ({model.n_coords},) for this "
+                          f"bearing and modes_per_pad, or carry the journal position and one tilt per pad")
+    X0 = np.zeros(model.n_coords)
+    X0[:2] = X[:2]
+    X0[2:].reshape(n_pads, m)[:, 0] = X[2:].reshape(n_pads, m_start)[:, 0]
+    return X0
 
 
 @dataclass(frozen=True)

@@ -29,6 +29,7 @@ from tpjb.bearing.point import (
     bearing_model,
     mirrored,
     result_from_equilibrium,
+    start_coordinates,
     two_level_equilibrium,
 )
 from tpjb.bearing.thermal import solve_point_thd
@@ -143,10 +144,7 @@ def solve_point(bearing: Bearing, *, speed_rpm: float, load_n: float, load_angle
     eq = None
     closed = False
     if start is not None:
-        X0 = np.asarray(start.X, dtype=float)
-        if X0.shape != (model.n_coords,):
-            raise ConfigError("start", f"X of shape {X0.shape}", f"must have shape ({model.n_coords},) "
-                              f"for this bearing and modes_per_pad")
+        X0 = start_coordinates(model, start.X)
         # Newton evaluates the stiffness at the start: from continuation's Hermite predictor one
         # exact step usually converges, where a step with the neighbour's stiffness (start.K) did not
         eq = solve_equilibrium(model, cond, load=op.load, load_angle=load_angle, X0=X0, scan_tilts=False)

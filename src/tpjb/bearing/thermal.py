@@ -61,6 +61,7 @@ from tpjb.bearing.point import (
     bearing_model,
     mirrored,
     result_from_equilibrium,
+    start_coordinates,
     two_level_equilibrium,
 )
 from tpjb.bearing.walls import WallModel
@@ -433,7 +434,7 @@ def solve_point_thd(bearing, *, speed_rpm: float, load_n: float, load_angle_deg:
     if start is not None:
         eq0 = None
         th0 = start.thermal or {}
-        restart["X0"] = _start_coordinates(model, np.asarray(start.X, dtype=float))
+        restart["X0"] = start_coordinates(model, np.asarray(start.X, dtype=float))
         if th0.get("T") is not None:
             restart["T0"] = (np.array(th0["T"], dtype=float), np.array(th0["T_mix"], dtype=float))
         if th0.get("extra_thickness") is not None and thermal_growth is not None:
@@ -522,17 +523,3 @@ def solve_point_thd(bearing, *, speed_rpm: float, load_n: float, load_angle_deg:
     result.wall_time = time.perf_counter() - t0
     return result
 
-
-def _start_coordinates(model: BearingModel, X: np.ndarray) -> np.ndarray:
-    """A start state's coordinates on ``model``: as they are when the counts match, else the journal
-    position and the tilts (e.g. a rigid-pad isothermal pass starting flexible-pad ETHD points)."""
-    if X.size == model.n_coords:
-        return X.copy()
-    n_pads, m = model.n_pads, model.modes.count
-    m_start, rest = divmod(X.size - 2, n_pads)
-    if rest or m_start < 1 or m < 1:
-        raise ValueError(f"start state with {X.size} coordinates does not fit a model with {model.n_coords}")
-    X0 = np.zeros(model.n_coords)
-    X0[:2] = X[:2]
-    X0[2:].reshape(n_pads, m)[:, 0] = X[2:].reshape(n_pads, m_start)[:, 0]
-    return X0
