@@ -35,6 +35,9 @@ __all__ = ["Equilibrium", "FilmConditions", "film_state", "load_vector", "solve_
 
 log = logging.getLogger(__name__)
 
+#: a scaled residual at round-off: no polishing step below it (:meth:`_Newton.polish`)
+ROUND_OFF = 1e-13
+
 
 @dataclass
 class Equilibrium:
@@ -130,6 +133,24 @@ class _Newton:
             lam *= 0.5
         return lam, None
 
+    def polish(self, X: np.ndarray, state: FilmState, R: np.ndarray, rnorm: float,
+               K_at: tuple | None) -> tuple:
+        """One more Newton step from a converged state, with the last stiffness (evaluated here if
+        there is none): the error falls from the tolerance to round-off (quadratically, or by the
+        stiffness change of the last step), so that a point reached from different starts — by
+        continuation or from scratch — is the same point to round-off, not to the tolerance, in X
+        and in the coefficients evaluated there. Kept only if the residual falls; returns (X,
+        state, R, residual norm, K_at)."""
+        if K_at is None:
+            K_at = (self.model.film_stiffness(state), X.copy(), state.mask, state)
+        try:
+            Xn = X + self.step(X, R, K_at[0])
+            sn, Rn = self.balance(Xn, state.p)
+        except (np.linalg.LinAlgError, FloatingPointError):
+            return X, state, R, rnorm, K_at
+        rn = self.norm(Xn, Rn)
+        return (Xn, sn, Rn, rn, K_at) if rn < rnorm else (X, state, R, rnorm, K_at)
+
     def unload(self, which: np.ndarray, X: np.ndarray, R: np.ndarray, it: int, why: str) -> float:
         """Hand the tilt rows of pads ``which`` over to the unloaded rule; the new residual norm."""
         self.pads.unloaded |= which
@@ -140,7 +161,7 @@ class _Newton:
 def solve_equilibrium(model: BearingModel, cond: FilmConditions, *, load: float, load_angle: float,
                       X0: np.ndarray | None = None, scan_tilts: bool = True, tol: float = 1e-9,
                       max_iter: int = 40, max_rescans: int = 2, coefficients: bool = True,
-                      jacobian: np.ndarray | None = None) -> Equilibrium:
+                      jacobian: np.ndarray | None = None, polish: bool = True) -> Equilibrium:
     """Newton–Raphson on X with backtracking; never raises on non-convergence (flag + message).
 
     Every step re-examines each pad (see the module docstring): unloaded pads follow the rule
@@ -151,7 +172,9 @@ def solve_equilibrium(model: BearingModel, cond: FilmConditions, *, load: float,
     loop); the stiffness is always computed (it checks the tilt stability). ``jacobian``: a film
     stiffness (n_coords, n_coords) [N/m] for the first Newton step instead of evaluating it at ``X0``
     — the outer THD loop passes the previous equilibrium's, which differs only by the viscosity
-    update (a modified Newton step; the later steps evaluate it afresh).
+    update (a modified Newton step; the later steps evaluate it afresh). ``polish``: one more
+    Newton step once converged (:meth:`_Newton.polish`: the same point to round-off from any start;
+    off for a start that another level finishes).
     """
     nw = _Newton.setup(model, cond, load, load_angle)
     pads, has_tilt, tilt_scale = nw.pads, nw.has_tilt, nw.tilt_scale
@@ -254,6 +277,8 @@ def solve_equilibrium(model: BearingModel, cond: FilmConditions, *, load: float,
     if state is None:
         return Equilibrium(X=X, state=None, converged=False, iterations=0, residual=float("inf"),
                            message=message, unloaded=pads.unloaded.copy())
+    if converged and polish and rnorm > ROUND_OFF:
+        X, state, R, rnorm, K_at = nw.polish(X, state, R, rnorm, K_at)
     return _finish(nw, X, state, K_at, it, rnorm, converged, message, coefficients)
 
 
@@ -262,11 +287,10 @@ def _finish(nw: _Newton, X: np.ndarray, state: FilmState, K_at: tuple | None, it
     """The :class:`Equilibrium` at the last state: its stiffness and damping, the stability and
     uniqueness checks (:func:`_check_solution`) and the names of the unloaded pads."""
     model = nw.model
-    # the last Newton stiffness stands for the converged one (to ~1e-6 relative) when the last step
-    # was below 1e-6 clearances
-    # and the cavitation boundary did not move: one perturbation solve fewer
+    # the last Newton stiffness stands for the converged one (to round-off) when it was evaluated
+    # less than 1e-11 clearances away and the cavitation boundary did not move
     fresh = (K_at is None or not np.array_equal(K_at[2], state.mask)
-             or float(np.max(np.abs((X - K_at[1]) / nw.scale_x))) > 1e-6)
+             or float(np.max(np.abs((X - K_at[1]) / nw.scale_x))) > 1e-11)
     K = model.film_stiffness(state) if fresh else K_at[0]
     C = model.film_damping(state) if coefficients else None
     unloaded = nw.pads.unloaded

@@ -232,7 +232,7 @@ def two_level_equilibrium(bearing: Bearing, cond: FilmConditions, load: float, l
     """Equilibrium on the coarse mesh (tilts bracketed), finished by Newton on the fine one."""
     fine = bearing_model(bearing, "fine", modes)
     coarse = bearing_model(bearing, "coarse")
-    eq_c = solve_equilibrium(coarse, cond, load=load, load_angle=load_angle, tol=1e-6)
+    eq_c = solve_equilibrium(coarse, cond, load=load, load_angle=load_angle, tol=1e-6, polish=False)
     if eq_c.converged:
         X0 = np.zeros(fine.n_coords)
         X0[:2] = eq_c.X[:2]
