@@ -55,13 +55,14 @@ def test_flexible_speed_sweep(paper) -> None:
 
 
 def test_flexible_point_from_rigid_start_state(paper) -> None:
-    states = grid_start_states(paper, [(6000.0, 0.0), (7500.0, 0.0)], load_n=1918, viscosity_pa_s=MU)
-    X = np.array(states[(7500.0, 0.0)]["X"])
+    # (at 40 bar every pad carries pressure: one branch, which the default start finds too)
+    states = grid_start_states(paper, [(6000.0, 40.0), (7500.0, 40.0)], load_n=1918, viscosity_pa_s=MU)
+    X = np.array(states[(7500.0, 40.0)]["X"])
     assert X.shape == (7,)
-    r = solve_point(paper, speed_rpm=7500, load_n=1918, viscosity_pa_s=MU, modes_per_pad=2,
-                    start=StartState(X=X))
+    kw = dict(speed_rpm=7500, load_n=1918, p_inj_bar=40.0, viscosity_pa_s=MU, modes_per_pad=2)
+    r = solve_point(paper, **kw, start=StartState(X=X))
     assert not r.warnings, r.warnings                         # no fallback to the default start
-    assert_same_point(r, solve_point(paper, speed_rpm=7500, load_n=1918, viscosity_pa_s=MU, modes_per_pad=2))
+    assert_same_point(r, solve_point(paper, **kw))
 
 
 def test_start_state_of_another_bearing_is_bad_input(paper) -> None:

@@ -20,16 +20,19 @@ What cannot be resolved that way is reported, never silent, in the point's ``mes
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Any
 
 import numpy as np
 
+from tpjb.bearing.equilibrium import LEFT_TRUST
 from tpjb.bearing.point import BearingResult, StartState
 from tpjb.bearing.solve import solve_point
 from tpjb.config.bearing import Bearing
 
 OP_KEYS = ("speed_rpm", "load_n", "load_angle_deg", "p_inj_bar")
+#: trust radius of a trial step's Newton solve, in units of ``jump_tol``
+TRUST = 5.0
 
 
 @dataclass(frozen=True)
@@ -124,39 +127,50 @@ def _predict(history: list[tuple], s: float, order: int = 2, target: Point | Non
     derivatives (``StartState.dX``, isothermal points) and lie with ``target`` on one line of
     operating points, the prediction is the Hermite extrapolation along that line through up to
     three of them (values and slopes: degree 5; the tangent alone from one state). Otherwise it is
-    the polynomial through the last ``order`` + 1 states in s.
+    the polynomial through the last ``order`` + 1 states: in the position along that line where at
+    least two of them lie on it (so that intervals of different lengths are weighted by their
+    lengths), else in s.
     """
     st_last = history[-1][1]
     X = _hermite(history[-3:], target)
     if X is None:
-        pts = [h[:2] for h in history[-(order + 1):]]
+        last = history[-(order + 1):]
+        sig, Xs, _ = _on_line(last, target)
+        if len(sig) < 2:
+            sig, Xs = [h[0] for h in last], [h[1].X for h in last]
+            at = s
+        else:
+            at = 1.0
         X = np.zeros_like(st_last.X)
-        for i, (si, sti) in enumerate(pts):
+        for i, (si, Xi) in enumerate(zip(sig, Xs, strict=True)):
             w = 1.0
-            for j, (sj, _) in enumerate(pts):
+            for j, sj in enumerate(sig):
                 if j != i:
-                    w *= (s - sj) / (si - sj)
-            X = X + w * sti.X
+                    w *= (at - sj) / (si - sj)
+            X = X + w * Xi
     return StartState(X=X, thermal=st_last.thermal, K=st_last.K)
 
 
 _DERIVATIVE_KEYS = ("speed_rpm", "load_n", None, "p_inj_bar")   # as Point.values(); angle: none
 
 
-def _hermite(last: list[tuple], target: Point | None) -> np.ndarray | None:
-    """Hermite extrapolation of X to ``target`` through the trailing states of ``last`` that carry
-    derivatives and lie on the line from the last state's point to ``target``; None if none can."""
-    if target is None or len(last[-1]) < 3 or last[-1][1].dX is None:
-        return None
+def _on_line(last: list[tuple], target: Point | None,
+             slopes: bool = False) -> tuple[list[float], list[np.ndarray], list[np.ndarray]]:
+    """The trailing entries of ``last`` on the line of operating points from the last entry's point
+    (σ = 0) to ``target`` (σ = 1): their σ, X and (``slopes``) dX/dσ, newest first; the walk back
+    stops at the first entry without a point, off the line, at a repeated σ or (``slopes``)
+    without derivatives."""
+    sig: list[float] = []
+    Xs: list[np.ndarray] = []
+    Ds: list[np.ndarray] = []
+    if target is None or len(last[-1]) < 3:
+        return sig, Xs, Ds
     q1 = np.array(last[-1][2].values())
-    d = np.array(target.values()) - q1                        # the line of the sweep, σ = 1 at target
-    if d[2] != 0.0:
-        return None
+    d = np.array(target.values()) - q1
     if not np.any(d):
-        return last[-1][1].X.copy()
-    sig, Xs, Ds = [], [], []
+        return sig, Xs, Ds
     for entry in reversed(last):
-        if len(entry) < 3 or entry[1].dX is None:
+        if len(entry) < 3 or (slopes and entry[1].dX is None):
             break
         off = np.array(entry[2].values()) - q1
         t = float(off @ d / (d @ d))
@@ -164,7 +178,22 @@ def _hermite(last: list[tuple], target: Point | None) -> np.ndarray | None:
             break
         sig.append(t)
         Xs.append(entry[1].X)
-        Ds.append(sum(entry[1].dX[k] * dk for k, dk in zip(_DERIVATIVE_KEYS, d, strict=True) if k))
+        if slopes:
+            Ds.append(sum(entry[1].dX[k] * dk for k, dk in zip(_DERIVATIVE_KEYS, d, strict=True) if k))
+    return sig, Xs, Ds
+
+
+def _hermite(last: list[tuple], target: Point | None) -> np.ndarray | None:
+    """Hermite extrapolation of X to ``target`` through the trailing states of ``last`` that carry
+    derivatives and lie on the line from the last state's point to ``target``; None if none can."""
+    if target is None or len(last[-1]) < 3 or last[-1][1].dX is None:
+        return None
+    d = np.array(target.values()) - np.array(last[-1][2].values())
+    if d[2] != 0.0:                                           # (no derivative along the load angle)
+        return None
+    if not np.any(d):
+        return last[-1][1].X.copy()
+    sig, Xs, Ds = _on_line(last, target, slopes=True)
     if len(sig) == 1:
         return Xs[0] + Ds[0]                                  # the tangent
     # the polynomial of degree 2n − 1 through the n values and slopes, evaluated at σ = 1
@@ -189,15 +218,21 @@ def _advance(a: Point, b: Point, s_a: float, history: list[tuple], solve: Any,
     notes: list[str] = []
     last: BearingResult | None = None
     failed = ""                             # the last failure on the continued branch
-    jumps: list[float] = []                 # distances from the prediction at the same t, halving
+    ahead = np.inf                          # the nearest rejected parameter beyond t
+    jumps: list[float] = []                 # distances from the prediction of the rejected attempts
     while t < 1.0 - 1e-12:
-        h = min(h, 1.0 - t)
+        h = min(h, 1.0 - t, ahead - t)      # (never again beyond a rejected point from nearer)
         p = a.towards(b, t + h)
         pred = _predict(history, s_a + t + h, target=p)
+        trial = h > min_step * (1.0 + 1e-9)
+        if trial:       # a state farther than the trust radius would be rejected: stop Newton there
+            pred = replace(pred, trust=TRUST * jump_tol)
         r = solve(p, pred)
-        jump = (np.inf if r.start_state is None
+        left = trial and r.message.startswith(LEFT_TRUST)
+        jump = (TRUST * jump_tol if left           # (a lower bound: Newton stopped there)
+                else np.inf if r.start_state is None
                 else float(np.max(np.abs((r.start_state.X - pred.X) / scale))))
-        if not r.converged:
+        if not (r.converged or left):
             failed = r.message
         # on a smooth branch the prediction error falls at least linearly with the step: a jump
         # that halving has shrunk is the branch itself, one that stays is another branch
@@ -206,8 +241,11 @@ def _advance(a: Point, b: Point, s_a: float, history: list[tuple], solve: Any,
         if r.converged and (jump <= jump_tol or (smooth and h <= min_step * (1.0 + 1e-9))):
             t += h
             history.append((s_a + t, r.start_state, p))
-            last, h, jumps = r, min(1.0, 2.0 * h), []
+            last, h = r, min(1.0, 2.0 * h)
+            if t >= ahead - 1e-12:
+                ahead, jumps = np.inf, []
             continue
+        ahead = t + h
         jumps.append(jump)
         if h > min_step * (1.0 + 1e-9):
             h *= 0.5
@@ -220,7 +258,7 @@ def _advance(a: Point, b: Point, s_a: float, history: list[tuple], solve: Any,
                          f"continued branch even at the smallest step{moved}{why}")
             t += h
             history[:] = [(s_a + t, r.start_state, p)]   # no extrapolation across the switch
-            last, h, jumps = r, min(1.0, 2.0 * h), []
+            last, h, ahead, jumps = r, min(1.0, 2.0 * h), np.inf, []
             continue
         notes.append(f"fold or end of the branch {where}: no converged state at the smallest step "
                      f"({r.message})")

@@ -37,6 +37,10 @@ log = logging.getLogger(__name__)
 
 #: a scaled residual at round-off: no polishing step below it (:meth:`_Newton.polish`)
 ROUND_OFF = 1e-13
+#: the message of a solve stopped at its trust radius (``solve_equilibrium(trust=...)``)
+LEFT_TRUST = "stopped: the iterate left the start's trust region"
+#: a scaled residual below which the Newton step is trusted to tell a pad that unloads
+NEWTON_BASIN = 1e-2
 
 
 @dataclass
@@ -161,7 +165,8 @@ class _Newton:
 def solve_equilibrium(model: BearingModel, cond: FilmConditions, *, load: float, load_angle: float,
                       X0: np.ndarray | None = None, scan_tilts: bool = True, tol: float = 1e-9,
                       max_iter: int = 40, max_rescans: int = 2, coefficients: bool = True,
-                      jacobian: np.ndarray | None = None, polish: bool = True) -> Equilibrium:
+                      jacobian: np.ndarray | None = None, polish: bool = True,
+                      trust: float | None = None) -> Equilibrium:
     """Newton–Raphson on X with backtracking; never raises on non-convergence (flag + message).
 
     Every step re-examines each pad (see the module docstring): unloaded pads follow the rule
@@ -174,7 +179,10 @@ def solve_equilibrium(model: BearingModel, cond: FilmConditions, *, load: float,
     — the outer THD loop passes the previous equilibrium's, which differs only by the viscosity
     update (a modified Newton step; the later steps evaluate it afresh). ``polish``: one more
     Newton step once converged (:meth:`_Newton.polish`: the same point to round-off from any start;
-    off for a start that another level finishes).
+    off for a start that another level finishes). ``trust``: largest distance of an iterate from the
+    start, in coordinate scales (C_b, C_b/R_piv); beyond it the solve stops, not converged, with the
+    message :data:`LEFT_TRUST` (continuation: a state that far from the prediction is rejected
+    anyway, so its Newton iterations are not spent).
     """
     nw = _Newton.setup(model, cond, load, load_angle)
     pads, has_tilt, tilt_scale = nw.pads, nw.has_tilt, nw.tilt_scale
@@ -189,6 +197,7 @@ def solve_equilibrium(model: BearingModel, cond: FilmConditions, *, load: float,
         d0, _ = unloaded_tilt(model, X)
         pads.unloaded = X[pads.tilt_idx] <= d0 + 1e-9 * tilt_scale
     releases = np.zeros(model.n_pads, dtype=int)
+    X_start = X.copy()
     state, R, rnorm = None, np.zeros(model.n_coords), np.inf
     try:
         state, R = nw.balance(X)
@@ -200,7 +209,13 @@ def solve_equilibrium(model: BearingModel, cond: FilmConditions, *, load: float,
     rescans = small = it = 0
     K_at: tuple | None = None           # (K, X, mask, state) of the last stiffness
     tried = np.zeros(model.n_pads, dtype=bool)   # near-onset pads already tried unloaded
+    def outside(Xc: np.ndarray) -> bool:
+        return trust is not None and float(np.max(np.abs((Xc - X_start) / nw.scale_x))) > trust
+
     for it in range(1, max_iter + 1 if state is not None else 1):
+        if outside(X):
+            message = f"{LEFT_TRUST} ({trust:g} clearances)"
+            break
         changed = None
         if has_tilt:
             # release probes (pad films alone) at the start of a scanned solve and where Newton
@@ -209,6 +224,9 @@ def solve_equilibrium(model: BearingModel, cond: FilmConditions, *, load: float,
             probe = (it == 1 and scan_tilts) or rnorm < tol
             changed = reexamine(model, X, cond, state, pads, releases, nw.tiny, probe=probe)
             if changed is not None:
+                if outside(changed):      # (X, state stay the last consistent pair)
+                    message = f"{LEFT_TRUST} ({trust:g} clearances)"
+                    break
                 X = changed
                 try:
                     state, R = nw.balance(X)
@@ -232,7 +250,10 @@ def solve_equilibrium(model: BearingModel, cond: FilmConditions, *, load: float,
         step_norm = float(np.max(np.abs(dX / nw.scale_x)))
         lam = min(1.0, 0.5 / step_norm) if step_norm > 0 else 1.0   # at most half a clearance
         if has_tilt:
-            cross = crossing(model, X, X + lam * dX, pads, tilt_scale)
+            # within Newton's basin (residual below NEWTON_BASIN) any loaded pad that the step takes
+            # below δ₀ has no loaded root there; farther out only the pads near onset
+            cross = crossing(model, X, X + lam * dX, pads, tilt_scale,
+                             near=np.inf if rnorm < NEWTON_BASIN else 0.01)
             if lam < 1.0 and not scan_tilts:
                 # a restart (a neighbour's state) whose Newton step exceeds half a clearance: a pad
                 # near onset has lost its tilt stiffness; try it unloaded before any line search

@@ -245,14 +245,15 @@ def near_onset(model: BearingModel, X: np.ndarray, pads: PadSet, scale: np.ndarr
 
 
 def crossing(model: BearingModel, X: np.ndarray, Xn: np.ndarray, pads: PadSet,
-              scale: np.ndarray) -> np.ndarray:
-    """Loaded pads (P,) bool near onset at X (:func:`near_onset`) that a step to Xn takes below δ₀.
+              scale: np.ndarray, near: float = 0.01) -> np.ndarray:
+    """Loaded pads (P,) bool near onset at X (:func:`near_onset`, within ``near`` tilt scales of δ₀;
+    ``np.inf``: every loaded pad) that a step to Xn takes below δ₀.
 
     A loaded root that reaches δ₀ as the operating point moves is the onset of unloading: the pad's
     pressure vanishes there continuously, and its moment balance hands over to the rule δ₀(e).
     """
     d0n, _ = unloaded_tilt(model, Xn)
-    return near_onset(model, X, pads, scale) & (Xn[pads.tilt_idx] < d0n)
+    return near_onset(model, X, pads, scale, near) & (Xn[pads.tilt_idx] < d0n)
 
 
 def onset_pads(model: BearingModel, X: np.ndarray, unloaded: np.ndarray) -> list[int]:

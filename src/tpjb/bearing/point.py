@@ -45,12 +45,16 @@ class StartState:
     dX : optional exact derivatives of X along the operating quantities, keyed like
         :class:`~tpjb.bearing.continuation.Point` (``speed_rpm``, ``load_n``, ``p_inj_bar``) [X per
         rpm, N, bar]: continuation extrapolates with them (isothermal points fill them in).
+    trust : optional trust radius of an isothermal restart, in coordinate scales (C_b, C_b/R_piv):
+        Newton stops, not converged, when an iterate leaves it (continuation's trial steps, whose
+        state would be rejected that far from the prediction anyway).
     """
 
     X: np.ndarray
     thermal: Any = None
     K: np.ndarray | None = None
     dX: dict[str, np.ndarray] | None = None
+    trust: float | None = None
 
 
 def start_coordinates(model: BearingModel, X: np.ndarray) -> np.ndarray:

@@ -147,7 +147,8 @@ def solve_point(bearing: Bearing, *, speed_rpm: float, load_n: float, load_angle
         X0 = start_coordinates(model, start.X)
         # Newton evaluates the stiffness at the start: from continuation's Hermite predictor one
         # exact step usually converges, where a step with the neighbour's stiffness (start.K) did not
-        eq = solve_equilibrium(model, cond, load=op.load, load_angle=load_angle, X0=X0, scan_tilts=False)
+        eq = solve_equilibrium(model, cond, load=op.load, load_angle=load_angle, X0=X0, scan_tilts=False,
+                               trust=start.trust)
         if eq.state is None or (not eq.converged and fallback):
             # a start whose film closes has no state to report: always solve from the default start
             notes.append(f"the start state did not converge ({eq.message}); solved from the default start")
