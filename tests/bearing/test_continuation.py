@@ -146,3 +146,21 @@ def test_hermite_predictor_is_exact_for_quintics() -> None:
     history = [(float(i), state(n), Point(n, 1918.0)) for i, n in enumerate((3000.0, 3750.0, 4125.0))]
     pred = _predict(history, 3.0, target=Point(5250.0, 1918.0))
     np.testing.assert_allclose(pred.X, state(5250.0).X, rtol=1e-10)
+
+
+def test_restart_on_an_unstable_tilt_root_finds_the_stable_state(paper) -> None:
+    # At 5250 rpm, 0 bar, pad 2's pivot moment has three roots above its unloaded tilt δ₀ (scanned
+    # at the equilibrium journal position: δ₀ + 0.014, + 0.29 and + 0.42 tilt scales, the middle
+    # one with dM/dδ > 0, unstable). A restart with pad 2 at the unstable root must not end there
+    # (nor fail): the pad is unloaded and re-examined, and the state is the stable one that the
+    # default start reaches (reference: that solve, the same pads unloaded, to the tolerance).
+    ref = solve_point(paper, speed_rpm=5250, load_n=1918, viscosity_pa_s=0.014)
+    model = bearing_model(paper, "fine")
+    X = ref.start_state.X.copy()
+    scale = model.coordinate_scales()[3]
+    X[3] = unloaded_tilt(model, X)[0][1] + 0.29 * scale
+    r = solve_point(paper, speed_rpm=5250, load_n=1918, viscosity_pa_s=0.014, start=StartState(X=X),
+                    fallback=False)
+    assert r.converged and not r.warnings, (r.message, r.warnings)
+    assert r.unloaded_pads == ref.unloaded_pads
+    assert np.max(np.abs((r.start_state.X - ref.start_state.X) / model.coordinate_scales())) < 1e-6

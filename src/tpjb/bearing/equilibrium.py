@@ -92,6 +92,22 @@ class _Newton:
         return cls(model, cond, load_vector(model, load, load_angle), np.diag(model.structural_stiffness),
                    scale_x, scale_r, pads, has_tilt)
 
+    def start(self, X0: np.ndarray | None, load_angle: float, scan_tilts: bool) -> np.ndarray:
+        """The first iterate: ``X0`` (default: 0.3 C_b along the load), its tilts bracketed
+        (``scan_tilts``) or as given; the pads at or below δ₀ start unloaded."""
+        model = self.model
+        if X0 is None:
+            Cb = model.bearing.assembled_clearance
+            X0 = np.zeros(model.n_coords)
+            X0[0], X0[1] = 0.3 * Cb * np.cos(load_angle), 0.3 * Cb * np.sin(load_angle)
+        X = np.array(X0, dtype=float)
+        if scan_tilts and self.has_tilt:
+            X, self.pads.unloaded = start_tilts(model, X, self.cond)
+        elif self.has_tilt:
+            d0, _ = unloaded_tilt(model, X)
+            self.pads.unloaded = X[self.pads.tilt_idx] <= d0 + 1e-9 * self.tilt_scale
+        return X
+
     @property
     def tiny(self) -> float:
         """A numerically zero pivot moment (in residual units)."""
@@ -155,6 +171,13 @@ class _Newton:
         rn = self.norm(Xn, Rn)
         return (Xn, sn, Rn, rn, K_at) if rn < rnorm else (X, state, R, rnorm, K_at)
 
+    def unstable(self, X: np.ndarray, state: FilmState, K_at: tuple | None) -> tuple[np.ndarray, tuple]:
+        """Loaded pads (P,) bool with a negative tilt stiffness, from the last stiffness (evaluated
+        here if there is none; a neighbouring iterate's has the same signs), and the stiffness."""
+        if K_at is None:
+            K_at = (self.model.film_stiffness(state), X.copy(), state.mask, state)
+        return ~self.pads.unloaded & (np.diag(K_at[0] + self.Ks)[self.pads.tilt_idx] < 0.0), K_at
+
     def unload(self, which: np.ndarray, X: np.ndarray, R: np.ndarray, it: int, why: str) -> float:
         """Hand the tilt rows of pads ``which`` over to the unloaded rule; the new residual norm."""
         self.pads.unloaded |= which
@@ -186,16 +209,7 @@ def solve_equilibrium(model: BearingModel, cond: FilmConditions, *, load: float,
     """
     nw = _Newton.setup(model, cond, load, load_angle)
     pads, has_tilt, tilt_scale = nw.pads, nw.has_tilt, nw.tilt_scale
-    if X0 is None:
-        Cb = model.bearing.assembled_clearance
-        X0 = np.zeros(model.n_coords)
-        X0[0], X0[1] = 0.3 * Cb * np.cos(load_angle), 0.3 * Cb * np.sin(load_angle)
-    X = np.array(X0, dtype=float)
-    if scan_tilts and has_tilt:
-        X, pads.unloaded = start_tilts(model, X, cond)
-    elif has_tilt:
-        d0, _ = unloaded_tilt(model, X)
-        pads.unloaded = X[pads.tilt_idx] <= d0 + 1e-9 * tilt_scale
+    X = nw.start(X0, load_angle, scan_tilts)
     releases = np.zeros(model.n_pads, dtype=int)
     X_start = X.copy()
     state, R, rnorm = None, np.zeros(model.n_coords), np.inf
@@ -209,6 +223,8 @@ def solve_equilibrium(model: BearingModel, cond: FilmConditions, *, load: float,
     rescans = small = it = 0
     K_at: tuple | None = None           # (K, X, mask, state) of the last stiffness
     tried = np.zeros(model.n_pads, dtype=bool)   # near-onset pads already tried unloaded
+    flipped = np.zeros(model.n_pads, dtype=bool)  # pads unloaded from an unstable root
+
     def outside(Xc: np.ndarray) -> bool:
         return trust is not None and float(np.max(np.abs((Xc - X_start) / nw.scale_x))) > trust
 
@@ -235,6 +251,16 @@ def solve_equilibrium(model: BearingModel, cond: FilmConditions, *, load: float,
                     break
         rnorm = nw.norm(X, R)
         if rnorm < tol:
+            if has_tilt:
+                # a loaded pad on an unstable root of its moment (e.g. a restart whose lightly
+                # loaded pad lost its stable root): unloaded once, so that its stable state — δ₀,
+                # or a stable root the release probe brackets — is found
+                bad, K_at = nw.unstable(X, state, K_at)
+                bad &= ~flipped
+                if bad.any():
+                    flipped |= bad
+                    rnorm = nw.unload(bad, X, R, it, "on an unstable root: unloaded")
+                    continue
             converged, message = True, "converged"
             break
         if it == 1 and jacobian is not None and rescans == 0 and changed is None:
