@@ -26,6 +26,7 @@ from tpjb.bearing.solve import solve_point
 from tpjb.coefficients import BearingCoefficients
 
 CLEAN_FAILURES = ("no unique equilibrium", "no unique linearisation", "reached an unstable tilt",
+                  "reached an unstable equilibrium",
                   "singular Jacobian", "no equilibrium: the load exceeds")
 SOMMERFELD = (0.005, 0.1, 6.0)
 

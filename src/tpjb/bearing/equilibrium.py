@@ -395,6 +395,12 @@ def _check_solution(model: BearingModel, X: np.ndarray, Kt: np.ndarray, unloaded
     zero_rows = np.nonzero(np.all(Kt[2:] == 0.0, axis=1))[0] + 2
     weak = _soft_direction(Kt, zero_rows)
     if weak is None:
+        # both eigenvalues of the condensed 2×2 stiffness with a positive real part (trace and
+        # determinant positive), else the journal diverges from the state under a static push
+        Kjj = _condensed_journal(Kt, zero_rows)
+        if Kjj is not None and (np.trace(Kjj) < 0.0 or np.linalg.det(Kjj) < 0.0):
+            return False, ("reached an unstable equilibrium: the journal's static stiffness (pads "
+                           "condensed) has an eigenvalue with a negative real part")
         return True, "converged"
     onset = onset_pads(model, X, unloaded) if tilt_idx is not None else []
     if onset:
@@ -412,18 +418,26 @@ def _soft_direction(K: np.ndarray, drop: np.ndarray, ratio: float = 1e-6) -> np.
     means the load is carried only by pads whose forces are parallel (e.g. a load-on-pad bearing
     whose other pads carry nothing): the equilibrium is a continuum, not a point.
     """
-    keep = np.setdiff1d(np.arange(2, K.shape[0]), drop)
-    Kjj = K[:2, :2]
-    if keep.size:
-        try:
-            Kjj = Kjj - K[:2, keep] @ np.linalg.solve(K[np.ix_(keep, keep)], K[keep, :2])
-        except np.linalg.LinAlgError:
-            return None
+    Kjj = _condensed_journal(K, drop)
+    if Kjj is None:
+        return None
     _, sv, vt = np.linalg.svd(Kjj)
     if sv[0] > 0.0 and sv[-1] < ratio * sv[0]:
         v = vt[-1]
         return v * np.sign(v[np.argmax(np.abs(v))])
     return None
+
+
+def _condensed_journal(K: np.ndarray, drop: np.ndarray) -> np.ndarray | None:
+    """K_jj − K_jp K_pp⁻¹ K_pj (2, 2): the journal stiffness with the pad coordinates (all but the
+    ``drop``ped rows) condensed out at zero frequency; None if K_pp is singular."""
+    keep = np.setdiff1d(np.arange(2, K.shape[0]), drop)
+    if not keep.size:
+        return K[:2, :2]
+    try:
+        return K[:2, :2] - K[:2, keep] @ np.linalg.solve(K[np.ix_(keep, keep)], K[keep, :2])
+    except np.linalg.LinAlgError:
+        return None
 
 
 def _film_force_scale(model: BearingModel, cond: FilmConditions) -> float:
