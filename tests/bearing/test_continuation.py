@@ -164,3 +164,16 @@ def test_restart_on_an_unstable_tilt_root_finds_the_stable_state(paper) -> None:
     assert r.converged and not r.warnings, (r.message, r.warnings)
     assert r.unloaded_pads == ref.unloaded_pads
     assert np.max(np.abs((r.start_state.X - ref.start_state.X) / model.coordinate_scales())) < 1e-6
+
+
+def test_branch_note_names_the_pads_that_changed_state(paper) -> None:
+    # the start state's unloaded pads, read off its tilts (at δ₀), are the ones its solve reported
+    from tpjb.bearing.solve import _branch_notes
+
+    r = solve_point(paper, speed_rpm=5250, load_n=1918, viscosity_pa_s=0.014)
+    assert r.unloaded_pads                                  # a state with unloaded pads
+    same = SimpleNamespace(unloaded_pads=list(r.unloaded_pads), physics="ethd")
+    assert _branch_notes(paper, r.start_state, same) == []
+    other = SimpleNamespace(unloaded_pads=[], physics="ethd")
+    (note,) = _branch_notes(paper, r.start_state, other)
+    assert note.startswith("tilt branch") and str(list(r.unloaded_pads)) in note, note

@@ -14,7 +14,7 @@ from dataclasses import replace
 
 import numpy as np
 
-from tpjb.bearing.equilibrium import FilmConditions, solve_equilibrium, tangent
+from tpjb.bearing.equilibrium import FilmConditions, solve_equilibrium, tangent, unloaded_tilt
 from tpjb.bearing.ethd import solve_point_ethd
 from tpjb.bearing.flexible import pad_basis_for, pad_modes_from_basis
 from tpjb.bearing.limits import limit_warnings, result_beyond_capacity
@@ -107,6 +107,8 @@ def solve_point(bearing: Bearing, *, speed_rpm: float, load_n: float, load_angle
                     f"the start state did not converge ({one_line(result.message, 200)}); solved from the "
                     "default start"]
                 result = retry
+        if "start" in extra and result.converged:
+            notes += _branch_notes(bearing, start, result)
         if not result.converged and result.message != CAPACITY_MESSAGE and result_beyond_capacity(result):
             notes.append(f"film capacity: the {physics} solve ended with: {result.message}")
             result.message = CAPACITY_MESSAGE
@@ -169,6 +171,25 @@ def solve_point(bearing: Bearing, *, speed_rpm: float, load_n: float, load_angle
     result.warnings = notes + result.warnings + limit_warnings(result)
     result.wall_time = time.perf_counter() - t0
     return result
+
+
+def _branch_notes(bearing: Bearing, start: StartState, result: BearingResult) -> list[str]:
+    """[] or one warning when a THD/ETHD result's unloaded pads differ from its start state's (e.g.
+    the pipeline's isothermal start states, whose tilt branch need not continue to the thermal
+    state): the start's pads at their unloaded tilt δ₀ (to 1e-6 of the tilt scale) are unloaded."""
+    if bearing.pads.type != "tilting":
+        return []
+    solved = mirrored(bearing) if bearing.rotation == "cw" else bearing
+    model = bearing_model(solved, "fine")
+    X = np.asarray(start.X, dtype=float)
+    per_pad = (X.size - 2) // model.n_pads
+    tilts = X[2 + per_pad * np.arange(model.n_pads)]
+    d0, _ = unloaded_tilt(model, X)
+    was = [int(k) + 1 for k in np.nonzero(tilts <= d0 + 1e-6 * model.coordinate_scales()[2])[0]]
+    if was == list(result.unloaded_pads):
+        return []
+    return [f"tilt branch: unloaded pad(s) {list(result.unloaded_pads) or 'none'} where the start state has "
+            f"{was or 'none'} (its branch does not continue to the {result.physics} state here)"]
 
 
 def _failed_thermal(bearing: Bearing, op: OperatingPoint, physics: str, cavitation: str,
