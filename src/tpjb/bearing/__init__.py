@@ -5,7 +5,9 @@ module                     owns
 =========================  ====================================================================
 ``geometry``               film thickness of the rigid pads, sensitivities, pad inertia
 ``model``                  the discrete bearing: coordinates, forces, film coefficients
-``equilibrium``            Newton–Raphson static equilibrium with tilt bracketing
+``film_conditions``        the film conditions of a solve and the film state at given coordinates
+``pad_states``             tilt start (bracketing) and loaded/unloaded pad complementarity
+``equilibrium``            Newton–Raphson static equilibrium
 ``flexible``               the Hex20 pseudo-modal basis as pad coordinates
 ``thermal``                THD outer loop (energy equation, mixing, viscosity)
 ``thermoelastic``          pad conduction, thermal distortion and shaft growth for ETHD
