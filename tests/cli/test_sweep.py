@@ -7,11 +7,10 @@ calls give). Where the bearing has a unique equilibrium (20 and 40 bar: every pa
 continued state must be that solution: Newton stops at a scaled residual of 1e-9, which leaves
 the state within about 1e-9 of its scale (measured: positions 4e-15 m, tilts 2e-12 rad against
 C_b/R = 2e-3 rad), so positions and tilts are compared to 1e-8 of C_b and C_b/R, h_min to 1e-9
-relative (measured 1.4e-11). The coefficients are compared to 1e-6 of the direct terms: Gumbel's clipping
-makes them a non-smooth function of the state (a node at the film rupture switches on or off
-with a 1e-15 change), and the two routes measure up to 2e-7. The issue asks 1e-9: the case
-``round_off`` (expected to fail until the equilibrium solver polishes its final state) holds that
-bound ready.
+relative (measured 1.4e-11). The coefficients are compared to 1e-9 of the direct terms (the
+issue's bound): the equilibrium solver polishes its converged state with one more Newton step, so
+the continued point and the point from scratch end on the same state to round-off (measured
+~1e-13), although Gumbel's clipping makes the coefficients a non-smooth function of the state.
 """
 
 from __future__ import annotations
@@ -47,18 +46,12 @@ def grid(tmp_path_factory):
     return tmp
 
 
-#: The issue's bound on the coefficients: 1e-9 of the direct terms, reachable once continuation and a
-#: from-scratch solve end on the same state to round-off (a final Newton polish in the equilibrium
-#: solver). TIGHTEN: when that is on main, drop the xfail below and the 1e-6 case.
-ROUND_OFF_COEF = 1e-9
+#: The issue's bound on the coefficients: 1e-9 of the direct terms (continuation and a from-scratch
+#: solve end on the same state to round-off: the equilibrium solver's final Newton polish).
+COEF_TOL = 1e-9
 
 
-@pytest.mark.parametrize("coef_tol", [
-    1e-6,
-    pytest.param(ROUND_OFF_COEF, marks=pytest.mark.xfail(
-        strict=False, reason="TIGHTEN: needs the final Newton polish of the equilibrium solver")),
-], ids=["today", "round_off"])
-def test_the_grid_is_the_single_solves(grid, coef_tol):
+def test_the_grid_is_the_single_solves(grid):
     db = xr.load_dataset(grid / "db.nc")
     assert db.attrs["kind"] == "database" and db["K_reduced"].dims == ("speed_rpm", "p_inj_bar", "row", "col")
     assert list(db["speed_rpm"].values) == [4000, 5500, 7000] and list(db["p_inj_bar"].values) == [20, 40]
@@ -77,7 +70,7 @@ def test_the_grid_is_the_single_solves(grid, coef_tol):
             K, C = ref.reduced()
             for name, M in (("K_reduced", K), ("C_reduced", C)):
                 scale = np.abs(np.diag(M)).max()
-                np.testing.assert_allclose(pt[name].values, M, atol=coef_tol * scale,
+                np.testing.assert_allclose(pt[name].values, M, atol=COEF_TOL * scale,
                                            err_msg=f"{n} {p} {name}")
 
 
