@@ -23,12 +23,20 @@ dR = −(K_film + K_s) dX + B dP = 0, hence the *equilibrium* sensitivity
     ∂X/∂P = K⁻¹ B,   K = K_film + K_s (the full stiffness, pad equations included),
 
 which is the "−K⁻¹ B" of the usual f = f0 − K q + B P form written with B = ∂Q/∂P.
+
+Every solver result with injection holes carries its control coefficients
+(``BearingResult.control``, from :func:`result_control` where the result is assembled), computed at
+its own converged film state — for ``thd`` and ``ethd`` at the converged viscosity field and the
+thermally and elastically deformed film thickness of the last equilibrium, with the temperatures
+frozen: the same state and the same perturbation convention as the thermal model's K and C (the
+temperature, viscosity, thermal growth and distortion do not respond to the perturbation; the
+elastic pad coordinates are rows of B like the tilts). They enter the result's JSON as
+``B_inj_full``, ``B_inj_dofs``, ``B_inj_pads`` and ``dX_dp_inj_full``.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass, replace
-from types import SimpleNamespace
 from typing import Any
 
 import numpy as np
@@ -90,6 +98,12 @@ class ControlCoefficients:
         Bred = B[:2] - Kus @ np.linalg.solve(Kss, B[s])
         return Kred, Bred
 
+    def mirrored(self, signs: np.ndarray) -> ControlCoefficients:
+        """The coefficients in a mirrored frame, coordinate i multiplied by ``signs[i]`` (±1; a
+        clockwise bearing solved as its mirror image: y → −y, tilt → −tilt)."""
+        S = np.asarray(signs, dtype=float)
+        return ControlCoefficients(dofs=self.dofs, B=S[:, None] * self.B, K=S[:, None] * self.K * S[None, :])
+
     def to_json_dict(self) -> dict[str, Any]:
         """JSON keys: ``B_inj_full`` (rows ``dofs``, columns pads) [N/Pa, N m/Pa] and the names."""
         return {"B_inj_full": self.B.tolist(), "B_inj_dofs": list(self.dofs),
@@ -137,9 +151,23 @@ def injection_sensitivity(model: BearingModel, state: FilmState,
     K_film : film stiffness at the same state (computed when None) [N/m ...].
     """
     dp = pressure_sensitivity(model, state)
-    B = np.stack([model.forces(SimpleNamespace(p=dp[k])) for k in range(model.n_pads)], axis=1)
+    B = np.stack([model.forces_of(dp[k]) for k in range(model.n_pads)], axis=1)
     Kf = model.film_stiffness(state) if K_film is None else np.asarray(K_film, dtype=float)
     return ControlCoefficients(dofs=model.dofs, B=B, K=Kf + np.diag(model.structural_stiffness))
+
+
+def result_control(model: BearingModel, state: FilmState | None, K_film: np.ndarray | None,
+                   signs: np.ndarray) -> ControlCoefficients | None:
+    """The control coefficients a solver result carries (None without injection holes or film state).
+
+    ``state`` and ``K_film`` are the film state and film stiffness the result's K and C come from
+    (isothermal: the equilibrium; THD/ETHD: the last equilibrium of the thermal loop, viscosity and
+    film deformation frozen); ``signs`` maps the solver's frame to the result's
+    (:meth:`ControlCoefficients.mirrored`).
+    """
+    if state is None or state.injection is None or model.reynolds.holes is None:
+        return None
+    return injection_sensitivity(model, state, K_film).mirrored(signs)
 
 
 def film_state_pad_pressures(model: BearingModel, X: np.ndarray, cond: FilmConditions,
@@ -170,22 +198,26 @@ def film_state_pad_pressures(model: BearingModel, X: np.ndarray, cond: FilmCondi
 
 
 def control_coefficients(result, *, viscosity_pa_s: float | None = None, basis=None) -> ControlCoefficients:
-    """Control coefficients at the equilibrium of an isothermal :func:`tpjb.bearing.solve.solve_point`
-    result, in the result's frame (clockwise bearings mirrored back: y → −y, tilt → −tilt).
+    """Control coefficients at the equilibrium of a :func:`tpjb.bearing.solve.solve_point` result, in
+    the result's frame (clockwise bearings mirrored back: y → −y, tilt → −tilt).
 
-    The film state is rebuilt at the result's coordinates with the same viscosity (default
-    μ(T_supply), as ``solve_point``); thermal results do not carry their viscosity field, so they
-    are refused (use :func:`injection_sensitivity` with the thermal driver's film state).
+    A result that carries them (``result.control``, every physics: computed at its own film state)
+    returns those, and ``viscosity_pa_s`` and ``basis`` are not used. Otherwise (an isothermal result
+    built elsewhere) the film state is rebuilt at the result's coordinates with the viscosity
+    ``viscosity_pa_s`` (default μ(T_supply), as ``solve_point``); a thermal result without them is
+    refused (its viscosity field is not kept).
     """
     from tpjb.bearing.flexible import pad_basis_for, pad_modes_from_basis
     from tpjb.bearing.point import bearing_model, mirrored
 
-    if result.physics != "isothermal":
-        raise ValueError(f"control_coefficients: physics {result.physics!r} results carry no film state; "
-                         "only isothermal results can be rebuilt")
     b = result.bearing
     if b.injection is None:
         raise ValueError("control_coefficients: the bearing has no injection holes")
+    if getattr(result, "control", None) is not None:
+        return result.control
+    if result.physics != "isothermal":
+        raise ValueError(f"control_coefficients: physics {result.physics!r} results carry no film state; "
+                         "only isothermal results can be rebuilt")
     m = int(result.pad_coordinates.shape[1]) if result.pad_coordinates.ndim == 2 else 0
     modes = None
     if b.pads.type == "tilting" and (m > 1 or basis is not None):
@@ -204,5 +236,4 @@ def control_coefficients(result, *, viscosity_pa_s: float | None = None, basis=N
     inj = InjectionState(result.operating.injection_pressure, mu_inj, b.injection.length)
     cond = FilmConditions(surface_speed=result.operating.speed * b.journal_radius, viscosity=mu,
                           injection=inj, cavitation=result.cavitation)
-    cc = injection_sensitivity(model, film_state(model, X, cond))
-    return ControlCoefficients(dofs=cc.dofs, B=S[:, None] * cc.B, K=S[:, None] * cc.K * S[None, :])
+    return injection_sensitivity(model, film_state(model, X, cond)).mirrored(S)

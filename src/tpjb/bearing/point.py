@@ -20,6 +20,7 @@ from typing import Any
 
 import numpy as np
 
+from tpjb.bearing.control import result_control
 from tpjb.bearing.equilibrium import Equilibrium, FilmConditions, solve_equilibrium
 from tpjb.bearing.limits import capacity_exceeded
 from tpjb.bearing.model import BearingModel, PadCoordinates, film_mesh_for
@@ -111,6 +112,9 @@ class BearingResult:
     T_pad_max_per_pad_c: np.ndarray | None = None
     #: state to start a neighbouring point from (continuation; thermal drivers add their temperatures)
     start_state: StartState | None = None
+    #: control coefficients ∂Q/∂P_inj per pad at the result's own film state
+    #: (:func:`tpjb.bearing.control.result_control`; None without injection holes)
+    control: Any = None
 
     @property
     def T_pad_max_c(self) -> float | None:
@@ -181,6 +185,7 @@ class BearingResult:
             "warnings": list(self.warnings),
             "unloaded_pads": [int(k) for k in self.unloaded_pads],
             **({"thermal": self.thermal} if self.thermal else {}),
+            **(self.control.to_json_dict() if self.control is not None else {}),
         }
 
 
@@ -251,6 +256,8 @@ def result_from_equilibrium(bearing: Bearing, model: BearingModel, eq: Equilibri
     X = S * eq.X
     flows = rs.boundary_outflows(st)
     coeffs = BearingCoefficients(dofs=model.dofs, K=K, C=C, M=M)
+    # control coefficients at the same film state and convention as K and C (every physics)
+    control = result_control(model, st, eq.K_film, S)
     theta = model.geom.theta if sign > 0 else -model.geom.theta
     converged, message, notes = eq.converged, eq.message, []
     if capacity_exceeded(model, eq):
@@ -271,4 +278,5 @@ def result_from_equilibrium(bearing: Bearing, model: BearingModel, eq: Equilibri
                 "pressure": st.p.copy(), "film_thickness": st.h.copy()},
         unloaded_pads=unloaded, warnings=notes,
         start_state=StartState(X=eq.X.copy(), K=eq.K_film) if converged else None,
+        control=control,
     )
