@@ -79,7 +79,9 @@ class SurrogateExtrapolationWarning(UserWarning):
 #: Variables fitted by default (when present in the database and not all NaN).
 DEFAULT_OUTPUTS = ("K_reduced", "C_reduced", "eccentricity_ratio", "attitude_angle", "journal_position",
                    "h_min", "p_max", "T_max", "T_mean", "power_loss", "flow_side", "flow_injected",
-                   "pad_tilt")
+                   "pad_tilt", "B_inj_journal", "B_inj_reduced")
+#: Rows of the database's ``B_inj_full`` a surrogate learns (the journal force's).
+CONTROL_ROWS = ("x", "y")
 
 
 @dataclass(frozen=True)
@@ -318,9 +320,43 @@ def _coord_values(labels: list[str]) -> list[Any]:
 
 
 def _flat_points(ds: xr.Dataset) -> xr.Dataset:
-    if "point" in ds.dims:
-        return ds
-    return ds.stack(point=list(INPUTS)).reset_index("point")
+    flat = ds if "point" in ds.dims else ds.stack(point=list(INPUTS)).reset_index("point")
+    return with_control_outputs(flat)
+
+
+def with_control_outputs(flat: xr.Dataset) -> xr.Dataset:
+    """The control coefficients a surrogate learns, from a point-form database with ``B_inj_full``.
+
+    Added: ``B_inj_journal`` (row, pad), the journal rows of ``B_inj_full`` (:data:`CONTROL_ROWS`:
+    ∂F_x, ∂F_y per pad pressure at fixed pad coordinates), and ``B_inj_reduced`` (row, pad), the
+    same rows with the pad coordinates eliminated at zero frequency,
+    B_red = B_u − K_us K_ss⁻¹ B_s (:meth:`tpjb.bearing.control.ControlCoefficients.condensed`,
+    from ``K_full``) — the control matrix of the 2×2 reduced coefficients a surrogate serves
+    [N/Pa]. Without ``B_inj_full`` the dataset is returned as it is.
+    """
+    if "B_inj_full" not in flat or "dof_row" not in flat["B_inj_full"].dims:
+        return flat
+    from tpjb.bearing.control import ControlCoefficients
+
+    B = flat["B_inj_full"].transpose("point", "dof_row", "pad")
+    dofs = tuple(str(d) for d in B["dof_row"].values)
+    coords = {"row": list(CONTROL_ROWS), "pad": B["pad"].values}
+
+    def rows(values: np.ndarray, what: str) -> xr.DataArray:
+        return xr.DataArray(values, dims=["point", "row", "pad"], coords=coords,
+                            attrs={"units": "N Pa-1",
+                                   "long_name": f"journal force per unit injection pressure of each pad, {what}"})
+
+    out = flat.assign(B_inj_journal=rows(B.sel(dof_row=list(CONTROL_ROWS)).values.astype(float),
+                                         "at fixed pad coordinates"))
+    if "K_full" not in flat:
+        return out
+    K = flat["K_full"].sel(dof_row=list(dofs), dof_col=list(dofs)).transpose("point", "dof_row", "dof_col")
+    red = np.full((B.sizes["point"], len(CONTROL_ROWS), B.sizes["pad"]), np.nan)
+    for i, (Ki, Bi) in enumerate(zip(K.values.astype(float), B.values.astype(float), strict=True)):
+        if np.isfinite(Ki).all() and np.isfinite(Bi).all():
+            red[i] = ControlCoefficients(dofs=dofs, B=Bi, K=Ki).condensed()[1]
+    return out.assign(B_inj_reduced=rows(red, "pad coordinates statically condensed"))
 
 
 def training_table(ds: xr.Dataset, outputs: Sequence[str] | None = None) -> tuple[

@@ -116,6 +116,36 @@ class GridBearing:
         return ControlCoefficients(dofs=self.dofs, B=B, K=K)
 
 
+@dataclass
+class SurrogateControlBearing(SurrogateBearing):
+    """A :class:`~tpjb.rotor.bearings.SurrogateBearing` whose surrogate also predicts the control
+    coefficients (``B_inj_reduced``: the journal rows with the pad coordinates condensed,
+    :func:`tpjb.surrogate.with_control_outputs`), served with the reduced 2×2 sets."""
+
+    @property
+    def B(self) -> str:
+        """The predicted control variable (not None: the closed loop may use :meth:`control`)."""
+        return "B_inj_reduced"
+
+    def control(self, speed_rpm: float, load_n: float, p_inj_bar: float) -> Any:
+        """:class:`tpjb.bearing.control.ControlCoefficients` on dofs ``("x", "y")`` at speed [rpm] and
+        pressure [bar]: B the predicted ``B_inj_reduced`` [N/Pa], K the predicted ``K_reduced``
+        [N/m]; held at the training box like :meth:`coefficients` (which warns)."""
+        from tpjb.bearing.control import ControlCoefficients
+
+        x = np.clip([float(speed_rpm), float(p_inj_bar)], self.predictor.x_lo, self.predictor.x_hi)
+        ds = self.predictor.predict(speed_rpm=x[0], p_inj_bar=x[1])
+        B = np.asarray(ds[self.B].transpose("row", "pad").values, dtype=float)
+        K = np.asarray(ds["K_reduced"].transpose("row", "col").values, dtype=float)
+        return ControlCoefficients(dofs=("x", "y"), B=B, K=K)
+
+
+def surrogate_bearing(sur: Any, *, load_n: float | None = None, label: str = "surrogate") -> SurrogateBearing:
+    """The rotor's bearing model of a surrogate: with its control coefficients where it learned them."""
+    cls = SurrogateControlBearing if "B_inj_reduced" in getattr(sur, "layout", {}) else SurrogateBearing
+    return cls(sur, load_n=load_n, label=label)
+
+
 def _stored_load(ds: Any) -> float | None:
     try:
         return float(ds.attrs["load_n"])
@@ -177,7 +207,7 @@ def rotor_bearing_model(source: Any, p_inj_bar: float, *, reduced: bool = False)
         sets with pad DOFs (``FullSetBearing``). A surrogate always gives reduced 2×2 sets.
     """
     if not isinstance(source, xr.Dataset):
-        return SurrogateBearing(source)
+        return surrogate_bearing(source)
     sub = at_pressure(source, p_inj_bar)
     speeds = sub["speed_rpm"].values.astype(float)
     if reduced or "K_full" not in sub:
@@ -224,7 +254,7 @@ def load_sources(files: Mapping[str, str]) -> dict[str, Any]:
 def model_from_source(kind: str, source: Any, label: str, *, reduced: bool = False) -> Any:
     """A bearing model from :func:`read_source`'s result; ``ValueError`` for any other file kind."""
     if kind == SURROGATE_KIND:
-        return SurrogateBearing(source, load_n=_stored_load(source), label=label)
+        return surrogate_bearing(source, load_n=_stored_load(source), label=label)
     if kind != DATABASE_KIND:
         raise ValueError(f"{label}: kind {kind!r} is neither a coefficient database nor a surrogate")
     return database_bearing(source, reduced=reduced, label=label)
