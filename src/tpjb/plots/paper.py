@@ -24,6 +24,7 @@ import numpy as np
 import xarray as xr
 from matplotlib.figure import Figure
 
+from tpjb.plots.active import case_of
 from tpjb.plots.fields import plot_field
 
 COLORS = ("tab:blue", "tab:orange", "tab:green", "tab:red", "tab:purple", "tab:brown")
@@ -193,7 +194,7 @@ def campbell_figure(ds: xr.Dataset, speed_range_rpm: Sequence[float] | None = No
     fig.colorbar(sc, ax=ax, label="log decrement")
     ax.set_xlabel("speed [rpm]")
     ax.set_ylabel("damped natural frequency [Hz]")
-    ax.set_title(f"Campbell diagram, {ds.attrs.get('p_inj_bar', 0):g} bar injection "
+    ax.set_title(f"Campbell diagram, {_case_label(ds)} "
                  "(solid forward, dash-dot mixed, dashed backward)")
     ax.set_ylim(0, None)
     ax.legend(fontsize=8)
@@ -212,7 +213,7 @@ def stability_figure(datasets: Sequence[xr.Dataset], speed_range_rpm: Sequence[f
             col = COLORS[k % len(COLORS)]
             k += 1
             ax.plot(ds["speed_rpm"].values, ds["least_log_decrement"].sel(p_inj_bar=p).values, "o-", ms=3,
-                    color=col, label=f"{p:g} bar")
+                    color=col, label=_case_label(ds, p))
             onset = float(ds["onset_speed"].sel(p_inj_bar=p))
             if np.isfinite(onset):
                 ax.axvline(onset, color=col, ls=":", lw=1)
@@ -239,8 +240,7 @@ def unbalance_figure(datasets: Sequence[xr.Dataset], speed_range_rpm: Sequence[f
         for k, ds in enumerate(datasets):
             col = COLORS[k % len(COLORS)]
             amp = ds["amplitude_pkpk"].sel(case=case).values * 1e6
-            ax.semilogy(ds["speed_rpm"].values, amp, "-", color=col,
-                        label=f"{ds.attrs.get('p_inj_bar', 0):g} bar")
+            ax.semilogy(ds["speed_rpm"].values, amp, "-", color=col, label=_case_label(ds))
             if "phase" in ds:
                 axp.plot(ds["speed_rpm"].values, unwrapped_deg(ds["phase"].sel(case=case).values), "-",
                          color=col)
@@ -253,6 +253,15 @@ def unbalance_figure(datasets: Sequence[xr.Dataset], speed_range_rpm: Sequence[f
         axp.set_ylabel("phase [deg]")
         axp.grid(alpha=0.3)
     return fig
+
+
+def _case_label(ds: xr.Dataset, p_inj_bar: float | None = None) -> str:
+    """A rotor-study file's case (``bearing_case``: "passive" for the bearing without holes, whose
+    pressure 0 is no injection, not "0 bar" with open holes); ``p_inj_bar`` labels one pressure of a
+    file holding several."""
+    if p_inj_bar is not None and ("bearing_case" not in ds.attrs or ds["p_inj_bar"].size > 1):
+        return f"{float(p_inj_bar):g} bar"
+    return case_of(ds)
 
 
 def unwrapped_deg(phase_deg: np.ndarray) -> np.ndarray:
@@ -294,7 +303,7 @@ def damping_figure(datasets: Sequence[xr.Dataset]) -> Figure:
             m = picks[k][i]
             ax.plot(ds["speed_rpm"].values, ds["damping_ratio"].sel(mode=m).values, "o-", ms=3,
                     color=COLORS[k % len(COLORS)],
-                    label=f"{ds.attrs.get('p_inj_bar', 0):g} bar (tracked mode {m})")
+                    label=f"{_case_label(ds)} (tracked mode {m})")
         ax.set_xlabel("speed [rpm]")
         ax.set_ylabel("damping ratio [-]")
         ax.set_title(label)
