@@ -10,6 +10,10 @@ One scikit-learn ``GaussianProcessRegressor`` per scalar output (every element o
 training values are all positive is fitted as its logarithm; its prediction is then the
 log-normal median ``exp(μ)`` and its standard deviation the first-order ``exp(μ)·σ``.
 
+A database with control coefficients (``B_inj_full``) also gives ``B_inj_journal`` and
+``B_inj_reduced`` (:func:`with_control_outputs`: the journal rows, pads held or statically
+condensed), learned and validated like the others.
+
 Storage is NetCDF, without pickle: the training inputs and outputs, the transform of each output,
 the input scaling and each GP's optimised hyperparameters (``kernel_.theta``). :func:`load`
 rebuilds each regressor by refitting with ``optimizer=None`` on the stored data and
