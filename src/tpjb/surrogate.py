@@ -12,7 +12,7 @@ log-normal median ``exp(μ)`` and its standard deviation the first-order ``exp(�
 
 A database with control coefficients (``B_inj_full``) also gives ``B_inj_journal`` and
 ``B_inj_reduced`` (:func:`with_control_outputs`: the journal rows, pads held or statically
-condensed), learned and validated like the others.
+condensed) and ``B_inj_pad`` (each pad's own rows), learned and validated like the others.
 
 Storage is NetCDF, without pickle: the training inputs and outputs, the transform of each output,
 the input scaling and each GP's optimised hyperparameters (``kernel_.theta``). :func:`load`
@@ -83,7 +83,7 @@ class SurrogateExtrapolationWarning(UserWarning):
 #: Variables fitted by default (when present in the database and not all NaN).
 DEFAULT_OUTPUTS = ("K_reduced", "C_reduced", "eccentricity_ratio", "attitude_angle", "journal_position",
                    "h_min", "p_max", "T_max", "T_mean", "power_loss", "flow_side", "flow_injected",
-                   "pad_tilt", "B_inj_journal", "B_inj_reduced")
+                   "pad_tilt", "B_inj_journal", "B_inj_reduced", "B_inj_pad")
 #: Rows of the database's ``B_inj_full`` a surrogate learns (the journal force's).
 CONTROL_ROWS = ("x", "y")
 
@@ -336,7 +336,10 @@ def with_control_outputs(flat: xr.Dataset) -> xr.Dataset:
     same rows with the pad coordinates eliminated at zero frequency,
     B_red = B_u − K_us K_ss⁻¹ B_s (:meth:`tpjb.bearing.control.ControlCoefficients.condensed`,
     from ``K_full``) — the control matrix of the 2×2 reduced coefficients a surrogate serves
-    [N/Pa]. Without ``B_inj_full`` the dataset is returned as it is.
+    [N/Pa]; and ``B_inj_pad`` (pad_coordinate, pad), the rows of pad k's own coordinates in column
+    k (``tilt`` [N m/Pa], ``mode1``… [N/Pa]; a pad's pressure moves no other pad's rows, so this is
+    all of ``B_inj_full`` beyond the journal rows). Without ``B_inj_full`` the dataset is returned
+    as it is.
     """
     if "B_inj_full" not in flat or "dof_row" not in flat["B_inj_full"].dims:
         return flat
@@ -353,6 +356,14 @@ def with_control_outputs(flat: xr.Dataset) -> xr.Dataset:
 
     out = flat.assign(B_inj_journal=rows(B.sel(dof_row=list(CONTROL_ROWS)).values.astype(float),
                                          "at fixed pad coordinates"))
+    names = list(dict.fromkeys(d.split("_", 1)[1] for d in dofs if d.startswith("pad")))   # tilt, mode1…
+    if names:
+        own = np.stack([np.stack([B.sel(dof_row=f"pad{k}_{c}", pad=k).values.astype(float)
+                                  for k in B["pad"].values], axis=-1) for c in names], axis=1)
+        out = out.assign(B_inj_pad=xr.DataArray(
+            own, dims=["point", "pad_coordinate", "pad"], coords={"pad_coordinate": names, "pad": B["pad"].values},
+            attrs={"units": "N Pa-1 (tilt: N m Pa-1)",
+                   "long_name": "generalised force on each pad's own coordinates per unit injection pressure"}))
     if "K_full" not in flat:
         return out
     K = flat["K_full"].sel(dof_row=list(dofs), dof_col=list(dofs)).transpose("point", "dof_row", "dof_col")

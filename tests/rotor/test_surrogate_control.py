@@ -23,7 +23,7 @@ from tpjb import surrogate as sg
 ROOT = Path(__file__).resolve().parents[2]
 PAPER = ROOT / "config" / "bearings" / "cerda-varela-santos-2012.yaml"
 KW = {"load_n": 1918.0, "physics": "isothermal", "mesh": {"circumferential": 12, "axial": 4, "radial": 2}}
-OUTPUTS = ["K_reduced", "C_reduced", "B_inj_journal", "B_inj_reduced"]
+OUTPUTS = ["K_reduced", "C_reduced", "B_inj_journal", "B_inj_reduced", "B_inj_pad"]
 
 
 def _points(speeds, pressures):
@@ -46,7 +46,8 @@ def test_surrogate_learns_the_control_coefficients(data):
     assert sur.layout["B_inj_journal"]["dims"] == ["row", "pad"]
     rows = {r["output"]: r for r in sg.validate(sur, hold)}
     control = [r for name, r in rows.items() if name.startswith("B_inj")]
-    assert len(control) == 2 * 2 * 5 and all(r["n_test"] == 6 for r in control)
+    assert len(control) == 2 * 2 * 5 + 5 and all(r["n_test"] == 6 for r in control)
+    assert sur.layout["B_inj_pad"]["coords"]["pad_coordinate"] == ["tilt"]
     assert np.mean([r["coverage_2sigma"] for r in control]) >= 0.8
     for pad in (3, 4, 5):                          # the loaded pads, about the 270° load
         for row in "xy":
@@ -56,7 +57,11 @@ def test_surrogate_learns_the_control_coefficients(data):
     # the condensed rows of pad k act along its pivot direction, B_red[:, k] ∥ (cos φ_k, sin φ_k)
     from tpjb.config import load_bearing
 
-    red = sg.with_control_outputs(hold)["B_inj_reduced"]
+    derived = sg.with_control_outputs(hold)
+    own = derived["B_inj_pad"].sel(pad_coordinate="tilt")
+    for k in range(1, 6):
+        np.testing.assert_array_equal(own.sel(pad=k).values, hold["B_inj_full"].sel(dof_row=f"pad{k}_tilt", pad=k))
+    red = derived["B_inj_reduced"]
     phi = np.asarray(load_bearing(PAPER).pads.pivot_angles)
     cross = red.sel(row="x").values * np.sin(phi) - red.sel(row="y").values * np.cos(phi)
     assert np.max(np.abs(cross)) <= 1e-10 * np.max(np.abs(red.values))
