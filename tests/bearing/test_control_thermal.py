@@ -166,3 +166,17 @@ def test_database_point_of_a_thermal_result(tmp_path):
         ds = database.solve_point_dataset(PAPER, speed_rpm=9000.0, p_inj_bar=20.0, load_n=1918.0,
                                           physics="thd", mesh=MESH)
     assert int(ds.attrs["converged"]) == 1 and np.isfinite(ds["K_full"].values).all()
+
+
+def test_clockwise_bearing_carries_the_mirror_image(bearing):
+    """The mirror image of a bearing (clockwise, pivots at −φ) under the mirrored load has the mirrored
+    coefficients, B included: y → −y, tilt → −tilt (rows), the pads' columns unchanged."""
+    from tpjb.bearing.point import mirrored
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", StarvationWarning)
+        a = solve_point(bearing, speed_rpm=9000, load_n=1918, p_inj_bar=20, physics="thd", load_angle_deg=90)
+        c = solve_point(mirrored(bearing), speed_rpm=9000, load_n=1918, p_inj_bar=20, physics="thd",
+                        load_angle_deg=-90)
+    S = np.array([1.0, -1.0] + [-1.0] * bearing.pads.count)
+    np.testing.assert_allclose(c.control.B, S[:, None] * a.control.B, rtol=0, atol=1e-12 * np.abs(a.control.B).max())
