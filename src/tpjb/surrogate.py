@@ -350,9 +350,9 @@ def with_control_outputs(flat: xr.Dataset) -> xr.Dataset:
     coords = {"row": list(CONTROL_ROWS), "pad": B["pad"].values}
 
     def rows(values: np.ndarray, what: str) -> xr.DataArray:
+        what = f"journal force per unit injection pressure of each pad, {what}"
         return xr.DataArray(values, dims=["point", "row", "pad"], coords=coords,
-                            attrs={"units": "N Pa-1",
-                                   "long_name": f"journal force per unit injection pressure of each pad, {what}"})
+                            attrs={"units": "N Pa-1", "long_name": what})
 
     out = flat.assign(B_inj_journal=rows(B.sel(dof_row=list(CONTROL_ROWS)).values.astype(float),
                                          "at fixed pad coordinates"))
@@ -361,9 +361,11 @@ def with_control_outputs(flat: xr.Dataset) -> xr.Dataset:
         own = np.stack([np.stack([B.sel(dof_row=f"pad{k}_{c}", pad=k).values.astype(float)
                                   for k in B["pad"].values], axis=-1) for c in names], axis=1)
         out = out.assign(B_inj_pad=xr.DataArray(
-            own, dims=["point", "pad_coordinate", "pad"], coords={"pad_coordinate": names, "pad": B["pad"].values},
+            own, dims=["point", "pad_coordinate", "pad"],
+            coords={"pad_coordinate": names, "pad": B["pad"].values},
             attrs={"units": "N Pa-1 (tilt: N m Pa-1)",
-                   "long_name": "generalised force on each pad's own coordinates per unit injection pressure"}))
+                   "long_name": "generalised force on each pad's own coordinates per unit injection "
+                                "pressure"}))
     if "K_full" not in flat:
         return out
     K = flat["K_full"].sel(dof_row=list(dofs), dof_col=list(dofs)).transpose("point", "dof_row", "dof_col")

@@ -179,4 +179,5 @@ def test_clockwise_bearing_carries_the_mirror_image(bearing):
         c = solve_point(mirrored(bearing), speed_rpm=9000, load_n=1918, p_inj_bar=20, physics="thd",
                         load_angle_deg=-90)
     S = np.array([1.0, -1.0] + [-1.0] * bearing.pads.count)
-    np.testing.assert_allclose(c.control.B, S[:, None] * a.control.B, rtol=0, atol=1e-12 * np.abs(a.control.B).max())
+    np.testing.assert_allclose(c.control.B, S[:, None] * a.control.B, rtol=0,
+                               atol=1e-12 * np.abs(a.control.B).max())

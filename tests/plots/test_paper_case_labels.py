@@ -22,7 +22,8 @@ def _stability(case, p):
 
 
 def test_passive_and_open_holes_are_told_apart():
-    fig = paper.unbalance_figure([_unbalance("passive", 0.0), _unbalance("0 bar", 0.0), _unbalance(None, 20.0)])
+    cases = [_unbalance("passive", 0.0), _unbalance("0 bar", 0.0), _unbalance(None, 20.0)]
+    fig = paper.unbalance_figure(cases)
     labels = [t.get_text() for t in fig.axes[0].get_legend().get_texts()]
     assert labels[:3] == ["passive", "0 bar", "20 bar"]
     fig = paper.stability_figure([_stability("passive", 0.0), _stability("0 bar", 0.0)])

@@ -27,8 +27,9 @@ OUTPUTS = ["K_reduced", "C_reduced", "B_inj_journal", "B_inj_reduced", "B_inj_pa
 
 
 def _points(speeds, pressures):
-    return database.combine_points([database.solve_point_dataset(PAPER, speed_rpm=float(s), p_inj_bar=float(p),
-                                                                 **KW) for s, p in zip(speeds, pressures)])
+    return database.combine_points([
+        database.solve_point_dataset(PAPER, speed_rpm=float(s), p_inj_bar=float(p), **KW)
+        for s, p in zip(speeds, pressures, strict=True)])
 
 
 @pytest.fixture(scope="module")
@@ -60,7 +61,8 @@ def test_surrogate_learns_the_control_coefficients(data):
     derived = sg.with_control_outputs(hold)
     own = derived["B_inj_pad"].sel(pad_coordinate="tilt")
     for k in range(1, 6):
-        np.testing.assert_array_equal(own.sel(pad=k).values, hold["B_inj_full"].sel(dof_row=f"pad{k}_tilt", pad=k))
+        ref = hold["B_inj_full"].sel(dof_row=f"pad{k}_tilt", pad=k)
+        np.testing.assert_array_equal(own.sel(pad=k).values, ref.values)
     red = derived["B_inj_reduced"]
     phi = np.asarray(load_bearing(PAPER).pads.pivot_angles)
     cross = red.sel(row="x").values * np.sin(phi) - red.sel(row="y").values * np.cos(phi)
@@ -97,7 +99,8 @@ def test_rotor_closed_loop_on_a_surrogate(data, tmp_path):
     cc = model.control(9000.0, 1918.0, 20.0)
     assert cc.dofs == ("x", "y") and cc.B.shape == (2, 5)
     rotor = ROOT / "config" / "rotors" / "compressor-391kg.yaml"
-    common = ["rotor", "modes", str(rotor), "--speeds-rpm", "9000", "--n-modes", "4", "--surrogate", str(path)]
+    common = ["rotor", "modes", str(rotor), "--speeds-rpm", "9000", "--n-modes", "4",
+              "--surrogate", str(path)]
     out = {}
     for name, kd in (("zero", 0.0), ("pd", 5.0e4)):
         (tmp_path / f"{name}.yaml").write_text(yaml.safe_dump(
