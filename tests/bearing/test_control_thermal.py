@@ -157,15 +157,20 @@ def test_no_control_keys_without_holes(bearing):
     assert r.control is None and not any(k.startswith(("B_inj", "dX_dp")) for k in r.to_json_dict())
 
 
-def test_database_point_of_a_thermal_result(tmp_path):
-    """Today's database path records a THD point that carries control coefficients."""
+def test_database_point_of_a_thermal_result(bearing):
+    """The database records a THD point with its control coefficients (from the JSON keys), rows in
+    the order of ``K_full``, equal to the solver result's."""
     from tpjb import database
 
+    kw = {"speed_rpm": 9000.0, "p_inj_bar": 20.0, "load_n": 1918.0}
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", StarvationWarning)
-        ds = database.solve_point_dataset(PAPER, speed_rpm=9000.0, p_inj_bar=20.0, load_n=1918.0,
-                                          physics="thd", mesh=MESH)
+        ds = database.solve_point_dataset(PAPER, physics="thd", mesh=MESH, **kw)
+        r = solve_point(bearing, physics="thd", **kw)
     assert int(ds.attrs["converged"]) == 1 and np.isfinite(ds["K_full"].values).all()
+    B = ds["B_inj_full"]
+    assert B.dims == ("dof_row", "pad") and list(B["dof_row"].values) == list(ds["dof_row"].values)
+    np.testing.assert_allclose(B.values, r.control.B, rtol=0, atol=1e-9 * np.abs(r.control.B).max())
 
 
 def test_clockwise_bearing_carries_the_mirror_image(bearing):

@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import logging
 import time
+from collections.abc import Mapping
 from dataclasses import dataclass, fields
 from functools import cached_property
 from pathlib import Path
@@ -124,6 +125,16 @@ class PadBasis:
                 and np.allclose(film_mesh.y_lines, self.y_lines, rtol=rtol, atol=0)
                 and np.allclose(film_mesh.z_lines, self.z_lines, rtol=rtol, atol=0))
 
+    def differences(self, expected: Mapping[str, float], rtol: float = 1e-12) -> list[str]:
+        """The scalars of this basis (names of :data:`_SCALARS`, e.g. ``pad_clearance``) that differ
+        from ``expected`` by more than ``rtol``, as ``"name: basis …, expected …"``."""
+        out = []
+        for name, want in expected.items():
+            have = float(getattr(self, name))
+            if not np.isclose(have, float(want), rtol=rtol, atol=0.0):
+                out.append(f"{name}: basis {have:.6g} {_SCALARS[name][0]}, expected {float(want):.6g}")
+        return out
+
     @cached_property
     def fingerprint(self) -> str:
         """Digest of every field (:func:`tpjb.digest.content_digest`): equal for equal bases."""
@@ -159,6 +170,7 @@ class PadBasis:
         ds.attrs.update({
             "Conventions": "CF-1.8",
             "title": "tpjb pad pseudo-modal basis",
+            "kind": "pad_basis",
             "source": f"tpjb {tpjb.__version__} tpjb.pad.basis.build_pad_basis (Hex20 FE)",
             "history": "computed by tpjb.pad.build_pad_basis",
             "n_radial": int(self.n_radial),
@@ -171,8 +183,10 @@ class PadBasis:
         return ds
 
     def to_netcdf(self, path: str | Path) -> None:
-        """Write the basis to a NetCDF file."""
-        self.to_dataset().to_netcdf(path)
+        """Write the basis to a NetCDF file (:func:`tpjb.io.netcdf.write_netcdf`, ``kind = "pad_basis"``)."""
+        from tpjb.io.netcdf import write_netcdf  # lazy: keeps xarray out of the solver's start-up
+
+        write_netcdf(self.to_dataset(), path, kind="pad_basis")
 
     @classmethod
     def from_dataset(cls, ds: xr.Dataset) -> PadBasis:
@@ -190,10 +204,9 @@ class PadBasis:
     @classmethod
     def from_netcdf(cls, path: str | Path) -> PadBasis:
         """Read a basis written by :meth:`to_netcdf`."""
-        import xarray as xr
+        from tpjb.io.netcdf import read_netcdf
 
-        with xr.open_dataset(path) as ds:
-            return cls.from_dataset(ds.load())
+        return cls.from_dataset(read_netcdf(path))
 
     def equals(self, other: PadBasis, rtol: float = 0.0) -> bool:
         """Field-by-field comparison (arrays with ``np.allclose(rtol)``)."""
