@@ -5,8 +5,9 @@ equation (``two_stream``, docs/theory/energy.md §4) and options of the outer lo
 Paper bearing and mesh, 1918 N, speeds 3000–12000 rpm in steps of 750, 0/20/40 bar (the 39 grid
 points of ``config/config.yaml``; the pipeline adds 30 design points). ETHD runs as the pipeline
 runs it: the pad basis (and, for the averaged adiabatic film, the thermal influence map) is built
-once here and handed to the worker processes (each worker's first point also pays its own start-up). Prints one row per point and a summary: points not converged, total CPU,
-the largest pad energy-balance miss over the converged injected points.
+once here and handed to the worker processes (each worker's first point also pays its own
+start-up). Prints one row per point and a summary: points not converged, total CPU, the largest pad
+energy-balance miss over the converged injected points.
 
     python benchmarks/bench_thermal_grid.py                           # ETHD, the defaults
     python benchmarks/bench_thermal_grid.py --physics thd --two-stream false   # or true

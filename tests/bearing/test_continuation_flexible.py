@@ -51,7 +51,8 @@ def test_flexible_speed_sweep(paper) -> None:
     assert all(r.start_state.X.shape == (12,) for r in rs)
     for n, r in zip(speeds, rs, strict=True):
         assert not r.warnings, r.warnings
-        assert_same_point(r, solve_point(passive, speed_rpm=n, load_n=1918, viscosity_pa_s=MU, modes_per_pad=2))
+        assert_same_point(r, solve_point(passive, speed_rpm=n, load_n=1918, viscosity_pa_s=MU,
+                                         modes_per_pad=2))
 
 
 def test_flexible_point_from_rigid_start_state(paper) -> None:

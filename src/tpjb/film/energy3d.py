@@ -400,7 +400,6 @@ class CrossFilmEnergy:
               + (rc * hom)[..., None, None] * Dxi.reshape(nq, ns, nl, 8)).reshape(*u.shape, nd)
         # SUPG τ with the full (ȳ, z̄, ξ) velocity: 2|a|/h̃ = 2 max_D |a·∇ξ_D| (h̃ half the streamline
         # length across the element), 2|ω|/Δξ across the layer and the cross-film conduction
-        amag = np.hypot(u, wv)
         J = Jinv[:, None, :, None]                                         # (ne, 1, nq, 1, D, d)
         stream = 2.0 * np.maximum(np.abs(u * J[..., 0, 0] + wv * J[..., 0, 1]),
                                   np.abs(u * J[..., 1, 0] + wv * J[..., 1, 1]))
