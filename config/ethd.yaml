@@ -1,5 +1,6 @@
 # The paper's physics (ETHD: THD loop with flexible, conducting pads) on a coarser mesh (24 x 8 x 2)
-# and grid (33 points): a quick look, about 1 min on 2 cores (62 s in session 4). Run it with
+# and grid (33 points, plus 21 with the paper's adiabatic film for Fig. 8): a quick look, 4.2 min CPU
+# on 2 cores (9 min wall on a loaded machine). Run it with
 #   snakemake --cores 2 --workflow-profile workflow/profiles/default --configfile config/ethd.yaml
 # Its outputs go to results/ethd_case/ and leave the default (paper-mesh) run in results/ alone.
 results_dir: results/ethd_case
