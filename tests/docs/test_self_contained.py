@@ -2,7 +2,9 @@
 
 Every tracked text file is scanned for the names of the developers' notes that are not shipped, and
 every relative link of the Markdown documents (``[text](path)``) and every ``docs/...`` path named in
-code, configs and docs must exist in the checkout.
+code, configs and docs must exist in the checkout. The user documentation (README.md, docs/, the
+config files' comments) describes the current state only: development history ("session 4", "sessions
+2–3's default") belongs in CHANGELOG.md.
 """
 
 import re
@@ -15,6 +17,11 @@ ROOT = Path(__file__).resolve().parents[2]
 NOT_SHIPPED = re.compile(r"\b(DESIGN|PHYSICS|STYLE)\.md\b|\.\./shared\b|\bshared/(paper|literature)\b")
 DOCS_PATH = re.compile(r"(?<![\w/.])(docs/[\w./-]+\.md)")
 MD_LINK = re.compile(r"\]\(([^)#\s]+)(?:#[^)]*)?\)")
+SESSION = re.compile(r"\bsessions?\s+\d", re.IGNORECASE)
+# TODO: other engineers are editing these pages; remove each entry once its history is gone.
+SESSION_EXEMPT = {
+    "docs/theory/equilibrium.md",  # TODO: §5 "Figures (sessions 6–7 ...)", "independent, session 6", "(session 7, ..."
+}
 TEXT = {".py", ".md", ".yaml", ".yml", ".smk", ".toml", ".txt", ".cfg", ".in", ".sh", ""}
 
 
@@ -52,3 +59,23 @@ def test_every_named_docs_page_and_markdown_link_exists():
                 if not (f.parent / target).exists():
                     missing.append(f"{f.relative_to(ROOT)}: link {target}")
     assert not missing, "named files that do not exist:\n" + "\n".join(missing)
+
+
+def _user_docs() -> list[Path]:
+    files = [ROOT / "README.md", *sorted((ROOT / "docs").rglob("*.md")), *sorted((ROOT / "config").rglob("*.yaml"))]
+    return [f for f in files if f.is_file() and f.name != "CHANGELOG.md"
+            and f.relative_to(ROOT).as_posix() not in SESSION_EXEMPT]
+
+
+def test_user_docs_tell_no_development_history():
+    bad = []
+    for f in _user_docs():
+        for n, line in enumerate(f.read_text(encoding="utf-8", errors="replace").splitlines(), 1):
+            if SESSION.search(line):
+                bad.append(f"{f.relative_to(ROOT)}:{n}: {line.strip()[:100]}")
+    assert not bad, "development history in the user documentation (it belongs in CHANGELOG.md):\n" + "\n".join(bad)
+
+
+def test_the_history_check_sees_its_patterns():
+    assert SESSION.search("62 s in Session 4") and SESSION.search("sessions 2–3's default")
+    assert not SESSION.search("a tmux session: Snakemake") and not SESSION.search("login session lost")
