@@ -115,7 +115,6 @@ def main() -> None:
                 influence = thermal_influence_for(bearing)
                 print(f"\nthermal influence map: {time.perf_counter() - t1:.1f} s (once per bearing, "
                       "the pipeline's thermal_influence job)")
-                thermal_growth_model(bearing).pads.use_influence(influence)
             elif bearing.thermal.film_walls == "cross_film" and thermal_growth_model(bearing).energy_mesh():
                 _ = thermal_growth_model(bearing).energy_distortion()   # the energy mesh's pad
             else:

@@ -96,3 +96,24 @@ def test_summary_has_the_temperatures_and_warnings_rows(tmp_path):
     assert {"T_max / T_mean", "T_pad_max", "warnings", "eccentricity"} <= set(rows)
     assert f"{d['eccentricity_ratio']:.4f}" in rows["eccentricity"]
     assert "n/a" in rows["T_pad_max"]                        # isothermal: no pad temperature
+
+
+def test_a_pad_basis_of_another_bearing_is_refused_in_one_line(tmp_path):
+    """``--basis`` built for another assembled clearance: the file's recorded inputs differ from the
+    bearing's, so the command stops with one line naming the argument (exit 2), before any solve."""
+    from pathlib import Path
+
+    from tpjb import database
+    from tpjb.config import load_bearing
+
+    text = Path(PAPER).read_text().replace("assembled_clearance_um: 102", "assembled_clearance_um: 110")
+    other = tmp_path / "other.yaml"
+    other.write_text(text)
+    mesh = {"circumferential": 12, "axial": 4, "radial": 2}
+    database.write(database.modal_dataset(load_bearing(other, mesh=mesh), 2), tmp_path / "modal.nc")
+    p = _run("solve", PAPER, "--speed-rpm", "9000", "--load-n", "1918", "--modes-per-pad", "2",
+             "--mesh-circumferential", "12", "--mesh-axial", "4", "--mesh-radial", "2",
+             "--basis", str(tmp_path / "modal.nc"))
+    assert p.returncode == 2, p.stderr
+    assert "--basis" in p.stderr and "Traceback" not in p.stderr
+    assert len(p.stderr.strip().splitlines()) == 1

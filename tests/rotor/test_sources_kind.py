@@ -32,6 +32,19 @@ def test_a_solved_point_gives_its_set_at_every_speed(tmp_path):
         np.testing.assert_array_equal(c.C, _point()["C_full"].values)
 
 
+def test_a_solved_point_serves_the_rotor_studies_like_a_database(tmp_path):
+    """``load_sources`` and the rotor's bearing models take a solved point file too (kind
+    ``solved``): the stored set at every speed, whatever the pressure column asked for."""
+    from tpjb.rotor.sources import load_sources, rotor_bearing_model
+
+    path = tmp_path / "point.nc"
+    write_netcdf(_point(), path, kind="solved")
+    src = load_sources({"b1": str(path)})["b1"]
+    for p_inj in (0.0, 20.0):
+        c = rotor_bearing_model(src, p_inj).coefficients(9000.0, 1000.0, 0.0)
+        np.testing.assert_array_equal(c.K, _point()["K_full"].values)
+
+
 def test_a_failed_point_and_a_foreign_kind_are_refused(tmp_path):
     write_netcdf(_point(converged=0), tmp_path / "bad.nc", kind="solved")
     with pytest.raises(ValueError, match="did not converge"):

@@ -43,7 +43,7 @@ import numpy as np
 
 from tpjb.bearing.equilibrium import FilmConditions, film_state
 from tpjb.bearing.model import BearingModel
-from tpjb.film.reynolds import FilmState, InjectionState
+from tpjb.film.reynolds import FilmState
 
 
 @dataclass(frozen=True)
@@ -188,7 +188,7 @@ def film_state_pad_pressures(model: BearingModel, X: np.ndarray, cond: FilmCondi
     base = None
     p, p_raw, mask = None, None, None
     for value in np.unique(pressures):
-        inj = InjectionState(float(value), cond.injection.viscosity, cond.injection.length)
+        inj = replace(cond.injection, pressure=float(value))      # the same orifice at this pressure
         st = film_state(model, X, replace(cond, injection=inj))
         if base is None:
             base, p, p_raw, mask = st, st.p.copy(), st.p_raw.copy(), st.mask.copy()
@@ -231,9 +231,7 @@ def control_coefficients(result, *, viscosity_pa_s: float | None = None, basis=N
     X = S * np.concatenate([result.journal_position, np.ravel(result.pad_coordinates)])
     mu = (float(b.oil.viscosity(b.oil.supply_temperature_c)) if viscosity_pa_s is None
           else float(viscosity_pa_s))
-    T_inj = b.injection.temperature_c
-    mu_inj = float(b.oil.viscosity(b.oil.supply_temperature_c if T_inj is None else T_inj))
-    inj = InjectionState(result.operating.injection_pressure, mu_inj, b.injection.length)
+    inj = b.injection_state(result.operating.injection_pressure)
     cond = FilmConditions(surface_speed=result.operating.speed * b.journal_radius, viscosity=mu,
                           injection=inj, cavitation=result.cavitation)
     return injection_sensitivity(model, film_state(model, X, cond)).mirrored(S)

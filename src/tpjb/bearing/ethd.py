@@ -12,7 +12,8 @@ the journal (:class:`tpjb.bearing.thermoelastic.ConductiveWalls`): the pads' fil
 coupled Robin faces, the journal temperature follows from its heat balance, and the energy balance
 closes over film, pads and journal (``docs/theory/energy.md`` §7).
 
-The pad model (mesh, conduction and elasticity factorisations) is built once per bearing and cached.
+The pad model (mesh, conduction and elasticity factorisations) is built once per bearing and cached;
+each point solves on a view of it (:meth:`~tpjb.bearing.thermoelastic.BearingThermalGrowth.for_point`).
 """
 
 from __future__ import annotations
@@ -61,10 +62,10 @@ def solve_point_ethd(bearing: Bearing, *, speed_rpm: float, load_n: float, load_
     modes = None
     if modes_per_pad > 1 or basis is not None:
         modes = pad_modes_from_basis(solved, basis or pad_basis_for(solved, modes_per_pad), modes_per_pad)
-    growth: Any = thermal_growth_model(solved)
-    if growth.pads.has_distortion:
-        growth.pads.distortion.forget()  # each point independent of the ones solved before it
-    growth.pads.use_influence(thermal_influence if solved.thermal.film_walls == "adiabatic" else None)
+    # a view of the cached pad model: its factorisations, this point's influence map and a warm-start
+    # history of its own (each point independent of the ones solved before it)
+    growth: Any = thermal_growth_model(solved).for_point(
+        thermal_influence if solved.thermal.film_walls == "adiabatic" else None)
     if solved.thermal.film_walls == "conductive":
         from tpjb.bearing.model import film_mesh_for
 

@@ -33,7 +33,7 @@ from tpjb.bearing.point import (
 )
 from tpjb.config.bearing import Bearing
 from tpjb.config.errors import ConfigError, check_number, one_line
-from tpjb.film.reynolds import CAVITATION_MODELS, InjectionState
+from tpjb.film.reynolds import CAVITATION_MODELS
 
 if TYPE_CHECKING:
     from tpjb.pad.basis import PadBasis
@@ -140,11 +140,7 @@ def solve_point(bearing: Bearing, *, speed_rpm: float, load_n: float, load_angle
     bearing_model(solved, "fine", modes)          # start-up (mesh, quadrature, hole integrals)
     bearing_model(solved, "coarse")
     t0 = time.perf_counter()
-    inj = None
-    if bearing.injection is not None:
-        T_inj = bearing.injection.temperature_c
-        mu_inj = float(bearing.oil.viscosity(bearing.oil.supply_temperature_c if T_inj is None else T_inj))
-        inj = InjectionState(op.injection_pressure, mu_inj, bearing.injection.length)
+    inj = bearing.injection_state(op.injection_pressure)
     U = op.speed * bearing.journal_radius
     cond = FilmConditions(surface_speed=U, viscosity=mu, injection=inj, cavitation=cavitation)
     model = bearing_model(solved, "fine", modes)

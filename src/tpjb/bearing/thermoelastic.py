@@ -18,7 +18,9 @@ built once per bearing and reused for every temperature field of every pad.
 
 from __future__ import annotations
 
+import copy
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
@@ -26,7 +28,7 @@ from tpjb.bearing.energy_mesh import EnergyMesh, energy_mesh_for
 from tpjb.bearing.model import film_mesh_for
 from tpjb.config.bearing import Bearing
 from tpjb.mesh.pad import build_pad_mesh
-from tpjb.pad.thermal import PadThermalModel, PadThermoElastic, shaft_thermal_growth
+from tpjb.pad.thermal import PadThermalModel, PadThermoElastic, own_history, shaft_thermal_growth
 
 
 @dataclass(frozen=True)
@@ -41,8 +43,27 @@ class ThermalGrowth:
     heat_into_pads_w: np.ndarray       # (P,) heat conducted from the film into each (full) pad [W]
 
 
+class _Built:
+    """An attribute kept in the model's shared ``_built`` dict, so that its views see it too."""
+
+    def __set_name__(self, owner: type, name: str) -> None:
+        self.name = name
+
+    def __get__(self, obj: Any, objtype: type | None = None) -> Any:
+        return self if obj is None else obj._built.get(self.name)
+
+    def __set__(self, obj: Any, value: Any) -> None:
+        obj._built[self.name] = value
+
+
 class BearingThermalGrowth:
-    """The bearing's pad, meshed on its film mesh, with factorised conduction and distortion."""
+    """The bearing's pad, meshed on its film mesh, with factorised conduction and distortion.
+
+    The factorisations are built on first use and kept (the model is cached per bearing); the solver
+    works on a :meth:`for_point` view, which shares them but has its own influence map and
+    warm-start history, so that no operating point changes the cached model or depends on the points
+    solved before it.
+    """
 
     def __init__(self, bearing: Bearing, robin: dict[str, float] | None = None) -> None:
         self.bearing = bearing
@@ -58,27 +79,40 @@ class BearingThermalGrowth:
         self.robin = dict(robin or {})
         self.pads = PadThermoElastic(self.mesh, mat.conductivity, mat.youngs_modulus, mat.poisson_ratio,
                                      mat.expansion, self.T_ref, robin=self.robin)
-        self.coupled = None      # FilmCoupledConduction, built on first use by ConductiveWalls
-        self.contact_pad = None  # PadConduction without the film face, built on first use by CrossFilmWalls
-        self._energy_mesh: EnergyMesh | None | bool = False    # built on first use
-        self._energy_distortion: PadThermalModel | None = None
+        # built on first use and shared with the views: FilmCoupledConduction (``coupled``, by
+        # ConductiveWalls), the PadConduction without film face (``contact_pad``, by CrossFilmWalls),
+        # the energy mesh and its pad's distortion
+        self._built: dict[str, object] = {}
+        self._history: dict[str, PadThermalModel] | None = None    # a view's own warm-start models
+
+    def for_point(self, influence=None) -> BearingThermalGrowth:
+        """A view for one operating point: the same factorisations, the pad's film-face distortion
+        from ``influence`` (a :class:`~tpjb.pad.thermal.ThermalInfluence`; None: the factorised
+        model) and its own warm-start history. This model is not changed."""
+        view = copy.copy(self)
+        view.pads = self.pads.for_point(influence)
+        view._history = {}
+        return view
+
+    coupled = _Built()        # FilmCoupledConduction (ConductiveWalls)
+    contact_pad = _Built()    # PadConduction without the film face (CrossFilmWalls)
 
     def energy_mesh(self) -> EnergyMesh | None:
         """The cross-film energy mesh (:func:`tpjb.bearing.energy_mesh.energy_mesh_for`), built once;
         None when it is the film mesh itself."""
-        if self._energy_mesh is False:
-            self._energy_mesh = energy_mesh_for(self.bearing, film_mesh_for(self.bearing))
-        return self._energy_mesh
+        if "energy_mesh" not in self._built:
+            self._built["energy_mesh"] = energy_mesh_for(self.bearing, film_mesh_for(self.bearing))
+        return self._built["energy_mesh"]
 
     def energy_distortion(self) -> PadThermalModel:
         """The factorised thermal distortion of the energy mesh's pad (built once): the cross-film
         pad temperatures live there, and its elastic factorisation costs a fraction of the film
         mesh's pad (0.3 s against 7–11 s on the paper bearing)."""
-        if self._energy_distortion is None:
+        if "energy_distortion" not in self._built:
             mat = self.bearing.pad_material
-            self._energy_distortion = PadThermalModel(self.energy_mesh().pad, mat.youngs_modulus,
-                                                      mat.poisson_ratio, mat.expansion, self.T_ref)
-        return self._energy_distortion
+            self._built["energy_distortion"] = PadThermalModel(self.energy_mesh().pad, mat.youngs_modulus,
+                                                               mat.poisson_ratio, mat.expansion, self.T_ref)
+        return own_history(self._history, "energy_distortion", self._built["energy_distortion"])
 
     def growth(self, T_film: np.ndarray, T_mix: np.ndarray, T_shaft: float,
                outputs: bool = True) -> ThermalGrowth:

@@ -24,7 +24,7 @@ from pathlib import Path
 from typing import Any, NoReturn, TypeVar
 
 from tpjb.config.errors import ConfigError, check_number, one_line, short_repr
-from tpjb.io.atomic import atomic_path, dumps_json, write_json_atomic
+from tpjb.io.atomic import dumps_json, write_json_atomic
 
 T = TypeVar("T")
 
@@ -143,17 +143,6 @@ def emit_json(payload: Any, out: str | os.PathLike[str] | None, indent: int = 2)
         sys.stdout.write(dumps_json(payload, indent=indent) + "\n")
     else:
         write_json_atomic(out, payload, indent=indent)
-
-
-def save_figure(fig: Any, path: str | os.PathLike[str], dpi: int = 150) -> None:
-    """Write a matplotlib figure atomically (the format from the file name) and close it."""
-    import matplotlib.pyplot as plt
-
-    try:
-        with atomic_path(path) as tmp:
-            fig.savefig(tmp, dpi=dpi)
-    finally:
-        plt.close(fig)
 
 
 def guarded(compute: Callable[[], T], out: str | os.PathLike[str] | None, info: dict[str, Any]) -> T:

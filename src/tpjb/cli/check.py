@@ -14,9 +14,10 @@ import sys
 from pathlib import Path
 from typing import Any
 
-from tpjb.cli.boundary import check_output, number_arg, parse_list, save_figure
+from tpjb.cli.boundary import check_output, number_arg, parse_list
 from tpjb.config import ranges
 from tpjb.config.errors import ConfigError
+from tpjb.plots import save_figure
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:

@@ -40,10 +40,10 @@ from tpjb.cli.boundary import (
     number_arg,
     parse_list,
     read_pipeline_file,
-    save_figure,
 )
 from tpjb.config import ranges
 from tpjb.config.errors import ConfigError
+from tpjb.plots import save_figure
 
 
 def parse_speeds(text: str, field: str = "--speeds-rpm") -> list[float]:

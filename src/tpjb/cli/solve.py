@@ -85,19 +85,23 @@ def solver_setup(args: argparse.Namespace) -> tuple[Any, dict[str, Any], dict[st
 
     cache.enable(not args.no_cache)
     bearing = load_bearing(args.bearing, mesh=mesh_override(args))
+    options = solver_options(args)
     extra: dict[str, Any] = {}
     if args.thermal_influence is not None and args.physics != "ethd":
         raise ConfigError("--thermal-influence", str(args.thermal_influence), "only used with --physics ethd")
     if args.basis is not None:
         from tpjb.database import pad_basis
 
-        extra["basis"] = read_pipeline_file(args.basis, "--basis", pad_basis, "pad modal basis (NetCDF)")
+        extra["basis"] = read_pipeline_file(args.basis, "--basis",
+                                            lambda f: pad_basis(f, bearing, options["modes_per_pad"]),
+                                            "pad modal basis (NetCDF)")
     if args.thermal_influence is not None:
         from tpjb.database import thermal_influence
 
         extra["thermal_influence"] = read_pipeline_file(args.thermal_influence, "--thermal-influence",
-                                                        thermal_influence, "thermal influence map (NetCDF)")
-    return bearing, solver_options(args), extra
+                                                        lambda f: thermal_influence(f, bearing),
+                                                        "thermal influence map (NetCDF)")
+    return bearing, options, extra
 
 
 def mesh_override(args: argparse.Namespace) -> dict[str, int] | None:

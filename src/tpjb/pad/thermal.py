@@ -18,6 +18,7 @@ Shaft: ΔR_sh = α_sh R (T_shaft − T_ref), the uniform radial growth of the jo
 
 from __future__ import annotations
 
+import copy
 from dataclasses import dataclass
 
 import numpy as np
@@ -148,6 +149,14 @@ class PadThermalModel:
         """Forget earlier solutions (so that a solve does not depend on the ones before it)."""
         self.recycler.forget()
 
+    def fresh(self) -> PadThermalModel:
+        """The same factorised model with its own, empty warm-start history (the shared model is
+        not changed: one operating point's solves then depend on nothing solved before it)."""
+        view = copy.copy(self)
+        view.recycler = RecyclingSolver(self._factor, rtol=self.recycler.rtol,
+                                        max_basis=self.recycler.max_basis)
+        return view
+
     def radial_film_many(self, temperatures: np.ndarray) -> np.ndarray:
         """Film-face radial distortion (k, n_film) for k nodal temperature fields (k, n_nodes).
 
@@ -232,6 +241,17 @@ class ThermalInfluence:
         return Tf @ self.film.T + Tl[:, None] * self.leading[None, :] + const[None, :]
 
 
+def own_history(history: dict[str, PadThermalModel] | None, key: str,
+                model: PadThermalModel) -> PadThermalModel:
+    """``model`` itself for a cached model (``history`` None), else the view's own
+    :meth:`PadThermalModel.fresh` copy of it, made on first use and kept in ``history[key]``."""
+    if history is None:
+        return model
+    if key not in history:
+        history[key] = model.fresh()
+    return history[key]
+
+
 class PadThermoElastic:
     """Pad conduction followed by thermal distortion, both factorised once (reused for all pads of
     a bearing, which are identical, and across THD iterations).
@@ -245,7 +265,9 @@ class PadThermoElastic:
         paper's minus those listed here); ambient temperatures are passed to :meth:`solve`.
 
     The distortion model (the elastic factorisation, ~7 s on the paper mesh) is built on first use;
-    with a :class:`ThermalInfluence` set (:meth:`use_influence`) :meth:`solve` never needs it.
+    with a :class:`ThermalInfluence` set (:meth:`use_influence`, or a view from :meth:`for_point`)
+    :meth:`solve` never needs it. The factorisations are built once and shared by the views of
+    :meth:`for_point`, each of which has its own influence map and warm-start history.
     """
 
     def __init__(self, mesh: PadMesh, conductivity: float, youngs_modulus: float,
@@ -255,36 +277,47 @@ class PadThermoElastic:
         self.mesh = mesh
         # Dirichlet faces in PadConduction's default priority order (film, back, leading)
         self._faces = (tuple(f for f in ("film", "back", "leading") if f not in robin), robin)
-        self._conduction = None
+        self._built: dict[str, object] = {}       # factorisations, built on first use, shared by views
+        self._history: dict[str, PadThermalModel] | None = None    # a view's own warm-start models
         self._material = (float(conductivity), float(youngs_modulus), float(poisson_ratio),
                           float(expansion))
         self.T_ref = float(reference_temperature)
-        self._distortion: PadThermalModel | None = None
         self.influence_map: ThermalInfluence | None = None
 
     @property
     def conduction(self):
         """The pad's factorised :class:`~tpjb.pad.conduction.PadConduction` with the paper's faces
         (built on first use: the cross-film model solves its own pad's conduction)."""
-        if self._conduction is None:
+        if "conduction" not in self._built:
             from tpjb.pad.conduction import PadConduction
 
             dirichlet, robin = self._faces
-            self._conduction = PadConduction(self.mesh, self._material[0], dirichlet=dirichlet,
-                                             robin=robin)
-        return self._conduction
+            self._built["conduction"] = PadConduction(self.mesh, self._material[0], dirichlet=dirichlet,
+                                                      robin=robin)
+        return self._built["conduction"]
 
     @property
     def distortion(self) -> PadThermalModel:
-        """The factorised thermo-elastic pad model (built on first use)."""
-        if self._distortion is None:
+        """The factorised thermo-elastic pad model (built on first use; a view's has its own
+        warm-start history)."""
+        if "distortion" not in self._built:
             _, E, nu, alpha = self._material
-            self._distortion = PadThermalModel(self.mesh, E, nu, alpha, self.T_ref)
-        return self._distortion
+            self._built["distortion"] = PadThermalModel(self.mesh, E, nu, alpha, self.T_ref)
+        return own_history(self._history, "distortion", self._built["distortion"])
 
     @property
     def has_distortion(self) -> bool:
-        return self._distortion is not None
+        return "distortion" in self._built
+
+    def for_point(self, influence: ThermalInfluence | None) -> PadThermoElastic:
+        """A view for one operating point: the same factorisations (built once, shared), the
+        film-face distortion from ``influence`` (checked; None: from the factorised model) and a
+        warm-start history of its own. The model itself is not changed."""
+        self._check_influence(influence)
+        view = copy.copy(self)
+        view.influence_map = influence
+        view._history = {}
+        return view
 
     def fingerprint(self) -> str:
         """Identifies the model an influence map was built for (mesh, material, faces, T_ref)."""
@@ -334,7 +367,12 @@ class PadThermoElastic:
                                 reference_temperature=self.T_ref, fingerprint=self.fingerprint())
 
     def use_influence(self, influence: ThermalInfluence | None) -> None:
-        """Take the film-face distortion from ``influence`` (None: from the factorised model)."""
+        """Take the film-face distortion from ``influence`` (None: from the factorised model); the
+        solver uses :meth:`for_point` views instead, which leave this model unchanged."""
+        self._check_influence(influence)
+        self.influence_map = influence
+
+    def _check_influence(self, influence: ThermalInfluence | None) -> None:
         if influence is not None:
             n = len(self.mesh.film_to_pad)
             if influence.film.shape != (n, n) or influence.fingerprint != self.fingerprint():
@@ -342,7 +380,6 @@ class PadThermoElastic:
                     f"thermal_influence: built for another pad model (fingerprint "
                     f"{influence.fingerprint}, shape {influence.film.shape}; this pad: "
                     f"{self.fingerprint()}, ({n}, {n})); rebuild it for this bearing and mesh")
-        self.influence_map = influence
 
     def solve(self, film_temperature: np.ndarray, leading_temperature: np.ndarray,
               supply_temperature: float, ambient: dict[str, float] | None = None,

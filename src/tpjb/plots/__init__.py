@@ -6,13 +6,15 @@ import os
 from typing import Any
 
 
-def save_figure(fig: Any, path: str | os.PathLike[str], dpi: int = 120) -> None:
+def save_figure(fig: Any, path: str | os.PathLike[str], dpi: int = 150) -> None:
     """Write a figure atomically (:func:`tpjb.io.atomic.atomic_path`; the format from the file
-    name), then close it."""
+    name), then close it (also when writing fails)."""
     from matplotlib import pyplot as plt
 
     from tpjb.io.atomic import atomic_path
 
-    with atomic_path(path) as tmp:
-        fig.savefig(tmp, dpi=dpi)
-    plt.close(fig)
+    try:
+        with atomic_path(path) as tmp:
+            fig.savefig(tmp, dpi=dpi)
+    finally:
+        plt.close(fig)

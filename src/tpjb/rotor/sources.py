@@ -201,11 +201,13 @@ def at_pressure(ds: xr.Dataset, p_inj_bar: float) -> xr.Dataset:
 
 
 def rotor_bearing_model(source: Any, p_inj_bar: float, *, reduced: bool = False) -> Any:
-    """A :mod:`tpjb.rotor` bearing model from a database (grid Dataset) or a surrogate.
+    """A :mod:`tpjb.rotor` bearing model from a database (grid Dataset), a solved point file
+    (``kind = "solved"``: its one coefficient set at every speed and pressure, :func:`solved_bearing`)
+    or a surrogate.
 
     Parameters
     ----------
-    source : grid database Dataset, or a :class:`tpjb.surrogate.Surrogate`.
+    source : grid database or solved point Dataset, or a :class:`tpjb.surrogate.Surrogate`.
     p_inj_bar : injection pressure [bar] of the database column to use (a surrogate takes the
         pressure at each call instead, from the rotor analysis).
     reduced : with a database, use the 2×2 reduced sets (``TabulatedBearing``) instead of the full
@@ -213,6 +215,8 @@ def rotor_bearing_model(source: Any, p_inj_bar: float, *, reduced: bool = False)
     """
     if not isinstance(source, xr.Dataset):
         return surrogate_bearing(source)
+    if file_kind(source) == SOLVED_KIND:
+        return solved_bearing(source, str(source.attrs.get("source", "solved point")))
     sub = at_pressure(source, p_inj_bar)
     speeds = sub["speed_rpm"].values.astype(float)
     if reduced or "K_full" not in sub:
@@ -263,7 +267,8 @@ def read_source(path: str | Path) -> tuple[str, Any]:
 
 
 def load_sources(files: Mapping[str, str]) -> dict[str, Any]:
-    """Bearing name → Dataset (database file) or Surrogate (surrogate file, by its ``kind``)."""
+    """Bearing name → Dataset (database or solved point file) or Surrogate (surrogate file), by the
+    file's ``kind``."""
     return {name: read_source(path)[1] for name, path in files.items()}
 
 
@@ -290,12 +295,13 @@ def model_from_file(path: str | Path, *, reduced: bool = False, expect: str | No
 def rotor_system(rotor_file: str | Path | Any, sources: Mapping[str, Any],
                  bearing_nodes: Mapping[str, Sequence[int]], p_inj_bar: float, *,
                  reduced: bool = False) -> tuple[Any, Any]:
-    """The rotor of ``rotor_file`` on bearing models built from databases or surrogates.
+    """The rotor of ``rotor_file`` on bearing models built from databases, solved points or surrogates.
 
     Parameters
     ----------
     rotor_file : rotor YAML, or an already loaded ``tpjb.config.rotor.RotorFile``.
-    sources : bearing name → grid database Dataset or :class:`tpjb.surrogate.Surrogate`.
+    sources : bearing name → grid database or solved point Dataset, or :class:`tpjb.surrogate.Surrogate`
+        (:func:`load_sources`).
     bearing_nodes : bearing name → rotor nodes it serves; supports at other nodes keep the rotor
         file's own model (a ``file:`` bearing there is solved on demand).
     p_inj_bar : injection pressure [bar] (database column; surrogates get it per call).
