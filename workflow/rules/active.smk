@@ -20,7 +20,7 @@ rule active_schedule:
     output:
         nc=f"{RESULTS}/active/schedule.nc",
         fig=report(f"{RESULTS}/active/schedule.{FMT}", caption="../report/active.rst",
-                   category="5 Active lubrication", labels={"study": "pressure schedule"}),
+                   category="6 Active lubrication", labels={"study": "pressure schedule"}),
     params:
         bearing_nodes=ROTOR_PARAMS["bearing_nodes"],
         schedule=config["schedule"],
@@ -56,7 +56,7 @@ rule active_closed_loop:
     output:
         nc=f"{RESULTS}/active/closed_loop.nc",
         fig=report(f"{RESULTS}/active/closed_loop.{FMT}", caption="../report/active.rst",
-                   category="5 Active lubrication", labels={"study": "closed loop"}),
+                   category="6 Active lubrication", labels={"study": "closed loop"}),
     params:
         speeds=config["active"]["speeds_rpm"],
         mesh=config["solver"]["mesh"],
