@@ -9,6 +9,7 @@ uniform pressure, and a Newton solve with per-pad pressures.
 
 import numpy as np
 import pytest
+from pad_pressure_fd import pad_pressure_fd
 
 from tpjb.bearing.control import (
     control_coefficients,
@@ -61,14 +62,10 @@ def test_control_coefficients_match_finite_differences(coarse, modes_per_pad, ca
     cc = injection_sensitivity(m, st)
     assert cc.B.shape == (m.n_coords, m.n_pads) and cc.dofs == m.dofs
     P0 = cond.injection.pressure
-    d = 1e-3 * P0
+    FD = pad_pressure_fd(lambda P: m.forces(film_state_pad_pressures(m, X, cond, P)), P0, m.n_pads,
+                         1e-3 * P0)
     for k in range(m.n_pads):
-        P = np.full(m.n_pads, P0)
-        P[k] += d
-        fp = m.forces(film_state_pad_pressures(m, X, cond, P))
-        P[k] -= 2 * d
-        fm = m.forces(film_state_pad_pressures(m, X, cond, P))
-        fd = (fp - fm) / (2 * d)
+        fd = FD[:, k]
         col = cc.B[:, k]
         assert np.max(np.abs(col - fd)) <= 1e-4 * np.max(np.abs(col))
         # the pad's pressure only moves the journal and that pad's own coordinates

@@ -24,6 +24,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from pad_pressure_fd import pad_pressure_fd
 
 import tpjb.bearing.thermal as thermal
 from tpjb.bearing.control import film_state_pad_pressures
@@ -88,15 +89,10 @@ def test_thermal_control_coefficients_match_frozen_temperature_differences(
     B = r.control.B
     assert B.shape == (model.n_coords, model.n_pads) and r.control.dofs == model.dofs
     P0 = cond.injection.pressure
-    d = 1e-2 * P0
+    FD = pad_pressure_fd(lambda P: model.forces(film_state_pad_pressures(model, X, cond, P)), P0,
+                         model.n_pads, 1e-2 * P0)
     for k in range(model.n_pads):
-        P = np.full(model.n_pads, P0)
-        P[k] += d
-        fp = model.forces(film_state_pad_pressures(model, X, cond, P))
-        P[k] -= 2 * d
-        fm = model.forces(film_state_pad_pressures(model, X, cond, P))
-        fd = (fp - fm) / (2 * d)
-        assert np.max(np.abs(B[:, k] - fd)) <= 1e-9 * np.max(np.abs(B[:, k]))
+        assert np.max(np.abs(B[:, k] - FD[:, k])) <= 1e-9 * np.max(np.abs(B[:, k]))
 
 
 def _pads_balanced(model, X0, cond, pressures, rows):
@@ -125,15 +121,9 @@ def test_condensed_journal_rows_match_pads_rebalanced(bearing, physics, modes_pe
     rows = np.arange(2, model.n_coords)
     rows = rows[~np.all(r.control.K[rows] == 0.0, axis=1)]     # unloaded pads keep their tilt
     P0 = cond.injection.pressure
-    d = 1e-3 * P0
+    FD = pad_pressure_fd(lambda P: _pads_balanced(model, X, cond, P, rows), P0, model.n_pads, 1e-3 * P0)
     for k in range(model.n_pads):
-        P = np.full(model.n_pads, P0)
-        P[k] += d
-        fp = _pads_balanced(model, X, cond, P, rows)
-        P[k] -= 2 * d
-        fm = _pads_balanced(model, X, cond, P, rows)
-        fd = (fp - fm) / (2 * d)
-        assert np.max(np.abs(B_red[:, k] - fd)) <= 1e-6 * np.max(np.abs(B_red[:, k]))
+        assert np.max(np.abs(B_red[:, k] - FD[:, k])) <= 1e-6 * np.max(np.abs(B_red[:, k]))
     # the pads' response matters: the condensed rows differ from the fixed-pad ones
     assert np.max(np.abs(B_red - r.control.journal)) > 1e-3 * np.max(np.abs(B_red))
 

@@ -44,16 +44,11 @@ def test_no_control_coefficients_without_holes(tmp_path):
     assert int(ds.attrs["converged"]) == 1 and "B_inj_full" not in ds
 
 
-def test_database_bearing_carries_the_control_coefficients_to_the_closed_loop(tmp_path):
+def test_database_bearing_carries_the_control_coefficients_to_the_closed_loop(tmp_path,
+                                                                           closed_loop_against_open):
     """Stored points give back their B and K exactly, midway in speed their mean (linear in speed);
     ``tpjb rotor modes --database DB --controller`` with zero gains is the open loop at the bias, and a
     PD loop changes the modes."""
-    import argparse
-    import json
-
-    import yaml
-
-    from tpjb.cli import rotor as cli_rotor
     from tpjb.rotor.sources import database_bearing
 
     pts = [database.solve_point_dataset(PAPER, p_inj_bar=p, **{**KW, "speed_rpm": s})
@@ -68,26 +63,4 @@ def test_database_bearing_carries_the_control_coefficients_to_the_closed_loop(tm
     mid = gb.control(7500.0, 1918.0, 10.0)
     assert np.allclose(mid.B, 0.5 * (pts[0]["B_inj_full"].values + pts[2]["B_inj_full"].values), rtol=1e-12)
 
-    def cli(argv):
-        parser = argparse.ArgumentParser()
-        cli_rotor.add_parser(parser.add_subparsers(dest="command"))
-        args = parser.parse_args(argv)
-        return args.func(args)
-
-    rotor = Path(__file__).parents[2] / "config" / "rotors" / "compressor-391kg.yaml"
-    law = {"zero": (0.0, 0.0), "pd": (0.0, 5.0e4)}
-    out = {}
-    for name, (kp, kd) in law.items():
-        (tmp_path / f"{name}.yaml").write_text(yaml.safe_dump(
-            {"name": name, "bias_pressure_bar": 20, "valve": {"bandwidth_hz": 150, "p_max_bar": 40},
-             "law": {"type": "pd", "kp_n_m": kp, "kd_n_s_m": kd}}))
-        common = ["rotor", "modes", str(rotor), "--speeds-rpm", "9000", "--n-modes", "4",
-                  "--database", str(db)]
-        assert cli([*common, "--controller", str(tmp_path / f"{name}.yaml"),
-                    "--out", str(tmp_path / f"{name}.json")]) == 0
-        out[name] = json.loads((tmp_path / f"{name}.json").read_text())
-    assert cli([*common, "--p-inj-bar", "20", "--out", str(tmp_path / "open.json")]) == 0
-    op = json.loads((tmp_path / "open.json").read_text())
-    assert np.allclose(out["zero"]["frequencies_hz"], op["frequencies_hz"], rtol=1e-8)
-    assert np.allclose(out["zero"]["log_decrements"], op["log_decrements"], rtol=1e-6)
-    assert not np.allclose(out["pd"]["log_decrements"], op["log_decrements"], rtol=1e-3)
+    closed_loop_against_open(["--database", str(db)])

@@ -9,13 +9,10 @@ rows (smooth in speed and pressure), a largest relative error of 3 % (measured 0
 lightly loaded pads, which unload at some speeds, are only covered by the uncertainty).
 """
 
-import argparse
-import json
 from pathlib import Path
 
 import numpy as np
 import pytest
-import yaml
 
 from tpjb import database
 from tpjb import surrogate as sg
@@ -78,16 +75,7 @@ def test_save_load_keeps_the_control_outputs(data, tmp_path):
     np.testing.assert_array_equal(a["B_inj_reduced"].values, b["B_inj_reduced"].values)
 
 
-def _cli(argv):
-    from tpjb.cli import rotor as cli_rotor
-
-    parser = argparse.ArgumentParser()
-    cli_rotor.add_parser(parser.add_subparsers(dest="command"))
-    args = parser.parse_args(argv)
-    return args.func(args)
-
-
-def test_rotor_closed_loop_on_a_surrogate(data, tmp_path):
+def test_rotor_closed_loop_on_a_surrogate(data, tmp_path, closed_loop_against_open):
     """Zero gains: the open loop at the bias pressure; a PD loop moves the log decrements."""
     from tpjb.rotor.sources import SurrogateControlBearing, model_from_file
 
@@ -98,19 +86,4 @@ def test_rotor_closed_loop_on_a_surrogate(data, tmp_path):
     assert isinstance(model, SurrogateControlBearing)
     cc = model.control(9000.0, 1918.0, 20.0)
     assert cc.dofs == ("x", "y") and cc.B.shape == (2, 5)
-    rotor = ROOT / "config" / "rotors" / "compressor-391kg.yaml"
-    common = ["rotor", "modes", str(rotor), "--speeds-rpm", "9000", "--n-modes", "4",
-              "--surrogate", str(path)]
-    out = {}
-    for name, kd in (("zero", 0.0), ("pd", 5.0e4)):
-        (tmp_path / f"{name}.yaml").write_text(yaml.safe_dump(
-            {"name": name, "bias_pressure_bar": 20, "valve": {"bandwidth_hz": 150, "p_max_bar": 40},
-             "law": {"type": "pd", "kp_n_m": 0.0, "kd_n_s_m": kd}}))
-        assert _cli([*common, "--controller", str(tmp_path / f"{name}.yaml"),
-                     "--out", str(tmp_path / f"{name}.json")]) == 0
-        out[name] = json.loads((tmp_path / f"{name}.json").read_text())
-    assert _cli([*common, "--p-inj-bar", "20", "--out", str(tmp_path / "open.json")]) == 0
-    op = json.loads((tmp_path / "open.json").read_text())
-    assert np.allclose(out["zero"]["frequencies_hz"], op["frequencies_hz"], rtol=1e-8)
-    assert np.allclose(out["zero"]["log_decrements"], op["log_decrements"], rtol=1e-6)
-    assert not np.allclose(out["pd"]["log_decrements"], op["log_decrements"], rtol=1e-3)
+    closed_loop_against_open(["--surrogate", str(path)])

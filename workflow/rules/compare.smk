@@ -8,13 +8,6 @@
 COMPARE_WALLS = config["grid"].get("compare_film_walls") if config["solver"]["physics"] == "ethd" else None
 
 
-def bearing_film_walls(bearing):
-    """The configured bearing file's ``thermal.film_walls`` (recorded in its database)."""
-    from tpjb.config import load_bearing
-
-    return load_bearing(repo_file(config["bearings"][bearing]["file"])).thermal.film_walls
-
-
 def compare_file(bearing):
     return f"{RESULTS}/compare/{bearing}.yaml"
 

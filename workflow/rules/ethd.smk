@@ -1,11 +1,14 @@
+def bearing_film_walls(bearing):
+    """The configured bearing file's ``thermal.film_walls`` (also recorded in its database)."""
+    from tpjb.config import load_bearing
+
+    return load_bearing(repo_file(config["bearings"][bearing]["file"])).thermal.film_walls
+
+
 def needs_thermal_influence(bearing):
     """True where the bearing's ETHD points use the pad's thermal influence map: ETHD physics with
     the paper's thickness-averaged adiabatic film (``thermal.film_walls: adiabatic``)."""
-    if config["solver"]["physics"] != "ethd":
-        return False
-    from tpjb.config import load_bearing
-
-    return load_bearing(repo_file(config["bearings"][bearing]["file"])).thermal.film_walls == "adiabatic"
+    return config["solver"]["physics"] == "ethd" and bearing_film_walls(bearing) == "adiabatic"
 
 
 rule start_states:

@@ -149,8 +149,9 @@ def performance_figure(db: xr.Dataset, compared: xr.Dataset | None = None) -> Fi
 
 
 def _walls_label(db: xr.Dataset) -> str:
-    """The film model of a database for a legend: its ``film_walls`` attribute, or the default's."""
-    walls = str(db.attrs.get("film_walls", "cross_film"))
+    """The film model of a database for a legend, from its ``film_walls`` attribute (older files
+    without one: "film model not recorded")."""
+    walls = str(db.attrs.get("film_walls", "film model not recorded"))
     return {"adiabatic": "averaged adiabatic film (paper)", "cross_film": "film resolved across (default)",
             "conductive": "averaged film, conductive walls"}.get(walls, walls)
 
