@@ -18,8 +18,6 @@ NOT_SHIPPED = re.compile(r"\b(DESIGN|PHYSICS|STYLE)\.md\b|\.\./shared\b|\bshared
 DOCS_PATH = re.compile(r"(?<![\w/.])(docs/[\w./-]+\.md)")
 MD_LINK = re.compile(r"\]\(([^)#\s]+)(?:#[^)]*)?\)")
 SESSION = re.compile(r"\bsessions?\s+\d", re.IGNORECASE)
-#: pages allowed to tell history (none: CHANGELOG.md is not scanned)
-SESSION_EXEMPT: set[str] = set()
 TEXT = {".py", ".md", ".yaml", ".yml", ".smk", ".toml", ".txt", ".cfg", ".in", ".sh", ""}
 
 
@@ -60,9 +58,10 @@ def test_every_named_docs_page_and_markdown_link_exists():
 
 
 def _user_docs() -> list[Path]:
-    files = [ROOT / "README.md", *sorted((ROOT / "docs").rglob("*.md")), *sorted((ROOT / "config").rglob("*.yaml"))]
-    return [f for f in files if f.is_file() and f.name != "CHANGELOG.md"
-            and f.relative_to(ROOT).as_posix() not in SESSION_EXEMPT]
+    """README, docs and config files (CHANGELOG.md, the history's own place, is not among them)."""
+    files = [ROOT / "README.md", *sorted((ROOT / "docs").rglob("*.md")),
+             *sorted((ROOT / "config").rglob("*.yaml"))]
+    return [f for f in files if f.is_file()]
 
 
 def test_user_docs_tell_no_development_history():
@@ -71,7 +70,8 @@ def test_user_docs_tell_no_development_history():
         for n, line in enumerate(f.read_text(encoding="utf-8", errors="replace").splitlines(), 1):
             if SESSION.search(line):
                 bad.append(f"{f.relative_to(ROOT)}:{n}: {line.strip()[:100]}")
-    assert not bad, "development history in the user documentation (it belongs in CHANGELOG.md):\n" + "\n".join(bad)
+    assert not bad, ("development history in the user documentation (it belongs in CHANGELOG.md):\n"
+                     + "\n".join(bad))
 
 
 def test_the_history_check_sees_its_patterns():
