@@ -311,11 +311,14 @@ class CrossFilmEnergy:
         pm, n, M = self.pad.mesh, self.mesh.n_nodes, self.M
         face_index = -np.ones(pm.n_nodes, dtype=np.int64)
         face_index[pm.film_to_pad] = np.arange(n)
-        seq = []
-        for node in nested_dissection(pm.grid_index):
-            a = face_index[node]
-            seq.append(a + n * np.arange(1, M + 1) if a >= 0 else np.array([self._gmap[node]]))
-        seq = np.concatenate(seq)
+        # each pad node in nested-dissection order; a film-face node brings its film column
+        # (levels 1 … M, level M being the face itself), any other node its own unknown
+        order = nested_dissection(pm.grid_index)
+        a = face_index[order]
+        rep = np.where(a >= 0, M, 1)
+        which = np.repeat(np.arange(order.size), rep)
+        level = np.arange(which.size) - np.repeat(np.cumsum(rep) - rep, rep) + 1
+        seq = np.where(a[which] >= 0, a[which] + n * level, self._gmap[order][which])
         pos = -np.ones(self.n_tot, dtype=np.int64)
         pos[free] = np.arange(free.size)
         perm = pos[seq]
