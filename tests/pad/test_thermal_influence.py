@@ -25,7 +25,7 @@ def _model(mesh, robin=None):
 def test_influence_map_reproduces_the_direct_solves(robin):
     mesh = _mesh()
     direct, mapped = _model(mesh, robin), _model(mesh, robin)
-    mapped.use_influence(mapped.influence(block=7))           # several blocks
+    mapped.use_influence(mapped.influence())
     rng = np.random.default_rng(11)
     n = len(mesh.film_to_pad)
     Tf = 50.0 + 25.0 * rng.random((3, n))

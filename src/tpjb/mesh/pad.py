@@ -288,6 +288,14 @@ def nested_dissection(grid_index: np.ndarray) -> np.ndarray:
 
     Returns a permutation of the node numbers (n_nodes,): node ``perm[m]`` is eliminated m-th.
     """
+    return np.concatenate(nested_dissection_blocks(grid_index))
+
+
+def nested_dissection_blocks(grid_index: np.ndarray) -> list[np.ndarray]:
+    """The blocks of :func:`nested_dissection` in elimination order: the nodes of each smallest
+    subdomain and of each separating plane (their concatenation is the ordering). A system with
+    several kinds of unknown per node keeps each block's unknowns of one kind together, so that
+    they form dense supernodes (:mod:`tpjb.pad.influence`)."""
     g = np.asarray(grid_index)
     col_axis = int(np.argmin(g.shape))
     g = np.moveaxis(g, col_axis, 2)                       # (n_a, n_b, n_col)
@@ -319,4 +327,4 @@ def nested_dissection(grid_index: np.ndarray) -> np.ndarray:
         order.append(sep)
 
     rec(0, (na - 1) // 2, 0, (nb - 1) // 2)
-    return np.concatenate(order)
+    return order

@@ -8,7 +8,7 @@ motions, so tᵀ f_th = 0): one temporary extra constraint (u_x' = 0 at the back
 on the mid-plane) makes the system regular, and the tilt it adds is then removed by the M-orthogonal
 projection u ← u − t (tᵀ M u)/(tᵀ M t), t the rigid tilt field. The film-face *outward radial*
 component of u is what enters h (docs/conventions.md). The factorisation is built once per mesh and
-material and reused for every temperature field.
+material, on the first solve, and reused for every temperature field.
 
 T_ref is the temperature at which the clearances are given (default, docs/pads.md: the supply
 temperature); the caller passes it.
@@ -30,7 +30,6 @@ from tpjb.mesh.pad import PadMesh
 from tpjb.pad.elasticity import Reduction, elasticity_matrices
 from tpjb.pad.linalg import RecyclingSolver, SparseFactor
 from tpjb.pad.modes import film_radial
-from tpjb.progress import progress
 
 
 def shaft_thermal_growth(radius: float, expansion: float, shaft_temperature: float,
@@ -104,11 +103,11 @@ class PadThermalModel:
             drop = int(np.searchsorted(red.selected, 3 * extra))
         keep = np.setdiff1d(np.arange(red.n_r), [drop])
         self._T = red.T[:, keep]
-        Krr = sp.csr_matrix(self._T.T @ K @ self._T)
-        order = red.perm[red.perm != drop]
-        perm = np.searchsorted(keep, order)
-        self._factor = SparseFactor(Krr.tocsc(), perm)
-        self.recycler = RecyclingSolver(self._factor, rtol=recycle_rtol)
+        self.reduced_stiffness = sp.csr_matrix(self._T.T @ K @ self._T)
+        self._order = np.searchsorted(keep, red.perm[red.perm != drop])
+        self._shared: dict[str, SparseFactor] = {}       # the factorisation, shared by fresh() views
+        self._recycle = (float(recycle_rtol), None)       # (rtol, max_basis) of the recycler
+        self._recycler: RecyclingSolver | None = None
         lam, mu = hex20.lame(youngs_modulus, poisson_ratio)
         Ce = hex20.thermal_coupling(mesh.coords, mesh.conn)          # (n_el, 60, 20)
         dconn = hex20.dof_connectivity(mesh.conn)
@@ -123,6 +122,38 @@ class PadThermalModel:
             hex20.scalar_mass(mesh.coords, mesh.conn, self._density))
         self._Mt = (Ms @ t.reshape(-1, 3)).ravel()
         self._tMt = float(t @ self._Mt)
+
+    @property
+    def _factor(self) -> SparseFactor:
+        """Factorisation of the reduced stiffness (built on first solve, ~4-6 s on the paper mesh;
+        :mod:`tpjb.pad.influence` builds the influence map without it)."""
+        if "K" not in self._shared:
+            self._shared["K"] = SparseFactor(self.reduced_stiffness.tocsc(), self._order)
+        return self._shared["K"]
+
+    @property
+    def recycler(self) -> RecyclingSolver:
+        """The warm-start solver of :meth:`radial_film_many` (made on first use)."""
+        if self._recycler is None:
+            rtol, max_basis = self._recycle
+            kw = {} if max_basis is None else {"max_basis": max_basis}
+            self._recycler = RecyclingSolver(self._factor, rtol=rtol, **kw)
+        return self._recycler
+
+    @property
+    def reduction(self) -> sp.csr_matrix:
+        """u = T r: (3 n_nodes, n_r) map from the reduced unknowns of :attr:`reduced_stiffness` (a
+        selection of the unconstrained displacement unknowns, the temporary tilt constraint removed)."""
+        return self._T
+
+    @property
+    def thermal_load(self) -> sp.csr_matrix:
+        """C: (3 n_nodes, n_nodes), f_th = C (T − T_ref) [N/K]."""
+        return self._C
+
+    def tilt_projection(self) -> tuple[np.ndarray, np.ndarray]:
+        """(t, M t / tᵀM t): the rigid tilt field and the weights of its removal u ← u − t (w·u)."""
+        return self._t, self._Mt / self._tMt
 
     @property
     def M(self) -> sp.csr_matrix:
@@ -147,14 +178,16 @@ class PadThermalModel:
 
     def forget(self) -> None:
         """Forget earlier solutions (so that a solve does not depend on the ones before it)."""
-        self.recycler.forget()
+        if self._recycler is not None:
+            self._recycler.forget()
 
     def fresh(self) -> PadThermalModel:
         """The same factorised model with its own, empty warm-start history (the shared model is
         not changed: one operating point's solves then depend on nothing solved before it)."""
         view = copy.copy(self)
-        view.recycler = RecyclingSolver(self._factor, rtol=self.recycler.rtol,
-                                        max_basis=self.recycler.max_basis)
+        if self._recycler is not None:
+            view._recycle = (self._recycler.rtol, self._recycler.max_basis)
+        view._recycler = None
         return view
 
     def radial_film_many(self, temperatures: np.ndarray) -> np.ndarray:
@@ -210,8 +243,9 @@ class ThermalInfluence:
 
         u_r = S T_film + s_lead T_lead + s_back T_back + s_amb T_amb − g T_ref,
 
-    with g the distortion of a uniform unit rise (free expansion). Built column by column from the
-    factorised models (:meth:`PadThermoElastic.influence`, exact to round-off); applying it costs one
+    with g the distortion of a uniform unit rise (free expansion). Built by one bordered sparse
+    factorisation of both models (:meth:`PadThermoElastic.influence`, :mod:`tpjb.pad.influence`;
+    exact to round-off); applying it costs one
     dense (n × n) product per pad and no elastic factorisation, so the pipeline computes it once per
     bearing and every grid point reads it (``thermal_influence`` of :func:`tpjb.bearing.solve.solve_point`).
 
@@ -331,40 +365,16 @@ class PadThermoElastic:
                "robin": sorted(self._faces[1].items())}
         return hashlib.sha1(json.dumps(key, sort_keys=True).encode()).hexdigest()[:16]
 
-    def influence(self, block: int = 256) -> ThermalInfluence:
-        """The exact :class:`ThermalInfluence` of this pad: one conduction and one distortion solve
-        per film node (in blocks of ``block`` right-hand sides) and one per other face kind."""
-        c = self.conduction
-        n = len(self.mesh.film_to_pad)
-        zero = {"leading": 0.0 if "leading" in c.dirichlet else None,
-                "back": 0.0 if "back" in c.dirichlet else None,
-                "ambient": dict.fromkeys(c.robin, 0.0)}
-        S = np.empty((n, n))
-        for j0 in progress(range(0, n, block), desc="thermal influence map"):
-            j1 = min(j0 + block, n)
-            E = np.zeros((j1 - j0, n))
-            E[np.arange(j1 - j0), np.arange(j0, j1)] = 1.0
-            T = c.fields_many(film=E, leading=zero["leading"], back=zero["back"], ambient=zero["ambient"])
-            S[:, j0:j1] = self.distortion.radial_film_increments(T).T
+    def influence(self) -> ThermalInfluence:
+        """The exact :class:`ThermalInfluence` of this pad, from one bordered sparse factorisation of
+        conduction and distortion together (:mod:`tpjb.pad.influence`; ~10 s CPU on the paper mesh,
+        no factorisation of either model is needed or kept)."""
+        from tpjb.pad.influence import influence_arrays
 
-        def unit(face: str) -> np.ndarray:
-            kw = dict(zero)
-            if face == "ambient":
-                if not c.robin:
-                    return np.zeros(n)
-                kw["ambient"] = dict.fromkeys(c.robin, 1.0)
-            elif kw[face] is None:
-                return np.zeros(n)
-            else:
-                kw[face] = 1.0
-            T = c.fields_many(film=np.zeros((1, n)), leading=kw["leading"], back=kw["back"],
-                              ambient=kw["ambient"])
-            return self.distortion.radial_film_increments(T)[0]
-
-        uniform = self.distortion.radial_film_increments(np.ones((1, self.mesh.n_nodes)))[0]
-        return ThermalInfluence(film=S, leading=unit("leading"), back=unit("back"),
-                                ambient=unit("ambient"), uniform=uniform,
-                                reference_temperature=self.T_ref, fingerprint=self.fingerprint())
+        distortion = self._built.get("distortion") or PadThermalModel(self.mesh, *self._material[1:],
+                                                                      self.T_ref)
+        arrays = influence_arrays(self.conduction, distortion)
+        return ThermalInfluence(**arrays, reference_temperature=self.T_ref, fingerprint=self.fingerprint())
 
     def use_influence(self, influence: ThermalInfluence | None) -> None:
         """Take the film-face distortion from ``influence`` (None: from the factorised model); the
