@@ -40,9 +40,12 @@ def _solve(bearing, **kw):
 
 
 def test_file_round_trip_is_exact(bearing, influence_file):
+    """The file holds the map, ``film`` rounded to single precision (and read back in double)."""
     a = thermal_influence_for(bearing)
     b = database.thermal_influence(influence_file)
-    for name in ("film", "leading", "back", "ambient", "uniform"):
+    assert b.film.dtype == np.float64
+    np.testing.assert_array_equal(b.film, a.film.astype(np.float32).astype(np.float64))
+    for name in ("leading", "back", "ambient", "uniform"):
         np.testing.assert_array_equal(getattr(a, name), getattr(b, name))
     assert (b.fingerprint, b.reference_temperature) == (a.fingerprint, a.reference_temperature)
 

@@ -107,14 +107,18 @@ def thermal_influence_dataset(bearing: Any) -> xr.Dataset:
     ``film`` (film_node, film_node_in) [m/K] and the ``leading``, ``back``, ``ambient`` and
     ``uniform`` vectors (film_node) [m/K]; attributes ``reference_temperature_c``, the pad
     model's ``fingerprint`` and the inputs stamp (module docstring). Read back with
-    :func:`thermal_influence`."""
+    :func:`thermal_influence`.
+
+    ``film`` is stored in single precision (half the file, 26 MB on the paper mesh, and half the
+    reading of every grid point): its rounding, 6·10⁻⁸ of each entry, moves the film-face
+    distortion by less than 10⁻¹² m. ``build_cpu_s`` records the CPU time of the build."""
     from tpjb.bearing.ethd import thermal_influence_for
 
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.process_time()
     inf = thermal_influence_for(bearing)
     dims = ("film_node",)
     ds = xr.Dataset(
-        {"film": (("film_node", "film_node_in"), inf.film, {"units": "m K-1",
+        {"film": (("film_node", "film_node_in"), inf.film.astype(np.float32), {"units": "m K-1",
                   "long_name": "film-face radial distortion per unit film-face temperature"}),
          "leading": (dims, inf.leading, {"units": "m K-1"}),
          "back": (dims, inf.back, {"units": "m K-1"}),
@@ -124,7 +128,8 @@ def thermal_influence_dataset(bearing: Any) -> xr.Dataset:
         attrs={"title": "tpjb pad thermal influence map", "bearing": bearing.name,
                "reference_temperature_c": float(inf.reference_temperature),
                "fingerprint": inf.fingerprint, "tpjb_version": __version__,
-               "build_time_s": round(time.perf_counter() - t0, 2)})
+               "build_time_s": round(time.perf_counter() - t0, 2),
+               "build_cpu_s": round(time.process_time() - c0, 2)})
     stamp_inputs(ds, THERMAL_INFLUENCE_KIND, thermal_influence_inputs(bearing))
     return ds
 
@@ -138,7 +143,7 @@ def thermal_influence(path: str | Path, bearing: Any = None) -> Any:
     ds = read_netcdf(path)
     if bearing is not None:
         check_inputs(ds, path, THERMAL_INFLUENCE_KIND, thermal_influence_inputs(bearing))
-    return ThermalInfluence(film=ds["film"].values, leading=ds["leading"].values,
+    return ThermalInfluence(film=ds["film"].values.astype(float), leading=ds["leading"].values,
                             back=ds["back"].values, ambient=ds["ambient"].values,
                             uniform=ds["uniform"].values,
                             reference_temperature=float(ds.attrs["reference_temperature_c"]),

@@ -33,6 +33,7 @@ paper mesh) plus the factor's fill (~9·10⁷ entries, ~1.1 GB on the paper mesh
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -88,15 +89,27 @@ def _order(mesh, free: np.ndarray, u_nodes: np.ndarray, u_comp: np.ndarray, n_bo
     return np.lexsort((key_rank, key_kind, key_block))
 
 
-def influence_arrays(conduction: PadConduction, distortion: PadThermalModel) -> dict[str, np.ndarray]:
-    """The influence map's arrays [m/K]: ``film`` (n_film, n_film), S[i, j] = u_r at film node i per
-    unit temperature of film node j, and ``leading``, ``back``, ``ambient``, ``uniform`` (n_film,)
-    (zeros where the face is not of that kind), all with the tilt removed (module docstring).
+@dataclass(frozen=True)
+class BorderedSystem:
+    """The bordered system of the module docstring, permuted to its elimination order.
 
-    Needs no factorisation of ``conduction`` or ``distortion``: one bordered LU does it all.
+    Attributes
+    ----------
+    matrix : (k, k) CSC, the border (``n_inputs`` then ``n_outputs`` unknowns) last.
+    n_inputs : n_film + 4 (film nodes, then :data:`FACE_INPUTS`). n_outputs : n_film + 1 (film-face
+    radial displacement, then the tilt weight). tilt_radial : (n_film,) film-face radial component
+    of the rigid tilt [m/rad].
     """
+
+    matrix: sp.csc_matrix
+    n_inputs: int
+    n_outputs: int
+    tilt_radial: np.ndarray
+
+
+def bordered_system(conduction: PadConduction, distortion: PadThermalModel) -> BorderedSystem:
+    """Assemble the bordered system of the pad's conduction and (unfactorised) distortion models."""
     c, d, m = conduction, distortion, conduction.mesh
-    n_film = len(m.film_to_pad)
     T = d.reduction.tocsc()
     if np.any(np.diff(T.indptr) != 1) or np.any(T.data != 1.0):
         raise ValueError("influence map: the reduced displacement unknowns must be a selection "
@@ -114,19 +127,27 @@ def influence_arrays(conduction: PadConduction, distortion: PadThermalModel) -> 
                  [None, None, sp.identity(n_in), None],
                  [None, R, None, sp.identity(n_out)]], format="csr")
     perm = _order(m, c.free, u_dof // 3, u_dof % 3, n_in + n_out)
-    Zp = Z[perm][:, perm].tocsc()
-    del Z
-    lu = sla.splu(Zp, permc_spec="NATURAL", diag_pivot_thresh=0.0, options=dict(SymmetricMode=True))
-    del Zp
+    return BorderedSystem(matrix=Z[perm][:, perm].tocsc(), n_inputs=n_in, n_outputs=n_out,
+                          tilt_radial=radial @ t)
+
+
+def influence_arrays(system: BorderedSystem) -> dict[str, np.ndarray]:
+    """The influence map's arrays [m/K] from the bordered system's LU: ``film`` (n_film, n_film),
+    S[i, j] = u_r at film node i per unit temperature of film node j, and ``leading``, ``back``,
+    ``ambient``, ``uniform`` (n_film,) (zeros where the face is not of that kind), all with the
+    tilt removed (module docstring). Neither model is factorised on its own."""
+    n_in, n_out = system.n_inputs, system.n_outputs
+    n_film = n_out - 1
+    lu = sla.splu(system.matrix, permc_spec="NATURAL", diag_pivot_thresh=0.0,
+                  options=dict(SymmetricMode=True))
     if not np.array_equal(lu.perm_r, np.arange(lu.shape[0])):
         raise RuntimeError("influence map: the bordered factorisation pivoted off the diagonal")
     k0 = lu.shape[0] - n_in - n_out
     L = lu.L
-    del lu
+    del lu                                                  # the factors' memory, before slicing
     out = L[:, k0:k0 + n_in][k0 + n_in:].toarray()          # (n_out, n_in): outputs per input
     del L
-    tilt_radial = radial @ t
-    mapped = out[:n_film] - tilt_radial[:, None] * out[n_film][None, :]
+    mapped = out[:n_film] - system.tilt_radial[:, None] * out[n_film][None, :]
     arrays = {"film": np.ascontiguousarray(mapped[:, :n_film])}
     for k, name in enumerate(FACE_INPUTS):
         arrays[name] = mapped[:, n_film + k].copy()

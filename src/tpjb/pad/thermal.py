@@ -369,11 +369,12 @@ class PadThermoElastic:
         """The exact :class:`ThermalInfluence` of this pad, from one bordered sparse factorisation of
         conduction and distortion together (:mod:`tpjb.pad.influence`; ~10 s CPU on the paper mesh,
         no factorisation of either model is needed or kept)."""
-        from tpjb.pad.influence import influence_arrays
+        from tpjb.pad.influence import bordered_system, influence_arrays
 
-        distortion = self._built.get("distortion") or PadThermalModel(self.mesh, *self._material[1:],
-                                                                      self.T_ref)
-        arrays = influence_arrays(self.conduction, distortion)
+        # a distortion model made here is dropped once its matrices are in the system (~0.4 GB)
+        system = bordered_system(self.conduction, self._built.get("distortion")
+                                 or PadThermalModel(self.mesh, *self._material[1:], self.T_ref))
+        arrays = influence_arrays(system)
         return ThermalInfluence(**arrays, reference_temperature=self.T_ref, fingerprint=self.fingerprint())
 
     def use_influence(self, influence: ThermalInfluence | None) -> None:
