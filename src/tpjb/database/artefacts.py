@@ -102,7 +102,7 @@ def modal_dataset(bearing: Any, modes_per_pad: int, mesh_file: str | Path | None
     return ds
 
 
-def thermal_influence_dataset(bearing: Any) -> xr.Dataset:
+def thermal_influence_dataset(bearing: Any, influence: Any = None) -> xr.Dataset:
     """The pad's thermal influence map (:class:`tpjb.pad.thermal.ThermalInfluence`) as a dataset:
     ``film`` (film_node, film_node_in) [m/K] and the ``leading``, ``back``, ``ambient`` and
     ``uniform`` vectors (film_node) [m/K]; attributes ``reference_temperature_c``, the pad
@@ -111,11 +111,13 @@ def thermal_influence_dataset(bearing: Any) -> xr.Dataset:
 
     ``film`` is stored in single precision (half the file, 26 MB on the paper mesh, and half the
     reading of every grid point): its rounding, 6·10⁻⁸ of each entry, moves the film-face
-    distortion by less than 10⁻¹² m. ``build_cpu_s`` records the CPU time of the build."""
+    distortion by less than 10⁻¹² m. ``build_cpu_s`` records the CPU time of the build.
+    ``influence``: the bearing's map already built (:func:`tpjb.bearing.ethd.thermal_influence_for`;
+    the build times are then those of writing it into the dataset)."""
     from tpjb.bearing.ethd import thermal_influence_for
 
     t0, c0 = time.perf_counter(), time.process_time()
-    inf = thermal_influence_for(bearing)
+    inf = thermal_influence_for(bearing) if influence is None else influence
     dims = ("film_node",)
     ds = xr.Dataset(
         {"film": (("film_node", "film_node_in"), inf.film.astype(np.float32), {"units": "m K-1",

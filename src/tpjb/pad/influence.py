@@ -24,15 +24,18 @@ n_film³ is factorised, and no back-substitution is made.
 
 Cost: the unknowns are ordered by the blocks of the pad grid's nested dissection
 (:func:`tpjb.mesh.pad.nested_dissection_blocks`), in each block its temperatures and then its
-displacements; the inputs and outputs come last. The factorisation then costs about twice the
-elastic one (~10 s CPU on the paper mesh, against ~60 s column by column); what it adds is the
-dense (n_film × n_film) border, whose update costs O(n_film² · s) for separators of s unknowns —
-time grows like n_film^2.5 and memory like n_film² (the map itself: 8 n_film² bytes, 51 MB on the
-paper mesh) plus the factor's fill (~9·10⁷ entries, ~1.1 GB on the paper mesh).
+displacements; the inputs and outputs come last. On the paper mesh the factorisation (9.5·10⁷
+entries, ~1.1 GB) costs ~11 s CPU at load 5 — about three elastic factorisations, against ~70 s
+column by column. What it adds to the elastic one is the coupling and the dense (n_film × n_film)
+border, whose update costs O(n_film² · s) for separators of s unknowns: time grows like
+n_film^2.5 and memory like n_film² (the map itself: 8 n_film² bytes, 51 MB on the paper mesh) plus
+the factor's fill; reading the map out of the factor doubles the memory for a moment (2.4 GB peak).
 """
 
 from __future__ import annotations
 
+import logging
+import time
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
@@ -45,6 +48,8 @@ from tpjb.mesh.pad import nested_dissection_blocks
 if TYPE_CHECKING:
     from tpjb.pad.conduction import PadConduction
     from tpjb.pad.thermal import PadThermalModel
+
+log = logging.getLogger(__name__)
 
 #: the inputs besides the film nodes, in the order of their columns
 FACE_INPUTS = ("leading", "back", "ambient", "uniform")
@@ -138,8 +143,11 @@ def influence_arrays(system: BorderedSystem) -> dict[str, np.ndarray]:
     tilt removed (module docstring). Neither model is factorised on its own."""
     n_in, n_out = system.n_inputs, system.n_outputs
     n_film = n_out - 1
+    c0 = time.process_time()
     lu = sla.splu(system.matrix, permc_spec="NATURAL", diag_pivot_thresh=0.0,
                   options=dict(SymmetricMode=True))
+    log.info("bordered LU: %d unknowns (%d inputs, %d outputs), %d factor entries, %.1f s CPU",
+             lu.shape[0], n_in, n_out, lu.nnz, time.process_time() - c0)
     if not np.array_equal(lu.perm_r, np.arange(lu.shape[0])):
         raise RuntimeError("influence map: the bordered factorisation pivoted off the diagonal")
     k0 = lu.shape[0] - n_in - n_out

@@ -367,7 +367,7 @@ class PadThermoElastic:
 
     def influence(self) -> ThermalInfluence:
         """The exact :class:`ThermalInfluence` of this pad, from one bordered sparse factorisation of
-        conduction and distortion together (:mod:`tpjb.pad.influence`; ~10 s CPU on the paper mesh,
+        conduction and distortion together (:mod:`tpjb.pad.influence`; ~17 s CPU on the paper mesh,
         no factorisation of either model is needed or kept)."""
         from tpjb.pad.influence import bordered_system, influence_arrays
 
