@@ -42,7 +42,8 @@ def thermal_growth_model(bearing: Bearing) -> BearingThermalGrowth:
 
 def thermal_influence_for(bearing: Bearing) -> ThermalInfluence:
     """The bearing pad's :class:`~tpjb.pad.thermal.ThermalInfluence` (for the rotation the solver
-    uses: a clockwise bearing is solved mirrored). About a minute on the paper mesh."""
+    uses: a clockwise bearing is solved mirrored): one bordered sparse LU (:mod:`tpjb.pad.influence`),
+    ~17 s CPU and 2.4 GB on the paper mesh."""
     solved = mirrored(bearing) if bearing.rotation == "cw" else bearing
     return thermal_growth_model(solved).pads.influence()
 
