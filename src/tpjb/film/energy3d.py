@@ -39,18 +39,21 @@ pad backs is part of the constant load).
 
 from __future__ import annotations
 
-import time
 from dataclasses import dataclass, field
 
 import numpy as np
 import scipy.sparse as sp
-import scipy.sparse.linalg as spla
 
 from tpjb.film.energy import BoundaryFlow, EnergySolution, Injection, OilThermal, _as_nodal, _mesh_geometry
+from tpjb.film.cross_film_system import CrossFilmPattern, cross_film_pattern, unit_responses
 from tpjb.film.energy.geometry import field_samplers
 from tpjb.mesh.film import FilmMesh
-from tpjb.mesh.pad import nested_dissection
 from tpjb.pad.linalg import SparseFactor
+
+
+def _padded(v: np.ndarray, n: int) -> np.ndarray:
+    """``v`` extended by zeros to length ``n``."""
+    return np.concatenate([v, np.zeros(n - v.size)])
 
 
 class CrossFilmRule:
@@ -140,17 +143,24 @@ class CrossFilmEnergy:
         mesh's quadrature points by that mesh's elements (:mod:`tpjb.mesh.transfer`), so the
         flow that carries the heat is the one of the Reynolds solution on its own mesh.
     reuse : the same pad's problem of an earlier outer iteration (same mesh, rule and pad): its
-        factorisation preconditions GMRES on this matrix, started from its unit responses, where
-        a factorisation costs at least 8 × 4 back-substitutions (the paper mesh with the pad:
-        ~30×); a fresh factorisation is made when GMRES does not reach ``KRYLOV_RTOL`` within
-        that budget (at most ``KRYLOV_MAXITER`` iterations per load). ``krylov_iterations``
-        records the iterations (0: factorised).
+        factorisation preconditions GMRES on all unit loads at once (one block back-substitution
+        per iteration), started from the least-residual combination of that pad's last
+        ``KRYLOV_HISTORY`` solutions, where that is cheaper than a factorisation: at most
+        ``KRYLOV_SHARE`` × (factorisation time / block back-substitution time) iterations, and at
+        most ``KRYLOV_MAXITER`` (:func:`tpjb.film.cross_film_system.unit_responses`); a fresh
+        factorisation is made when GMRES does not reach ``KRYLOV_RTOL`` within that budget.
+        ``krylov_iterations`` records the iterations (0: factorised).
     """
 
     #: relative residual of the preconditioned GMRES solves with a reused factorisation
     KRYLOV_RTOL = 1e-10
     #: GMRES iterations before a fresh factorisation is made instead
     KRYLOV_MAXITER = 12
+    #: the share of a factorisation's measured time that GMRES may spend instead (a fresh
+    #: factorisation also preconditions the next outer iterations better)
+    KRYLOV_SHARE = 0.5
+    #: earlier outer iterations' solutions of a pad kept for the GMRES start
+    KRYLOV_HISTORY = 3
     #: with a coupled pad, factorise in single precision and refine in double
     #: (:class:`tpjb.pad.linalg.SparseFactor` ``single``; 0.6–0.7× the factorisation time on the
     #: paper mesh, the double-precision solution to 1e-9 K, but each solve costs 3 back-substitutions,
@@ -187,67 +197,35 @@ class CrossFilmEnergy:
         self.n_dof = n * (M + 1)
         geo = _mesh_geometry(mesh, injection, hole_subcells)
         self._groups = [(g, self._profiles(g)) for g in geo["groups"]]   # fields at the points
-        rows, cols, vals = [], [], []
-        f = np.zeros(self.n_dof)
+        blocks, loads = [], []  # (dofs, element matrices) and (dofs, element loads)
         self._acc = []          # per group: what the post-processing integrates
         for g, pr in self._groups:
             Ke, fe, info = self._group_system(g, pr)
             dofs = self._layer_dofs(g["conn"])                     # (ne, layers, 8 (q + 1))
-            nd = dofs.shape[-1]
-            rows.append(np.repeat(dofs, nd, axis=-1).ravel())
-            cols.append(np.tile(dofs, (1, 1, nd)).ravel())
-            vals.append(Ke.ravel())
-            np.add.at(f, dofs.ravel(), fe.ravel())
+            blocks.append((dofs, Ke))
+            loads.append((dofs, fe))
             self._acc.append(info)
-        # hole inflow at the pad face (ξ = 1): ρc_p w⁺ (T − T_inj), and the pad-face heat flux
-        K = sp.csr_matrix((np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))),
-                          shape=(self.n_dof, self.n_dof))
-        K = K + self._hole_inflow()
-        B, self._b = self._edge_inflow(geo)
-        K = (K + B).tocsr()
-        # perfect contact with the pad: append the pad's non-face nodes and add its conduction
-        fixed_sets = {"journal": np.arange(n)}
-        n_tot = self.n_dof
+        # hole inflow at the pad face (ξ = 1): ρc_p w⁺ (T − T_inj); upwind inflow on the edges
+        blocks += self._hole_inflow()
+        edges, self._b = self._edge_inflow(geo)
+        blocks += edges
+        # perfect contact with the pad: the pad's non-face nodes appended, its conduction added
+        rule_key = (self.rule.layers, self.rule.order, injection is not None)
+        pattern = cross_film_pattern(geo, rule_key, pad, lambda: CrossFilmPattern(
+            n, M + 1, [d for d, _ in blocks], pad))
+        self.n_tot = n_tot = pattern.n_tot
+        K, Kff, Kfd = pattern.assemble(np.concatenate([v.ravel() for _, v in blocks]))
+        f = np.bincount(np.concatenate([d.ravel() for d, _ in loads]),
+                        weights=np.concatenate([v.ravel() for _, v in loads]), minlength=n_tot)
+        self._b = {key: _padded(v, n_tot) for key, v in self._b.items()}
         if pad is not None:
-            pm = pad.mesh
-            face = pm.film_to_pad
-            gmap = -np.ones(pm.n_nodes, dtype=np.int64)
-            gmap[face] = M * n + np.arange(n)
-            rest = np.setdiff1d(np.arange(pm.n_nodes), face)
-            gmap[rest] = self.n_dof + np.arange(rest.size)
-            n_tot = self.n_dof + rest.size
-            Kp = sp.coo_matrix(pad.K)                 # conduction + Robin faces, if any
-            K = sp.bmat([[K, None], [None, sp.csr_matrix((rest.size, rest.size))]]).tocsr()
-            K = K + sp.csr_matrix((Kp.data, (gmap[Kp.row], gmap[Kp.col])), shape=(n_tot, n_tot))
-            taken = face
-            for name in pad.dirichlet:                # priority order of the pad model
-                if name == "film":
-                    raise ValueError("the coupled pad must not have a Dirichlet film face")
-                nodes = np.setdiff1d(pm.node_sets[name], taken)
-                taken = np.union1d(taken, nodes)
-                fixed_sets[name] = gmap[nodes]
-            self._gmap = gmap
-            f = np.concatenate([f, np.zeros(rest.size)])
+            self._gmap = pattern.gmap
             # Robin faces exchange with the ambient at T_back_c (the supply temperature)
-            self._robin_K = sp.csr_matrix(pad.K - pad.K_conduction)
-            self._robin_f = sum(pad.robin_load.values(), np.zeros(pm.n_nodes)) * float(T_back_c)
-            np.add.at(f, gmap, self._robin_f)
-            self._b = {key: np.concatenate([v, np.zeros(rest.size)]) for key, v in self._b.items()}
-        self.n_tot = n_tot
-        self.K = K
-        self.f = f
-        fixed = np.concatenate(list(fixed_sets.values()))
-        free = np.setdiff1d(np.arange(n_tot), fixed)
-        Kfd = K[free][:, fixed]
-        Kff = K[free][:, free]
-
-        def unit(*names):
-            v = np.zeros(n_tot)
-            for nm in names:
-                if nm in fixed_sets:
-                    v[fixed_sets[nm]] = 1.0
-            return v[fixed]
-
+            self._robin_K = pattern.robin_K
+            self._robin_f = pattern.robin_load * float(T_back_c)
+            f[self._gmap] += self._robin_f
+        self.K, self.f = K, f
+        free, fixed, unit = pattern.free, pattern.fixed, pattern.unit
         T_back = float(T_back_c)
         const = unit("back") * T_back
         rhs = {"f": f[free] + self._b["hole"][free] - Kfd @ const,
@@ -256,74 +234,32 @@ class CrossFilmEnergy:
                "journal": -(Kfd @ unit("journal"))}
         if T_ambient_c is None:      # ambient = inlet temperature: one unit load for both
             rhs["leading"] = rhs["leading"] + rhs.pop("other")
-        self._x = self._unit_responses(Kff, free, rhs, reuse)
-        self._free, self._fixed, self._fixed_sets = free, fixed, fixed_sets
+        self._x = unit_responses(Kff, rhs, pattern, lambda: self._factorise(Kff),
+                                 getattr(reuse, "_x", None), rtol=self.KRYLOV_RTOL,
+                                 maxiter=self.KRYLOV_MAXITER, share=self.KRYLOV_SHARE,
+                                 keep=self.KRYLOV_HISTORY)
+        self._free, self._fixed, self._fixed_sets = free, fixed, pattern.fixed_sets
         self._unit, self._T_back = unit, T_back
 
-    def _unit_responses(self, Kff: sp.spmatrix, free: np.ndarray, rhs: dict[str, np.ndarray],
-                        reuse: CrossFilmEnergy | None) -> dict[str, np.ndarray]:
-        """Solutions of K_ff x = b for the four unit loads: GMRES preconditioned by ``reuse``'s
-        factorisation where it converges in ``KRYLOV_MAXITER`` iterations, else a fresh one."""
-        self.krylov_iterations = 0
-        lu = getattr(reuse, "_lu", None) if reuse is not None and reuse.n_tot == self.n_tot else None
-        # GMRES pays where a factorisation costs many back-substitutions (the paper mesh: ~30)
-        budget = 0 if lu is None else min(self.KRYLOV_MAXITER,
-                                          int(0.5 * lu.factor_seconds / (len(rhs) * lu.solve_seconds)))
-        if budget >= 4:
-            prec = spla.LinearOperator(Kff.shape, matvec=lu.solve, dtype=float)
-            Kc = sp.csr_matrix(Kff)
-            out = {}
-            for key, b in rhs.items():
-                its = [0]
+    @property
+    def _lu(self) -> SparseFactor:
+        """The factorisation that solved (or preconditioned) this problem's unit loads."""
+        return self._x.lu
 
-                def count(_r, its=its):
-                    its[0] += 1
+    @property
+    def krylov_iterations(self) -> int:
+        """GMRES iterations of the unit loads (0: a fresh factorisation)."""
+        return self._x.krylov_iterations
 
-                if not np.any(b):
-                    out[key] = np.zeros_like(b)
-                    continue
-                x, info = spla.gmres(Kc, b, x0=reuse._x.get(key), M=prec, rtol=self.KRYLOV_RTOL, atol=0.0,
-                                     restart=budget, maxiter=1, callback=count, callback_type="pr_norm")
-                self.krylov_iterations += its[0]
-                if info != 0:
-                    break
-                out[key] = x
-            else:
-                self._lu = lu
-                return out
-        self.krylov_iterations = 0
-        t0 = time.process_time()
-        self._lu = self._factorise(Kff, free)
-        t1 = time.process_time()
-        out = {key: self._lu.solve(b) for key, b in rhs.items()}
-        self._lu.factor_seconds = t1 - t0
-        self._lu.solve_seconds = max((time.process_time() - t1) / len(rhs), 1e-6)
-        return out
-
-    def _factorise(self, Kff: sp.spmatrix, free: np.ndarray):
-        """Sparse LU of the free block. With a coupled pad the unknowns are ordered by the pad grid's
-        nested dissection, each film column following its pad-face node (13× less time than
-        SuperLU's COLAMD on the paper mesh: 1.3 s against 17 s, 2.1·10⁷ against 8·10⁷ factor
-        entries); a small pivot threshold keeps that order (residual 6e-14 measured). In single
-        precision with refinement where ``SINGLE_PRECISION_LU``."""
-        if self.pad is None:       # minimum degree on AᵀA + A: 3× faster than COLAMD with 8 layers
+    def _factorise(self, Kff: sp.csc_matrix) -> SparseFactor:
+        """Sparse LU of the free block, its unknowns in the pattern's elimination order (with a coupled
+        pad: the pad grid's nested dissection, each film column after its pad-face node; a small pivot
+        threshold keeps that order, residual 6e-14 measured); without a pad SuperLU's minimum
+        degree on AᵀA + A (3× faster than COLAMD with 8 layers). In single precision with
+        refinement where ``SINGLE_PRECISION_LU``."""
+        if self.pad is None:
             return SparseFactor(Kff, None, pivot=0.1)
-        pm, n, M = self.pad.mesh, self.mesh.n_nodes, self.M
-        face_index = -np.ones(pm.n_nodes, dtype=np.int64)
-        face_index[pm.film_to_pad] = np.arange(n)
-        # each pad node in nested-dissection order; a film-face node brings its film column
-        # (levels 1 … M, level M being the face itself), any other node its own unknown
-        order = nested_dissection(pm.grid_index)
-        a = face_index[order]
-        rep = np.where(a >= 0, M, 1)
-        which = np.repeat(np.arange(order.size), rep)
-        level = np.arange(which.size) - np.repeat(np.cumsum(rep) - rep, rep) + 1
-        seq = np.where(a[which] >= 0, a[which] + n * level, self._gmap[order][which])
-        pos = -np.ones(self.n_tot, dtype=np.int64)
-        pos[free] = np.arange(free.size)
-        perm = pos[seq]
-        perm = perm[perm >= 0]
-        return SparseFactor(sp.csr_matrix(Kff), perm, pivot=0.1, single=self.SINGLE_PRECISION_LU)
+        return SparseFactor(Kff, ordered=True, pivot=0.1, single=self.SINGLE_PRECISION_LU)
 
     # ------------------------------------------------------------------ assembly
     def _layer_dofs(self, conn: np.ndarray) -> np.ndarray:
@@ -426,41 +362,38 @@ class CrossFilmEnergy:
         acc = dict(diss=float(np.sum(phi * wq)), shaft=float(np.sum(tau_j * U * wdet)))
         return Ke, fe, acc
 
-    def _hole_inflow(self) -> sp.csr_matrix:
-        """ρc_p w⁺ N_a N_b at the pad-face level (ξ = 1) over the holes, and its load ρc_p w⁺ T_inj."""
+    def _hole_inflow(self) -> list[tuple[np.ndarray, np.ndarray]]:
+        """ρc_p w⁺ N_a N_b at the pad-face level (ξ = 1) over the holes, as (dofs, element
+        matrices) per group, and its load ρc_p w⁺ T_inj (``_b_hole``)."""
         n, M, rc = self.mesh.n_nodes, self.M, self.oil.rho_cp
-        b = np.zeros(self.n_dof)
-        rows, cols, vals = [], [], []
+        self._b_hole = np.zeros(self.n_dof)
         self._inj = self._drain = 0.0
-        self._b_hole = b
-        if self.injection is not None:
-            for g, pr in self._groups:
-                wp = np.maximum(pr["w"], 0.0)
-                self._inj += float(np.sum(wp * g["wdet"]))
-                self._drain += float(np.sum(np.maximum(-pr["w"], 0.0) * g["wdet"]))
-                Me = rc * np.einsum("eq,qa,qb->eab", wp * g["wdet"], g["N"], g["N"])
-                dofs = g["conn"] + M * n
-                rows.append(np.repeat(dofs, 8, axis=1).ravel())
-                cols.append(np.tile(dofs, (1, 8)).ravel())
-                vals.append(Me.ravel())
-                np.add.at(b, dofs.ravel(), (rc * self.injection.temperature_c
-                                            * (wp * g["wdet"]) @ g["N"]).ravel())
-        if not rows:
-            return sp.csr_matrix((self.n_dof, self.n_dof))
-        return sp.csr_matrix((np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))),
-                             shape=(self.n_dof, self.n_dof))
+        if self.injection is None:
+            return []
+        blocks, dofs_all, loads = [], [], []
+        for g, pr in self._groups:
+            wp = np.maximum(pr["w"], 0.0)
+            self._inj += float(np.sum(wp * g["wdet"]))
+            self._drain += float(np.sum(np.maximum(-pr["w"], 0.0) * g["wdet"]))
+            Me = rc * np.einsum("eq,qa,qb->eab", wp * g["wdet"], g["N"], g["N"])
+            dofs = g["conn"] + M * n
+            blocks.append((dofs, Me))
+            dofs_all.append(dofs.ravel())
+            loads.append((rc * self.injection.temperature_c * (wp * g["wdet"]) @ g["N"]).ravel())
+        self._b_hole = np.bincount(np.concatenate(dofs_all), weights=np.concatenate(loads),
+                                   minlength=self.n_dof)
+        return blocks
 
     def _edge_inflow(self, geo: dict):
-        """Upwind inflow flux on the edges at every ξ: matrix and the unit-temperature loads (all
-        layers and cross-film points of an edge at once)."""
+        """Upwind inflow flux on the edges at every ξ: (dofs, element matrices) per edge group and
+        the unit-temperature loads (all layers and cross-film points of an edge at once)."""
         U, rc = self.U, self.oil.rho_cp
         rule = self.rule
         xi = np.array([p[0] for p in rule.points])[None, None]             # (1, 1, L, ns)
         wx = np.array([p[1] for p in rule.points])[None, None]
         Ls = rule.points[0][2]                                             # (ns, nl): every layer
-        rows, cols, vals = [], [], []
-        b = {"leading": np.zeros(self.n_dof), "other": np.zeros(self.n_dof),
-             "hole": self._b_hole}
+        blocks = []
+        parts = {"leading": ([], []), "other": ([], [])}     # (dofs, loads) of each unit load
         self._edges = {}
         for name, lst in geo["edges"].items():
             key = "leading" if name == "leading" else "other"
@@ -480,14 +413,14 @@ class CrossFilmEnergy:
                 W = np.moveaxis(q_in, 2, 1)[..., None] * Nl                  # (ne, L, nq, ns, nd)
                 Be = rc * np.matmul(np.swapaxes(W.reshape(*W.shape[:2], nq * ns, nd), -1, -2),
                                     Nl.reshape(nq * ns, nd))
-                rows.append(np.repeat(dofs, nd, axis=-1).ravel())
-                cols.append(np.tile(dofs, (1, 1, nd)).ravel())
-                vals.append(Be.ravel())
-                np.add.at(b[key], dofs.ravel(), (rc * W.sum(axis=(2, 3))).ravel())
+                blocks.append((dofs, Be))
+                parts[key][0].append(dofs.ravel())
+                parts[key][1].append((rc * W.sum(axis=(2, 3))).ravel())
                 self._edges[name].append((dofs, Nl, q_out, q_in))
-        Bm = sp.csr_matrix((np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))),
-                           shape=(self.n_dof, self.n_dof))
-        return Bm, b
+        b = {key: np.bincount(np.concatenate(d), weights=np.concatenate(v), minlength=self.n_dof)
+             if d else np.zeros(self.n_dof) for key, (d, v) in parts.items()}
+        b["hole"] = self._b_hole
+        return blocks, b
 
     # ------------------------------------------------------------------ solve
     def solve(self, T_inlet_c: float) -> CrossFilmSolution:

@@ -39,7 +39,9 @@ class SparseFactor:
     pivot : SuperLU's diagonal pivot threshold (0: always the diagonal, for SPD matrices; a small
         value such as 0.1 keeps the order for a non-symmetric, diagonally strong matrix).
 
-    single : (with ``perm``) factorise in single precision and solve by iterative refinement in
+    ordered : ``A`` is already in its elimination order (SuperLU's natural order; ``perm`` is
+        then ignored): no permuted copy is made.
+    single : (with ``perm`` or ``ordered``) factorise in single precision and solve by iterative refinement in
         double precision (x ← x + LU₃₂⁻¹(b − A x) until ‖b − A x‖ ≤ ``REFINE_RTOL`` ‖b‖, at most
         ``REFINE_STEPS`` steps): the double-precision solution at about 0.6× the factorisation time where
         cond(A) ≪ 1/ε₃₂ ≈ 10⁷ (the cross-film film–pad systems: 3–4 steps). Where the refinement
@@ -47,7 +49,8 @@ class SparseFactor:
         on (logged; ``fallbacks`` counts them).
 
     ``factor_seconds`` and ``solve_seconds`` are for callers that record the CPU cost of the
-    factorisation and of one back-substitution (0 and 1 until set).
+    factorisation and of one back-substitution (of the block of right-hand sides they solve
+    together; 0 and 1 until set).
     """
 
     #: relative residual of the refined single-precision solves
@@ -56,24 +59,26 @@ class SparseFactor:
     REFINE_STEPS = 8
 
     def __init__(self, A: sp.spmatrix, perm: np.ndarray | None = None, pivot: float = 0.0,
-                 single: bool = False) -> None:
-        A = sp.csc_matrix(A)
+                 single: bool = False, ordered: bool = False) -> None:
+        A = A if sp.isspmatrix_csc(A) else sp.csc_matrix(A)
         self.n = A.shape[0]
         self.factor_seconds, self.solve_seconds = 0.0, 1.0
         self.fallbacks = 0
-        self._pivot, self._A = pivot, None
-        if single and perm is None:
+        self._pivot, self._A, self._perm = pivot, None, None
+        if single and perm is None and not ordered:
             raise ValueError("a single-precision factorisation needs an elimination order (perm)")
-        if perm is None:
-            self._perm = None
+        if perm is None and not ordered:
             self._lu = sla.splu(A, permc_spec="MMD_AT_PLUS_A", diag_pivot_thresh=pivot,
                                 options=dict(SymmetricMode=True))
         else:
-            perm = np.asarray(perm)
-            if perm.shape != (self.n,):
-                raise ValueError(f"perm has shape {perm.shape}, expected ({self.n},)")
-            self._perm = perm
-            Ap = A[perm][:, perm].tocsc()
+            if ordered:
+                Ap = A
+            else:
+                perm = np.asarray(perm)
+                if perm.shape != (self.n,):
+                    raise ValueError(f"perm has shape {perm.shape}, expected ({self.n},)")
+                self._perm = perm
+                Ap = A[perm][:, perm].tocsc()
             if single:
                 self._A = Ap.tocsr()                  # for the residuals, in the LU's order
             self._lu = sla.splu(Ap.astype(np.float32) if single else Ap, permc_spec="NATURAL",
@@ -88,7 +93,7 @@ class SparseFactor:
         """Solve A x = b for one (n,) or several (n, k) right-hand sides."""
         b = np.asarray(b, dtype=float)
         if self._perm is None:
-            return self._lu.solve(b)
+            return self._lu.solve(b) if self._A is None else self._refine(b)
         x = np.empty_like(b)
         bp = np.ascontiguousarray(b[self._perm])
         x[self._perm] = self._lu.solve(bp) if self._A is None else self._refine(bp)
@@ -207,3 +212,88 @@ class RecyclingSolver:
                                        else self._V[:, :0], x])
             self._W = np.column_stack([self._W[:, -(self.max_basis - 1):] if self.max_basis > 1
                                        else self._W[:, :0], b])
+
+
+def block_gmres(A, B: np.ndarray, X0: np.ndarray, precondition, rtol: float, maxiter: int,
+                predict_from: int = 3) -> tuple[np.ndarray, int, bool]:
+    """GMRES for several right-hand sides in lockstep, right-preconditioned, without restart.
+
+    Each column of ``B`` (n, k) has its own Krylov space and least-squares problem, but every
+    iteration applies ``precondition`` (a callable on (n, k) blocks, e.g. :meth:`SparseFactor.solve`)
+    to the k new directions at once: a sparse LU's back-substitution of a block costs about half of
+    k single ones. The preconditioned directions are kept (flexible GMRES), so an inexact
+    preconditioner (a single-precision LU) is allowed. Right preconditioning makes the monitored
+    residual the true one, ‖b − A x‖; a column counts as solved at ‖b − A x‖ ≤ ``rtol`` ‖b‖, and the
+    result's residuals are recomputed before they are accepted.
+
+    Parameters
+    ----------
+    A : (n, n) sparse matrix (anything with ``@`` on (n, k) arrays).
+    B, X0 : (n, k) right-hand sides and initial guesses.
+    precondition : x ↦ M⁻¹ x for (n, k) arrays, M ≈ A.
+    rtol : relative residual of each column.
+    maxiter : largest number of iterations.
+    predict_from : from this iteration on, stop early (not converged) when the residual's
+        geometric decrease over the last two iterations would need more than ``maxiter``
+        iterations (the caller then solves another way); 0 never.
+
+    Returns
+    -------
+    X : (n, k) solutions (the best iterate where not converged).
+    iterations : iterations made (preconditioner applications).
+    converged : whether every column reached ``rtol``.
+    """
+    B = np.asarray(B, dtype=float)
+    n, k = B.shape
+    X = np.array(X0, dtype=float, copy=True)
+    target = rtol * np.linalg.norm(B, axis=0)
+    zero = target == 0.0
+    X[:, zero] = 0.0
+    R = B - A @ X
+    beta = np.linalg.norm(R, axis=0)
+    active = beta > target
+    if not active.any():
+        return X, 0, True
+    V = np.zeros((maxiter + 1, n, k))
+    Z = np.zeros((maxiter, n, k))
+    H = np.zeros((k, maxiter + 1, maxiter))
+    V[0] = R / np.where(beta > 0.0, beta, 1.0)
+    steps = np.zeros(k, dtype=np.int64)              # the iteration at which a column stopped
+    history = [beta.copy()]
+    j = 0
+    for j in range(1, maxiter + 1):
+        Zj = np.asarray(precondition(V[j - 1])).reshape(n, k)
+        Z[j - 1] = Zj
+        W = A @ Zj
+        for _ in range(2):                           # classical Gram–Schmidt, twice
+            h = np.einsum("jnk,nk->jk", V[:j], W)
+            W -= np.einsum("jnk,jk->nk", V[:j], h)
+            H[:, :j, j - 1] += h.T
+        hn = np.linalg.norm(W, axis=0)
+        H[:, j, j - 1] = hn
+        V[j] = np.where(active & (hn > 0.0), W / np.where(hn > 0.0, hn, 1.0), 0.0)
+        res = history[-1].copy()
+        for c in np.flatnonzero(active):
+            e = np.zeros(j + 1)
+            e[0] = beta[c]
+            y = np.linalg.lstsq(H[c, :j + 1, :j], e, rcond=None)[0]
+            res[c] = np.linalg.norm(H[c, :j + 1, :j] @ y - e)
+        history.append(res)
+        steps[active] = j
+        active &= (res > target) & (hn > 0.0)
+        if not active.any():
+            break
+        if predict_from and j >= max(predict_from, 2):
+            rate = (np.log(res[active]) - np.log(history[-3][active])) / 2.0
+            need = np.where(rate < 0.0, np.log(target[active] / res[active]) / np.minimum(rate, -1e-300),
+                            np.inf)
+            if np.any(j + need > maxiter + 0.5):
+                break
+    for c in np.flatnonzero(steps):
+        m = steps[c]
+        e = np.zeros(m + 1)
+        e[0] = beta[c]
+        y = np.linalg.lstsq(H[c, :m + 1, :m], e, rcond=None)[0]
+        X[:, c] += Z[:m, :, c].T @ y
+    converged = bool(np.all(np.linalg.norm(B - A @ X, axis=0) <= target * (1.0 + 1e-6)))
+    return X, j, converged
