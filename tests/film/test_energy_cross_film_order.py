@@ -13,7 +13,11 @@ References and tolerances:
    to the round-off of the stiff pad's reactions (measured 3e-6, asserted 1e-5).
 3. Thickness average: the rule's weights integrate polynomials of the element order exactly.
 4. Reuse: GMRES preconditioned by another viscosity's factorisation reaches the fresh
-   factorisation's unit responses to its tolerance (1e-10 relative: asserted 1e-7 K).
+   factorisation's unit responses to its tolerance (relative residual 1e-10 of each load, about
+   1e-8 of the solution's size here: measured 4e-7 K, asserted 1.5e-6 K, ~2.5e-8 of the 60 K
+   field); with the forcing term (a start 1.5 K off, an early outer iteration's update) it stops at
+   1e-4 of its start's residual, whose error is of that order of the update (measured 0.8e-4 of it,
+   asserted 5e-4).
 """
 
 import numpy as np
@@ -76,6 +80,10 @@ def test_couette_between_isothermal_walls():
     assert abs(s.energy_residual()) < 1e-5
 
 
+class _Exact(CrossFilmEnergy):
+    KRYLOV_FORCING = 0.0        # every solve to KRYLOV_RTOL
+
+
 def test_reused_factorisation_gives_the_fresh_solution():
     m, holes, h = _pad(30, 8, True, True)
     p, p_raw = _reynolds(m, h, holes, 40e5)
@@ -86,9 +94,15 @@ def test_reused_factorisation_gives_the_fresh_solution():
     new_mu = MU * np.exp(-0.01 * np.linspace(0.0, 5.0, m.n_nodes))     # a warmer film (5 %)
     fresh = CrossFilmEnergy(m, h, p, new_mu, U, OIL, inj, p_injection=p_raw, layers=2, order=2,
                             T_journal_c=60.0)
-    reused = CrossFilmEnergy(m, h, p, new_mu, U, OIL, inj, p_injection=p_raw, layers=2, order=2,
+    reused = _Exact(m, h, p, new_mu, U, OIL, inj, p_injection=p_raw, layers=2, order=2,
+                    T_journal_c=60.0, reuse=old)
+    forced = CrossFilmEnergy(m, h, p, new_mu, U, OIL, inj, p_injection=p_raw, layers=2, order=2,
                              T_journal_c=60.0, reuse=old)
-    assert fresh.krylov_iterations == 0 and reused.krylov_iterations > 0
-    a, b = fresh.solve(55.0), reused.solve(55.0)
-    np.testing.assert_allclose(b.T_levels, a.T_levels, atol=1e-7)
-    assert b.heat_to_journal == pytest.approx(a.heat_to_journal, rel=1e-6, abs=1e-9)
+    assert fresh.krylov_iterations == 0 and reused.krylov_iterations > forced.krylov_iterations > 0
+    a, b, c = fresh.solve(55.0), reused.solve(55.0), forced.solve(55.0)
+    np.testing.assert_allclose(b.T_levels, a.T_levels, atol=1.5e-6)
+    assert b.heat_to_journal == pytest.approx(a.heat_to_journal, rel=1e-8)
+    update = np.max(np.abs(a.T_levels - old.solve(55.0).T_levels))
+    assert update > 1.0
+    assert np.max(np.abs(c.T_levels - a.T_levels)) < 5.0 * CrossFilmEnergy.KRYLOV_FORCING * update
+    assert c.heat_to_journal == pytest.approx(a.heat_to_journal, rel=1e-6)

@@ -39,6 +39,14 @@ def _pairs(dofs: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return rows.ravel(), cols.ravel()
 
 
+def _compressed(where: np.ndarray, major: np.ndarray, minor: np.ndarray, n_major: int):
+    """The entries ``where`` of a matrix sorted into a compressed (CSR/CSC) layout by their
+    ``major`` index then their ``minor`` index (both indexed by entry): (order, indices, indptr)."""
+    o = where[np.lexsort((minor[where], major[where]))]
+    indptr = np.concatenate([[0], np.cumsum(np.bincount(major[o], minlength=n_major))])
+    return o, minor[o].astype(np.int32), indptr.astype(np.int32)
+
+
 class CrossFilmPattern:
     """Fixed sparsity and numbering of one pad's cross-film system (module docstring).
 
@@ -104,19 +112,13 @@ class CrossFilmPattern:
         fpos[self.fixed] = np.arange(self.fixed.size)
         nf, nx = self.free.size, self.fixed.size
         ff = np.flatnonzero((pos[r] >= 0) & (pos[c] >= 0))
-        o = np.lexsort((pos[r[ff]], pos[c[ff]]))            # CSC: by column, then row
-        self._ff = ff[o]
-        self._ff_indices = pos[r[self._ff]].astype(np.int32)
-        self._ff_indptr = np.concatenate(
-            [[0], np.cumsum(np.bincount(pos[c[self._ff]], minlength=nf))]).astype(np.int32)
         fd = np.flatnonzero((pos[r] >= 0) & (fpos[c] >= 0))
-        o = np.lexsort((fpos[c[fd]], pos[r[fd]]))            # CSR: by row, then column
-        self._fd = fd[o]
-        self._fd_indices = fpos[c[self._fd]].astype(np.int32)
-        self._fd_indptr = np.concatenate(
-            [[0], np.cumsum(np.bincount(pos[r[self._fd]], minlength=nf))]).astype(np.int32)
-        self.shape_ff, self.shape_fd = (nf, nf), (nf, nx)
-        self.ordered = pad is not None
+        # (positions in the whole matrix's data, indices, indptr) of the blocks: the free–free
+        # block as CSC (for SuperLU) and as CSR (for products), the free–fixed block as CSR
+        self._blocks = {"ff_csc": _compressed(ff, pos[c], pos[r], nf),
+                        "ff_csr": _compressed(ff, pos[r], pos[c], nf),
+                        "fd_csr": _compressed(fd, pos[r], fpos[c], nf)}
+        self._shapes = {"ff_csc": (nf, nf), "ff_csr": (nf, nf), "fd_csr": (nf, nx)}
 
     def _elimination_order(self, pad, n: int, M: int, is_fixed: np.ndarray) -> np.ndarray:
         """Free unknowns in elimination order. With a coupled pad: each pad node in the pad grid's
@@ -144,18 +146,22 @@ class CrossFilmPattern:
                 v[self.fixed_sets[nm]] = 1.0
         return v[self.fixed]
 
-    def assemble(self, values: np.ndarray) -> tuple[sp.csr_matrix, sp.csc_matrix, sp.csr_matrix]:
-        """The whole matrix (CSR), its free–free block (CSC, free unknowns in elimination order)
-        and its free–fixed block (CSR) from the element matrices' entries ``values`` (the blocks'
-        matrices raveled and concatenated in order), the pad's conduction added."""
+    def assemble(self, values: np.ndarray) -> dict[str, sp.spmatrix]:
+        """The matrices from the element matrices' entries ``values`` (the blocks' matrices raveled
+        and concatenated in order), the pad's conduction added: ``K`` the whole matrix (CSR),
+        ``ff_csc`` and ``ff_csr`` its free–free block (free unknowns in elimination order),
+        ``fd_csr`` its free–fixed block."""
+        if values.size != self._slot.size:
+            raise ValueError(f"{values.size} element-matrix entries for a pattern of {self._slot.size}")
         data = np.bincount(self._slot, weights=values, minlength=self._pad_data.size) + self._pad_data
-        K = sp.csr_matrix((data, self._indices, self._indptr), shape=(self.n_tot, self.n_tot))
-        Kff = sp.csc_matrix((data[self._ff], self._ff_indices, self._ff_indptr), shape=self.shape_ff)
-        Kfd = sp.csr_matrix((data[self._fd], self._fd_indices, self._fd_indptr), shape=self.shape_fd)
-        for A in (K, Kff, Kfd):
+        out = {"K": sp.csr_matrix((data, self._indices, self._indptr), shape=(self.n_tot, self.n_tot))}
+        for name, (where, indices, indptr) in self._blocks.items():
+            fmt = sp.csc_matrix if name.endswith("csc") else sp.csr_matrix
+            out[name] = fmt((data[where], indices, indptr), shape=self._shapes[name])
+        for A in out.values():
             A.has_sorted_indices = True
             A.has_canonical_format = True
-        return K, Kff, Kfd
+        return out
 
 
 def cross_film_pattern(geometry: dict, rule_key: tuple, pad, build) -> CrossFilmPattern:
@@ -204,16 +210,17 @@ def recycled_guess(A, B: np.ndarray, history: list[np.ndarray]) -> np.ndarray:
     return S @ coef
 
 
-def unit_responses(Kff: sp.csc_matrix, rhs: dict[str, np.ndarray], pattern: CrossFilmPattern,
+def unit_responses(Kff: sp.spmatrix, rhs: dict[str, np.ndarray], pattern: CrossFilmPattern,
                    factorise, previous: UnitResponses | None, *, rtol: float, maxiter: int,
-                   share: float, keep: int) -> UnitResponses:
-    """K_ff X = B for the loads ``rhs`` (name → (n_free,) vector).
+                   share: float, keep: int, forcing: float = 0.0) -> UnitResponses:
+    """K_ff X = B for the loads ``rhs`` (name → (n_free,) vector); ``Kff`` for the products (CSR).
 
     With ``previous`` (the same pad's earlier problem on the same ``pattern`` with the same loads):
     GMRES on all loads in lockstep, preconditioned by its LU and started from the least-residual
     combination of its ``history``, with a budget of ``share`` × (factorisation time / block
     back-substitution time) iterations (at most ``maxiter``; at least 4 or not tried); accepted at
-    the relative residual ``rtol`` of each load. Otherwise, or when GMRES does not converge (or
+    the relative residual ``rtol`` of each load, or at ``forcing`` times its initial residual where
+    that is larger (:func:`tpjb.pad.linalg.block_gmres`). Otherwise, or when GMRES does not converge (or
     will not, by its rate) within the budget, ``factorise()`` (a :class:`SparseFactor` of K_ff)
     and one block back-substitution, both timed for the next decision. ``keep`` solution blocks
     are carried on.
@@ -226,7 +233,7 @@ def unit_responses(Kff: sp.csc_matrix, rhs: dict[str, np.ndarray], pattern: Cros
         budget = min(int(maxiter), int(share * lu.factor_seconds / lu.solve_seconds))
         if budget >= 4:
             X0 = recycled_guess(Kff, B, previous.history)
-            X, its, ok = block_gmres(Kff, B, X0, lu.solve, rtol, budget)
+            X, its, ok = block_gmres(Kff, B, X0, lu.solve, rtol, budget, forcing=forcing)
             if ok:
                 return UnitResponses(keys, X, lu, pattern, (previous.history + [X])[-keep:], its)
     t0 = time.process_time()

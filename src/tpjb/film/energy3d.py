@@ -51,6 +51,23 @@ from tpjb.mesh.film import FilmMesh
 from tpjb.pad.linalg import SparseFactor
 
 
+_SAMPLERS: dict[tuple[int, int], tuple] = {}
+
+
+def _samplers(source: FilmMesh, conn: np.ndarray, xq: np.ndarray) -> tuple:
+    """:func:`field_samplers` of ``source`` at the points ``xq`` of the elements ``conn`` — an array
+    of the cached mesh quadrature data, whose identity stands for its points (so an outer iteration
+    does not hash them again; the entries hold both objects, the last 64 kept)."""
+    key = (id(source), id(conn))
+    hit = _SAMPLERS.get(key)
+    if hit is None or hit[0] is not source or hit[1] is not conn:
+        hit = (source, conn, field_samplers(source, xq.reshape(-1, 2)))
+        if len(_SAMPLERS) >= 64:
+            _SAMPLERS.pop(next(iter(_SAMPLERS)))
+        _SAMPLERS[key] = hit
+    return hit[2]
+
+
 def _padded(v: np.ndarray, n: int) -> np.ndarray:
     """``v`` extended by zeros to length ``n``."""
     return np.concatenate([v, np.zeros(n - v.size)])
@@ -161,6 +178,10 @@ class CrossFilmEnergy:
     KRYLOV_SHARE = 0.5
     #: earlier outer iterations' solutions of a pad kept for the GMRES start
     KRYLOV_HISTORY = 3
+    #: GMRES stops where it has reduced the residual of its start by this factor, if that is above
+    #: ``KRYLOV_RTOL`` (an early outer iteration, whose update is large: its error is then ~1e-4 of
+    #: the update, which the outer iteration removes; the late iterations are solved to ``KRYLOV_RTOL``)
+    KRYLOV_FORCING = 1e-4
     #: with a coupled pad, factorise in single precision and refine in double
     #: (:class:`tpjb.pad.linalg.SparseFactor` ``single``; 0.6–0.7× the factorisation time on the
     #: paper mesh, the double-precision solution to 1e-9 K, but each solve costs 3 back-substitutions,
@@ -214,7 +235,8 @@ class CrossFilmEnergy:
         pattern = cross_film_pattern(geo, rule_key, pad, lambda: CrossFilmPattern(
             n, M + 1, [d for d, _ in blocks], pad))
         self.n_tot = n_tot = pattern.n_tot
-        K, Kff, Kfd = pattern.assemble(np.concatenate([v.ravel() for _, v in blocks]))
+        mats = pattern.assemble(np.concatenate([v.ravel() for _, v in blocks]))
+        K, Kfd = mats["K"], mats["fd_csr"]
         f = np.bincount(np.concatenate([d.ravel() for d, _ in loads]),
                         weights=np.concatenate([v.ravel() for _, v in loads]), minlength=n_tot)
         self._b = {key: _padded(v, n_tot) for key, v in self._b.items()}
@@ -234,12 +256,13 @@ class CrossFilmEnergy:
                "journal": -(Kfd @ unit("journal"))}
         if T_ambient_c is None:      # ambient = inlet temperature: one unit load for both
             rhs["leading"] = rhs["leading"] + rhs.pop("other")
-        self._x = unit_responses(Kff, rhs, pattern, lambda: self._factorise(Kff),
+        self._x = unit_responses(mats["ff_csr"], rhs, pattern, lambda: self._factorise(mats["ff_csc"]),
                                  getattr(reuse, "_x", None), rtol=self.KRYLOV_RTOL,
                                  maxiter=self.KRYLOV_MAXITER, share=self.KRYLOV_SHARE,
-                                 keep=self.KRYLOV_HISTORY)
+                                 keep=self.KRYLOV_HISTORY, forcing=self.KRYLOV_FORCING)
         self._free, self._fixed, self._fixed_sets = free, fixed, pattern.fixed_sets
         self._unit, self._T_back = unit, T_back
+        self._slope = None
 
     @property
     def _lu(self) -> SparseFactor:
@@ -291,9 +314,11 @@ class CrossFilmEnergy:
             return (he @ N.T, gh[..., 0], gp[..., 0], gp[..., 1], np.exp(self.log_mu[conn] @ N.T),
                     self.p_inj[conn] @ N.T)
         shape = xq.shape[:-1]
-        A, Ay, Az = field_samplers(self._src, xq.reshape(-1, 2))
-        return tuple(v.reshape(shape) for v in (A @ self.h, Ay @ self.h, Ay @ self.p, Az @ self.p,
-                                                np.exp(A @ self.log_mu), A @ self.p_inj))
+        A, Ay, Az = _samplers(self._src, conn, xq)
+        v = A @ np.column_stack([self.h, self.log_mu, self.p_inj])
+        vy = Ay @ np.column_stack([self.h, self.p])
+        return tuple(a.reshape(shape) for a in (v[:, 0], vy[:, 0], vy[:, 1], Az @ self.p,
+                                                np.exp(v[:, 1]), v[:, 2]))
 
     def _group_system(self, g: dict, pr: dict):
         """Element matrices (ne, layers, nd, nd) and loads (ne, layers, nd) of one quadrature group,
@@ -442,11 +467,17 @@ class CrossFilmEnergy:
         if self.pad is not None:                      # heat leaving through Robin faces
             Tp = T[self._gmap]
             q_p += float(np.sum(self._robin_K @ Tp - self._robin_f))
-        Tj1 = np.zeros(self.n_tot)
-        Tj1[fs["journal"]] = 1.0
-        Tj1[self._free] = x["journal"]
-        slope = float(-(self.K @ Tj1)[fs["journal"]].sum())
-        return self._post(T, float(T_inlet_c), T_amb, q_j, slope, q_p)
+        return self._post(T, float(T_inlet_c), T_amb, q_j, self._journal_slope(), q_p)
+
+    def _journal_slope(self) -> float:
+        """d(heat into the journal)/dT_j [W/K] (independent of the inlet temperature)."""
+        if self._slope is None:
+            fs = self._fixed_sets
+            Tj1 = np.zeros(self.n_tot)
+            Tj1[fs["journal"]] = 1.0
+            Tj1[self._free] = self._x["journal"]
+            self._slope = float(-(self.K @ Tj1)[fs["journal"]].sum())
+        return self._slope
 
     def _post(self, T, T_inlet_c, T_amb, q_j, slope, q_p) -> CrossFilmSolution:
         n, M, rc = self.mesh.n_nodes, self.M, self.oil.rho_cp

@@ -215,16 +215,17 @@ class RecyclingSolver:
 
 
 def block_gmres(A, B: np.ndarray, X0: np.ndarray, precondition, rtol: float, maxiter: int,
-                predict_from: int = 3) -> tuple[np.ndarray, int, bool]:
+                predict_from: int = 3, forcing: float = 0.0) -> tuple[np.ndarray, int, bool]:
     """GMRES for several right-hand sides in lockstep, right-preconditioned, without restart.
 
-    Each column of ``B`` (n, k) has its own Krylov space and least-squares problem, but every
-    iteration applies ``precondition`` (a callable on (n, k) blocks, e.g. :meth:`SparseFactor.solve`)
-    to the k new directions at once: a sparse LU's back-substitution of a block costs about half of
-    k single ones. The preconditioned directions are kept (flexible GMRES), so an inexact
-    preconditioner (a single-precision LU) is allowed. Right preconditioning makes the monitored
-    residual the true one, ‖b − A x‖; a column counts as solved at ‖b − A x‖ ≤ ``rtol`` ‖b‖, and the
-    result's residuals are recomputed before they are accepted.
+    Each column of ``B`` (n, k) has its own Krylov space and least-squares problem (Givens
+    rotations), but every iteration applies ``precondition`` (a callable on (n, k) blocks, e.g.
+    :meth:`SparseFactor.solve`) to the k new directions at once: a sparse LU's back-substitution of
+    a block costs about half of k single ones. The preconditioned directions are kept (flexible
+    GMRES), so an inexact preconditioner (a single-precision LU) is allowed. Right preconditioning
+    makes the monitored residual the true one, ‖b − A x‖; a column counts as solved at
+    ‖b − A x‖ ≤ max(``rtol`` ‖b‖, ``forcing`` ‖b − A x₀‖), and the result's residuals are recomputed
+    before they are accepted.
 
     Parameters
     ----------
@@ -236,6 +237,9 @@ def block_gmres(A, B: np.ndarray, X0: np.ndarray, precondition, rtol: float, max
     predict_from : from this iteration on, stop early (not converged) when the residual's
         geometric decrease over the last two iterations would need more than ``maxiter``
         iterations (the caller then solves another way); 0 never.
+    forcing : the reduction of the initial residual that suffices where it is above ``rtol`` ‖b‖
+        (an inexact-Newton forcing term for an outer iteration whose update is still large; 0:
+        always ``rtol``).
 
     Returns
     -------
@@ -246,38 +250,48 @@ def block_gmres(A, B: np.ndarray, X0: np.ndarray, precondition, rtol: float, max
     B = np.asarray(B, dtype=float)
     n, k = B.shape
     X = np.array(X0, dtype=float, copy=True)
-    target = rtol * np.linalg.norm(B, axis=0)
-    zero = target == 0.0
-    X[:, zero] = 0.0
+    bnorm = np.linalg.norm(B, axis=0)
+    X[:, bnorm == 0.0] = 0.0
     R = B - A @ X
     beta = np.linalg.norm(R, axis=0)
+    target = np.maximum(rtol * bnorm, forcing * beta)
     active = beta > target
     if not active.any():
         return X, 0, True
-    V = np.zeros((maxiter + 1, n, k))
-    Z = np.zeros((maxiter, n, k))
-    H = np.zeros((k, maxiter + 1, maxiter))
-    V[0] = R / np.where(beta > 0.0, beta, 1.0)
+    # the Krylov vectors as (k, n) rows: one contiguous vector per right-hand side for the products
+    # (k sparse products of a vector are faster than one of an (n, k) block), and V[j].T in the
+    # column-major layout of the LU's block solve
+    V = np.zeros((maxiter + 1, k, n))
+    Z = np.zeros((maxiter, k, n))
+    H = np.zeros((maxiter + 1, maxiter, k))          # rotated to upper triangular as it grows
+    cs, sn = np.zeros((maxiter, k)), np.zeros((maxiter, k))
+    g = np.zeros((maxiter + 1, k))                   # rotated β e₁
+    g[0] = beta
+    V[0] = (R / np.where(beta > 0.0, beta, 1.0)).T
     steps = np.zeros(k, dtype=np.int64)              # the iteration at which a column stopped
-    history = [beta.copy()]
+    history = [beta]
     j = 0
     for j in range(1, maxiter + 1):
-        Zj = np.asarray(precondition(V[j - 1])).reshape(n, k)
-        Z[j - 1] = Zj
-        W = A @ Zj
+        c = j - 1                                    # the new column of H
+        Z[c] = np.asarray(precondition(V[c].T)).reshape(n, k).T
+        W = np.stack([A @ z for z in Z[c]])
         for _ in range(2):                           # classical Gram–Schmidt, twice
-            h = np.einsum("jnk,nk->jk", V[:j], W)
-            W -= np.einsum("jnk,jk->nk", V[:j], h)
-            H[:, :j, j - 1] += h.T
-        hn = np.linalg.norm(W, axis=0)
-        H[:, j, j - 1] = hn
-        V[j] = np.where(active & (hn > 0.0), W / np.where(hn > 0.0, hn, 1.0), 0.0)
-        res = history[-1].copy()
-        for c in np.flatnonzero(active):
-            e = np.zeros(j + 1)
-            e[0] = beta[c]
-            y = np.linalg.lstsq(H[c, :j + 1, :j], e, rcond=None)[0]
-            res[c] = np.linalg.norm(H[c, :j + 1, :j] @ y - e)
+            h = np.einsum("jkn,kn->jk", V[:j], W)
+            W -= np.einsum("jkn,jk->kn", V[:j], h)
+            H[:j, c] += h
+        hn = np.linalg.norm(W, axis=1)
+        H[j, c] = hn
+        keep = active & (hn > 0.0)
+        V[j] = np.where(keep[:, None], W / np.where(hn > 0.0, hn, 1.0)[:, None], 0.0)
+        for i in range(c):                           # earlier rotations on the new column
+            a, b = H[i, c].copy(), H[i + 1, c].copy()
+            H[i, c], H[i + 1, c] = cs[i] * a + sn[i] * b, -sn[i] * a + cs[i] * b
+        rho = np.hypot(H[c, c], H[j, c])
+        safe = np.where(rho > 0.0, rho, 1.0)
+        cs[c], sn[c] = np.where(rho > 0.0, H[c, c] / safe, 1.0), np.where(rho > 0.0, H[j, c] / safe, 0.0)
+        H[c, c], H[j, c] = rho, 0.0
+        g[j], g[c] = -sn[c] * g[c], cs[c] * g[c]
+        res = np.where(active, np.abs(g[j]), history[-1])
         history.append(res)
         steps[active] = j
         active &= (res > target) & (hn > 0.0)
@@ -289,11 +303,9 @@ def block_gmres(A, B: np.ndarray, X0: np.ndarray, precondition, rtol: float, max
                             np.inf)
             if np.any(j + need > maxiter + 0.5):
                 break
-    for c in np.flatnonzero(steps):
-        m = steps[c]
-        e = np.zeros(m + 1)
-        e[0] = beta[c]
-        y = np.linalg.lstsq(H[c, :m + 1, :m], e, rcond=None)[0]
-        X[:, c] += Z[:m, :, c].T @ y
+    for col in np.flatnonzero(steps):
+        m = steps[col]
+        y = np.linalg.solve(np.triu(H[:m, :m, col]), g[:m, col])
+        X[:, col] += y @ Z[:m, col]
     converged = bool(np.all(np.linalg.norm(B - A @ X, axis=0) <= target * (1.0 + 1e-6)))
     return X, j, converged
