@@ -233,14 +233,18 @@ def unit_responses(Kff: sp.spmatrix, rhs: dict[str, np.ndarray], pattern: CrossF
         budget = min(int(maxiter), int(share * lu.factor_seconds / lu.solve_seconds))
         if budget >= 4:
             X0 = recycled_guess(Kff, B, previous.history)
-            X, its, ok = block_gmres(Kff, B, X0, lu.solve, rtol, budget, forcing=forcing)
+            X, its, ok = block_gmres(Kff, B, X0, lu.precondition, rtol, budget, forcing=forcing)
             if ok:
                 return UnitResponses(keys, X, lu, pattern, (previous.history + [X])[-keep:], its)
     t0 = time.process_time()
     lu = factorise()
     t1 = time.process_time()
-    X = np.asarray(lu.solve(B)).reshape(B.shape)
+    its, ok = 1, False
+    if lu.single:       # single-precision factors: GMRES corrects their rounding (2–3 iterations)
+        X, its, ok = block_gmres(Kff, B, np.zeros_like(B), lu.precondition, rtol, 8)
+    if not ok:
+        X = np.asarray(lu.solve(B)).reshape(B.shape)
     lu.factor_seconds = t1 - t0
-    lu.solve_seconds = max(time.process_time() - t1, 1e-6)
+    lu.solve_seconds = max((time.process_time() - t1) / max(its, 1), 1e-6)
     history = previous.history if usable else []
     return UnitResponses(keys, X, lu, pattern, (history + [X])[-keep:], 0)

@@ -39,6 +39,7 @@ pad backs is part of the constant load).
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -114,6 +115,12 @@ class CrossFilmRule:
         for e, (_, w, Le, _) in enumerate(self.points):
             self.weights[self.element_levels[e]] += w @ Le
         self.spacing = he / q
+
+
+@functools.lru_cache(maxsize=16)
+def _cross_film_rule(layers: int, order: int) -> CrossFilmRule:
+    """The rule of ``layers`` elements of ``order`` (built once; read-only)."""
+    return CrossFilmRule(layers, order)
 
 
 def _lagrange(nodes: np.ndarray, x: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -194,7 +201,7 @@ class CrossFilmEnergy:
                  p_injection: np.ndarray | None = None, hole_subcells: int = 4,
                  T_ambient_c: float | None = None, reuse: CrossFilmEnergy | None = None,
                  fields_mesh: FilmMesh | None = None) -> None:
-        self.rule = CrossFilmRule(int(layers), int(order))
+        self.rule = _cross_film_rule(int(layers), int(order))
         self._src = mesh if fields_mesh is None else fields_mesh
         n = self._src.n_nodes
         self.mesh, self.oil, self.U, self.M = mesh, oil, float(U), self.rule.n_levels - 1
@@ -435,7 +442,7 @@ class CrossFilmEnergy:
                 Nl = np.einsum("qa,si->qsia", Ne, Ls).reshape(nq, ns, -1)   # (nq, ns, nd)
                 nd = Nl.shape[-1]
                 dofs = self._layer_dofs(conn)                                # (ne, L, nd)
-                W = np.moveaxis(q_in, 2, 1)[..., None] * Nl                  # (ne, L, nq, ns, nd)
+                W = q_in.transpose(0, 2, 1, 3)[..., None] * Nl               # (ne, L, nq, ns, nd)
                 Be = rc * np.matmul(np.swapaxes(W.reshape(*W.shape[:2], nq * ns, nd), -1, -2),
                                     Nl.reshape(nq * ns, nd))
                 blocks.append((dofs, Be))

@@ -99,6 +99,25 @@ class SparseFactor:
         x[self._perm] = self._lu.solve(bp) if self._A is None else self._refine(bp)
         return x
 
+    @property
+    def single(self) -> bool:
+        """Whether the factors are in single precision (not replaced by a double-precision LU)."""
+        return self._A is not None
+
+    def precondition(self, b: np.ndarray) -> np.ndarray:
+        """The factors' own back-substitution in their precision, without refinement: for a
+        (flexible) Krylov method that corrects its error; :meth:`solve` for double-precision factors."""
+        if self._A is None:
+            return self.solve(b)
+        b = np.asarray(b, dtype=float)
+        bp = b if self._perm is None else b[self._perm]
+        y = self._lu.solve(np.asarray(bp, dtype=np.float32)).astype(float)
+        if self._perm is None:
+            return y
+        x = np.empty_like(y)
+        x[self._perm] = y
+        return x
+
     def _refine(self, b: np.ndarray) -> np.ndarray:
         """Iterative refinement of the single-precision solution in double precision (permuted
         order); the double-precision factorisation replaces the single one where it stalls."""
