@@ -3,10 +3,11 @@
 Two steps:
 
 ``capture``: one cross-film ETHD solve on the paper mesh (9000 rpm / 40 bar by default) with a hook on
-:meth:`tpjb.film.energy3d.CrossFilmEnergy._unit_responses` that saves, for the pads of one mid-loop
-outer iteration, the free block ``K_ff``, the four unit right-hand sides, the previous outer
-iteration's solutions (warm starts) and the structure (film nodes, levels, pad unknowns, in-plane
-node coordinates) to ``/tmp/xfilm-<call>.npz``; the solve is stopped once they are saved.
+:func:`tpjb.film.cross_film_system.unit_responses` that saves, for the pads of one mid-loop
+outer iteration, the free block ``K_ff`` (its unknowns in the production elimination order), the
+unit right-hand sides, the previous outer iteration's solutions (warm starts) and the structure
+(film nodes, levels, pad unknowns, in-plane node coordinates) to ``/tmp/xfilm-<call>.npz``; the
+solve is stopped once they are saved.
 
 ``compare``: on those systems, CPU time (setup, solve of the four loads), iterations and the max
 abs error [K] against the direct solution of the direct factorisation and of the Krylov variants.
@@ -52,32 +53,37 @@ def capture(args) -> None:
     bearing = replace(bearing, thermal=replace(bearing.thermal, film_walls="cross_film"))
     n_pads = bearing.pads.count
     first = args.iteration * n_pads
-    orig = energy3d.CrossFilmEnergy._unit_responses
-    calls = [0]
+    orig, orig_init = energy3d.unit_responses, energy3d.CrossFilmEnergy.__init__
+    calls, current = [0], {}
 
-    def hook(self, Kff, free, rhs, reuse):
+    def init(self, *a, **kw):             # the problem whose unit loads are being solved
+        current["e"] = self
+        orig_init(self, *a, **kw)
+
+    def hook(Kff, rhs, pattern, factorise, previous, **kw):
         k = calls[0]
         calls[0] += 1
-        out = orig(self, Kff, free, rhs, reuse)
+        out = orig(Kff, rhs, pattern, factorise, previous, **kw)
         if first <= k < first + n_pads:
-            m = self.mesh
-            x0 = {f"x0_{key}": (reuse._x[key] if reuse is not None else np.zeros_like(b))
+            e = current["e"]
+            x0 = {f"x0_{key}": (previous[key] if previous is not None else np.zeros_like(b))
                   for key, b in rhs.items()}
-            Kc = sp.csr_matrix(Kff)
+            Kc = sp.csr_matrix(Kff)           # free unknowns already in the elimination order
             np.savez(f"/tmp/xfilm-{k - first}.npz", data=Kc.data, indices=Kc.indices,
-                     indptr=Kc.indptr, shape=Kc.shape, free=free, n_nodes=m.n_nodes, M=self.M,
-                     n_dof=self.n_dof, nodes=m.nodes, U=self.U,
-                     injected=self.injection is not None,
-                     perm=getattr(self._lu, "_perm", None) if self._lu._perm is not None else -1,
+                     indptr=Kc.indptr, shape=Kc.shape, free=pattern.free, n_nodes=e.mesh.n_nodes,
+                     M=e.M, n_dof=e.n_dof, nodes=e.mesh.nodes, U=e.U,
+                     injected=e.injection is not None,
+                     perm=np.arange(Kc.shape[0]) if pattern.gmap is not None else -1,
                      **{f"b_{key}": b for key, b in rhs.items()}, **x0,
-                     **{f"x_{key}": v for key, v in out.items()})
+                     **{f"x_{key}": out[key] for key in rhs})
             print(f"saved pad call {k} (pad {k - first}), n = {Kc.shape[0]}, nnz = {Kc.nnz}, "
-                  f"injection: {self.injection is not None}", flush=True)
+                  f"injection: {e.injection is not None}", flush=True)
             if k == first + n_pads - 1:
                 raise _Captured
         return out
 
-    energy3d.CrossFilmEnergy._unit_responses = hook
+    energy3d.CrossFilmEnergy.__init__ = init
+    energy3d.unit_responses = hook
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", StarvationWarning)
         try:
