@@ -8,8 +8,9 @@ the unit loads, reusing an earlier outer iteration's factorisation.
   dissection, each film column after its pad-face node), the CSR pattern of the whole matrix with
   the map from the element matrices' entries into it, the free–free block's CSC pattern in the
   elimination order, and the pad's conduction entries. An outer iteration then only computes the
-  element values and scatters them (:meth:`CrossFilmPattern.assemble`). Cached on the identity
-  of the mesh's quadrature data, the rule and the pad (:func:`cross_film_pattern`).
+  element values and scatters them (:meth:`CrossFilmPattern.assemble`, then
+  :meth:`~CrossFilmPattern.matrix` for each block it needs). Cached on the identity of the mesh's
+  quadrature data, the rule and the pad (:func:`cross_film_pattern`).
 * :func:`unit_responses` — K_ff X = B for the 3–4 unit loads at once: GMRES in lockstep
   (:func:`tpjb.pad.linalg.block_gmres`) preconditioned by the previous outer iteration's LU and
   started from the least-residual combination of that pad's earlier solutions, where that costs
@@ -63,8 +64,8 @@ class CrossFilmPattern:
         n, M = int(n_nodes), int(n_levels) - 1
         self.n_dof = n * (M + 1)
         fixed_sets = {"journal": np.arange(n)}
-        rows, cols = zip(*(_pairs(d) for d in blocks))
-        rows, cols = list(rows), list(cols)
+        pairs = [_pairs(d) for d in blocks]
+        rows, cols = [r for r, _ in pairs], [c for _, c in pairs]
         n_film_entries = sum(r.size for r in rows)
         n_tot = self.n_dof
         self.gmap = None
@@ -146,22 +147,26 @@ class CrossFilmPattern:
                 v[self.fixed_sets[nm]] = 1.0
         return v[self.fixed]
 
-    def assemble(self, values: np.ndarray) -> dict[str, sp.spmatrix]:
-        """The matrices from the element matrices' entries ``values`` (the blocks' matrices raveled
-        and concatenated in order), the pad's conduction added: ``K`` the whole matrix (CSR),
-        ``ff_csc`` and ``ff_csr`` its free–free block (free unknowns in elimination order),
-        ``fd_csr`` its free–fixed block."""
+    def assemble(self, values: np.ndarray) -> np.ndarray:
+        """The whole matrix's CSR data from the element matrices' entries ``values`` (the blocks'
+        matrices raveled and concatenated in order), the pad's conduction added."""
         if values.size != self._slot.size:
             raise ValueError(f"{values.size} element-matrix entries for a pattern of {self._slot.size}")
-        data = np.bincount(self._slot, weights=values, minlength=self._pad_data.size) + self._pad_data
-        out = {"K": sp.csr_matrix((data, self._indices, self._indptr), shape=(self.n_tot, self.n_tot))}
-        for name, (where, indices, indptr) in self._blocks.items():
-            fmt = sp.csc_matrix if name.endswith("csc") else sp.csr_matrix
-            out[name] = fmt((data[where], indices, indptr), shape=self._shapes[name])
-        for A in out.values():
-            A.has_sorted_indices = True
-            A.has_canonical_format = True
-        return out
+        return np.bincount(self._slot, weights=values, minlength=self._pad_data.size) + self._pad_data
+
+    def matrix(self, data: np.ndarray, block: str = "K") -> sp.spmatrix:
+        """A matrix of the data of :meth:`assemble`: ``K`` the whole matrix (CSR), ``ff_csc`` and
+        ``ff_csr`` its free–free block (free unknowns in elimination order), ``fd_csr`` its
+        free–fixed block."""
+        if block == "K":
+            A = sp.csr_matrix((data, self._indices, self._indptr), shape=(self.n_tot, self.n_tot))
+        else:
+            where, indices, indptr = self._blocks[block]
+            fmt = sp.csc_matrix if block.endswith("csc") else sp.csr_matrix
+            A = fmt((data[where], indices, indptr), shape=self._shapes[block])
+        A.has_sorted_indices = True
+        A.has_canonical_format = True
+        return A
 
 
 def cross_film_pattern(geometry: dict, rule_key: tuple, pad, build) -> CrossFilmPattern:

@@ -45,12 +45,11 @@ from dataclasses import dataclass, field
 import numpy as np
 import scipy.sparse as sp
 
-from tpjb.film.energy import BoundaryFlow, EnergySolution, Injection, OilThermal, _as_nodal, _mesh_geometry
 from tpjb.film.cross_film_system import CrossFilmPattern, cross_film_pattern, unit_responses
+from tpjb.film.energy import BoundaryFlow, EnergySolution, Injection, OilThermal, _as_nodal, _mesh_geometry
 from tpjb.film.energy.geometry import field_samplers
 from tpjb.mesh.film import FilmMesh
 from tpjb.pad.linalg import SparseFactor
-
 
 _SAMPLERS: dict[tuple[int, int], tuple] = {}
 
@@ -242,8 +241,8 @@ class CrossFilmEnergy:
         pattern = cross_film_pattern(geo, rule_key, pad, lambda: CrossFilmPattern(
             n, M + 1, [d for d, _ in blocks], pad))
         self.n_tot = n_tot = pattern.n_tot
-        mats = pattern.assemble(np.concatenate([v.ravel() for _, v in blocks]))
-        K, Kfd = mats["K"], mats["fd_csr"]
+        data = pattern.assemble(np.concatenate([v.ravel() for _, v in blocks]))
+        K, Kfd = pattern.matrix(data), pattern.matrix(data, "fd_csr")
         f = np.bincount(np.concatenate([d.ravel() for d, _ in loads]),
                         weights=np.concatenate([v.ravel() for _, v in loads]), minlength=n_tot)
         self._b = {key: _padded(v, n_tot) for key, v in self._b.items()}
@@ -263,7 +262,8 @@ class CrossFilmEnergy:
                "journal": -(Kfd @ unit("journal"))}
         if T_ambient_c is None:      # ambient = inlet temperature: one unit load for both
             rhs["leading"] = rhs["leading"] + rhs.pop("other")
-        self._x = unit_responses(mats["ff_csr"], rhs, pattern, lambda: self._factorise(mats["ff_csc"]),
+        self._x = unit_responses(pattern.matrix(data, "ff_csr"), rhs, pattern,
+                                 lambda: self._factorise(pattern.matrix(data, "ff_csc")),
                                  getattr(reuse, "_x", None), rtol=self.KRYLOV_RTOL,
                                  maxiter=self.KRYLOV_MAXITER, share=self.KRYLOV_SHARE,
                                  keep=self.KRYLOV_HISTORY, forcing=self.KRYLOV_FORCING)
