@@ -18,12 +18,10 @@ import logging
 import numpy as np
 import pytest
 import scipy.sparse as sp
-from test_energy_pad import D0, L0, MU, MU_INJ, OIL, U, _pad, _reynolds
+from test_cross_film_system import coupled_case
+from test_energy_pad import MU, OIL, U
 
-from tpjb.film.energy import Injection
 from tpjb.film.energy3d import CrossFilmEnergy
-from tpjb.mesh.pad import build_pad_mesh
-from tpjb.pad import PadConduction
 from tpjb.pad.linalg import SparseFactor
 
 
@@ -32,13 +30,7 @@ class _SinglePrecision(CrossFilmEnergy):
 
 
 def test_single_precision_lu_gives_the_double_precision_solution_on_an_injected_pad():
-    m, holes, h = _pad(20, 6, True, True)
-    p, p_raw = _reynolds(m, h, holes, 40e5)
-    inj = Injection(holes, D0, L0, 40e5, MU_INJ, 50.0)
-    pm = build_pad_mesh(m, pad_clearance=121e-6, assembled_clearance=102e-6, thickness=10.312e-3,
-                        n_radial=2)
-    cond = PadConduction(pm, 45.0, dirichlet=("leading", "back"))
-    kw = dict(p_injection=p_raw, layers=8, T_journal_c=60.0, pad=cond, T_back_c=50.0)
+    m, h, p, inj, _, kw = coupled_case()
     single = _SinglePrecision(m, h, p, MU, U, OIL, inj, **kw)
     double = CrossFilmEnergy(m, h, p, MU, U, OIL, inj, **kw)          # the default
     assert single._lu.fallbacks == 0 and single._lu._A is not None     # refined, not replaced

@@ -38,7 +38,9 @@ from tpjb.pad import PadConduction
 from tpjb.pad.linalg import SparseFactor, block_gmres
 
 
-def _coupled_case():
+def coupled_case():
+    """The loaded, injected test pad (40 bar) and its Hex20 pad with the paper's leading and back
+    faces: mesh, h, p, injection, pad conduction and the problem's keywords."""
     m, holes, h = _pad(20, 6, True, True)
     p, p_raw = _reynolds(m, h, holes, 40e5)
     inj = Injection(holes, D0, L0, 40e5, MU_INJ, 50.0)
@@ -69,7 +71,7 @@ def _coo_matrix(e: CrossFilmEnergy, inj) -> sp.csr_matrix:
 
 
 def test_coupled_problem_equals_the_direct_sparse_solve_of_its_coo_assembly():
-    m, h, p, inj, cond, kw = _coupled_case()
+    m, h, p, inj, cond, kw = coupled_case()
     e = CrossFilmEnergy(m, h, p, MU, U, OIL, inj, **kw)
     K = _coo_matrix(e, inj)
     T_in = 55.0
@@ -97,7 +99,7 @@ def test_coupled_problem_equals_the_direct_sparse_solve_of_its_coo_assembly():
 
 
 def test_pattern_is_built_once_per_mesh_rule_and_pad():
-    m, h, p, inj, cond, kw = _coupled_case()
+    m, h, p, inj, cond, kw = coupled_case()
     a = CrossFilmEnergy(m, h, p, MU, U, OIL, inj, **kw)
     b = CrossFilmEnergy(m, h, p, 1.1 * MU, U, OIL, inj, **kw, reuse=a)
     c = CrossFilmEnergy(m, 1.05 * h, p, MU, U, OIL, inj, **kw)          # another pad's film

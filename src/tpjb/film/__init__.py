@@ -1,2 +1,3 @@
 """The oil film: modified Reynolds equation (``reynolds``), injection holes (``injection``), energy
-equation (``energy``), viscosity law (``viscosity``) and groove mixing (``mixing``)."""
+equation (``energy``; resolved across the film in ``energy3d``, whose sparse system and unit-load
+solves are ``cross_film_system``), viscosity law (``viscosity``) and groove mixing (``mixing``)."""

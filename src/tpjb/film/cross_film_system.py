@@ -29,7 +29,7 @@ from tpjb.mesh.pad import nested_dissection
 from tpjb.pad.linalg import SparseFactor, block_gmres
 
 _PATTERNS: dict[tuple, CrossFilmPattern] = {}
-_CACHE_SIZE = 8
+_CACHE_SIZE = 4
 
 
 def _pairs(dofs: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -172,7 +172,7 @@ class CrossFilmPattern:
 def cross_film_pattern(geometry: dict, rule_key: tuple, pad, build) -> CrossFilmPattern:
     """The pattern for the mesh quadrature data ``geometry`` (the cached dict of
     :func:`tpjb.film.energy.geometry.mesh_geometry`), the cross-film rule ``rule_key`` and ``pad``,
-    made by ``build()`` on a miss (the last 8 kept; the entries hold the geometry and the pad, so
+    made by ``build()`` on a miss (the last 4 kept; the entries hold the geometry and the pad, so
     their identities stay valid)."""
     key = (id(geometry), rule_key, id(pad))
     hit = _PATTERNS.get(key)
