@@ -31,10 +31,11 @@ Discretisation: the Q8 film mesh times ``layers`` linear elements across (16-nod
 SUPG along the full velocity (u, w, dξ/dt = ω) with
 τ = [(2|a|/h̃)² + (2|ω|/Δξ)² + (4κ/(hΔξ)²)²]^(−1/2) (the cross-film conduction limits τ where the
 velocity vanishes, at the pad face), 3 × 3 × 2 Gauss points (composite rules in hole elements, as
-the averaged equation). The inlet, ambient and journal temperatures enter linearly, so
-one factorisation serves the mixing iteration and the journal balance (superposition of four
-back-substitutions, three where the ambient is the inlet temperature; the supply temperature on the
-pad backs is part of the constant load).
+the averaged equation). The inlet, ambient and journal temperatures enter linearly, so one solve
+of four unit loads (three where the ambient is the inlet temperature; the supply temperature on
+the pad backs is part of the constant load) serves the mixing iteration and the journal balance by
+superposition; the sparse system and those solves (fixed pattern, elimination order, the previous
+outer iteration's factorisation reused by GMRES) are :mod:`tpjb.film.cross_film_system`'s.
 """
 
 from __future__ import annotations
