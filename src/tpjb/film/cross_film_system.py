@@ -26,7 +26,7 @@ import numpy as np
 import scipy.sparse as sp
 
 from tpjb.mesh.pad import nested_dissection
-from tpjb.pad.linalg import SparseFactor, block_gmres
+from tpjb.pad.linalg import SparseFactor, block_gmres, columns_product
 
 _PATTERNS: dict[tuple, CrossFilmPattern] = {}
 _CACHE_SIZE = 4
@@ -211,7 +211,7 @@ def recycled_guess(A, B: np.ndarray, history: list[np.ndarray]) -> np.ndarray:
     ‖B − A X‖ for each column of B (a Galerkin-free least-squares fit: m matrix–vector products and an
     (n, m) least-squares problem, m the vectors kept)."""
     S = np.hstack(history)
-    coef = np.linalg.lstsq(A @ S, B, rcond=1e-12)[0]
+    coef = np.linalg.lstsq(columns_product(A, S), B, rcond=1e-12)[0]
     return S @ coef
 
 

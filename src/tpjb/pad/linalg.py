@@ -233,6 +233,13 @@ class RecyclingSolver:
                                        else self._W[:, :0], b])
 
 
+def columns_product(A, X: np.ndarray) -> np.ndarray:
+    """A X for an (n, k) block, one sparse product per column (SciPy's CSR product of a block is
+    slower than k products of contiguous vectors)."""
+    X = np.asarray(X, dtype=float)
+    return np.stack([A @ np.ascontiguousarray(x) for x in X.T], axis=1)
+
+
 def block_gmres(A, B: np.ndarray, X0: np.ndarray, precondition, rtol: float, maxiter: int,
                 predict_from: int = 3, forcing: float = 0.0) -> tuple[np.ndarray, int, bool]:
     """GMRES for several right-hand sides in lockstep, right-preconditioned, without restart.
@@ -271,7 +278,7 @@ def block_gmres(A, B: np.ndarray, X0: np.ndarray, precondition, rtol: float, max
     X = np.array(X0, dtype=float, copy=True)
     bnorm = np.linalg.norm(B, axis=0)
     X[:, bnorm == 0.0] = 0.0
-    R = B - A @ X
+    R = B - columns_product(A, X)
     beta = np.linalg.norm(R, axis=0)
     target = np.maximum(rtol * bnorm, forcing * beta)
     active = beta > target
@@ -326,5 +333,5 @@ def block_gmres(A, B: np.ndarray, X0: np.ndarray, precondition, rtol: float, max
         m = steps[col]
         y = np.linalg.solve(np.triu(H[:m, :m, col]), g[:m, col])
         X[:, col] += y @ Z[:m, col]
-    converged = bool(np.all(np.linalg.norm(B - A @ X, axis=0) <= target * (1.0 + 1e-6)))
+    converged = bool(np.all(np.linalg.norm(B - columns_product(A, X), axis=0) <= target * (1.0 + 1e-6)))
     return X, j, converged
