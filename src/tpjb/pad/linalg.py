@@ -39,7 +39,9 @@ class SparseFactor:
     pivot : SuperLU's diagonal pivot threshold (0: always the diagonal, for SPD matrices; a small
         value such as 0.1 keeps the order for a non-symmetric, diagonally strong matrix).
 
-    single : (with ``perm``) factorise in single precision and solve by iterative refinement in
+    ordered : ``A`` is already in its elimination order (SuperLU's natural order; ``perm`` is
+        then ignored): no permuted copy is made.
+    single : (with ``perm`` or ``ordered``) factorise in single precision and solve by iterative refinement in
         double precision (x ← x + LU₃₂⁻¹(b − A x) until ‖b − A x‖ ≤ ``REFINE_RTOL`` ‖b‖, at most
         ``REFINE_STEPS`` steps): the double-precision solution at about 0.6× the factorisation time where
         cond(A) ≪ 1/ε₃₂ ≈ 10⁷ (the cross-film film–pad systems: 3–4 steps). Where the refinement
@@ -47,7 +49,8 @@ class SparseFactor:
         on (logged; ``fallbacks`` counts them).
 
     ``factor_seconds`` and ``solve_seconds`` are for callers that record the CPU cost of the
-    factorisation and of one back-substitution (0 and 1 until set).
+    factorisation and of one back-substitution (of the block of right-hand sides they solve
+    together; 0 and 1 until set).
     """
 
     #: relative residual of the refined single-precision solves
@@ -56,24 +59,26 @@ class SparseFactor:
     REFINE_STEPS = 8
 
     def __init__(self, A: sp.spmatrix, perm: np.ndarray | None = None, pivot: float = 0.0,
-                 single: bool = False) -> None:
-        A = sp.csc_matrix(A)
+                 single: bool = False, ordered: bool = False) -> None:
+        A = A if sp.isspmatrix_csc(A) else sp.csc_matrix(A)
         self.n = A.shape[0]
         self.factor_seconds, self.solve_seconds = 0.0, 1.0
         self.fallbacks = 0
-        self._pivot, self._A = pivot, None
-        if single and perm is None:
+        self._pivot, self._A, self._perm = pivot, None, None
+        if single and perm is None and not ordered:
             raise ValueError("a single-precision factorisation needs an elimination order (perm)")
-        if perm is None:
-            self._perm = None
+        if perm is None and not ordered:
             self._lu = sla.splu(A, permc_spec="MMD_AT_PLUS_A", diag_pivot_thresh=pivot,
                                 options=dict(SymmetricMode=True))
         else:
-            perm = np.asarray(perm)
-            if perm.shape != (self.n,):
-                raise ValueError(f"perm has shape {perm.shape}, expected ({self.n},)")
-            self._perm = perm
-            Ap = A[perm][:, perm].tocsc()
+            if ordered:
+                Ap = A
+            else:
+                perm = np.asarray(perm)
+                if perm.shape != (self.n,):
+                    raise ValueError(f"perm has shape {perm.shape}, expected ({self.n},)")
+                self._perm = perm
+                Ap = A[perm][:, perm].tocsc()
             if single:
                 self._A = Ap.tocsr()                  # for the residuals, in the LU's order
             self._lu = sla.splu(Ap.astype(np.float32) if single else Ap, permc_spec="NATURAL",
@@ -88,10 +93,29 @@ class SparseFactor:
         """Solve A x = b for one (n,) or several (n, k) right-hand sides."""
         b = np.asarray(b, dtype=float)
         if self._perm is None:
-            return self._lu.solve(b)
+            return self._lu.solve(b) if self._A is None else self._refine(b)
         x = np.empty_like(b)
         bp = np.ascontiguousarray(b[self._perm])
         x[self._perm] = self._lu.solve(bp) if self._A is None else self._refine(bp)
+        return x
+
+    @property
+    def single(self) -> bool:
+        """Whether the factors are in single precision (not replaced by a double-precision LU)."""
+        return self._A is not None
+
+    def precondition(self, b: np.ndarray) -> np.ndarray:
+        """The factors' own back-substitution in their precision, without refinement: for a
+        (flexible) Krylov method that corrects its error; :meth:`solve` for double-precision factors."""
+        if self._A is None:
+            return self.solve(b)
+        b = np.asarray(b, dtype=float)
+        bp = b if self._perm is None else b[self._perm]
+        y = self._lu.solve(np.asarray(bp, dtype=np.float32)).astype(float)
+        if self._perm is None:
+            return y
+        x = np.empty_like(y)
+        x[self._perm] = y
         return x
 
     def _refine(self, b: np.ndarray) -> np.ndarray:
@@ -207,3 +231,107 @@ class RecyclingSolver:
                                        else self._V[:, :0], x])
             self._W = np.column_stack([self._W[:, -(self.max_basis - 1):] if self.max_basis > 1
                                        else self._W[:, :0], b])
+
+
+def columns_product(A, X: np.ndarray) -> np.ndarray:
+    """A X for an (n, k) block, one sparse product per column (SciPy's CSR product of a block is
+    slower than k products of contiguous vectors)."""
+    X = np.asarray(X, dtype=float)
+    return np.stack([A @ np.ascontiguousarray(x) for x in X.T], axis=1)
+
+
+def block_gmres(A, B: np.ndarray, X0: np.ndarray, precondition, rtol: float, maxiter: int,
+                predict_from: int = 3, forcing: float = 0.0) -> tuple[np.ndarray, int, bool]:
+    """GMRES for several right-hand sides in lockstep, right-preconditioned, without restart.
+
+    Each column of ``B`` (n, k) has its own Krylov space and least-squares problem (Givens
+    rotations), but every iteration applies ``precondition`` (a callable on (n, k) blocks, e.g.
+    :meth:`SparseFactor.solve`) to the k new directions at once: a sparse LU's back-substitution of
+    a block costs about half of k single ones. The preconditioned directions are kept (flexible
+    GMRES), so an inexact preconditioner (a single-precision LU) is allowed. Right preconditioning
+    makes the monitored residual the true one, ‖b − A x‖; a column counts as solved at
+    ‖b − A x‖ ≤ max(``rtol`` ‖b‖, ``forcing`` ‖b − A x₀‖), and the result's residuals are recomputed
+    before they are accepted.
+
+    Parameters
+    ----------
+    A : (n, n) sparse matrix (anything with ``@`` on (n, k) arrays).
+    B, X0 : (n, k) right-hand sides and initial guesses.
+    precondition : x ↦ M⁻¹ x for (n, k) arrays, M ≈ A.
+    rtol : relative residual of each column.
+    maxiter : largest number of iterations.
+    predict_from : from this iteration on, stop early (not converged) when the residual's
+        geometric decrease over the last two iterations would need more than ``maxiter``
+        iterations (the caller then solves another way); 0 never.
+    forcing : the reduction of the initial residual that suffices where it is above ``rtol`` ‖b‖
+        (an inexact-Newton forcing term for an outer iteration whose update is still large; 0:
+        always ``rtol``).
+
+    Returns
+    -------
+    X : (n, k) solutions (the best iterate where not converged).
+    iterations : iterations made (preconditioner applications).
+    converged : whether every column reached ``rtol``.
+    """
+    B = np.asarray(B, dtype=float)
+    n, k = B.shape
+    X = np.array(X0, dtype=float, copy=True)
+    bnorm = np.linalg.norm(B, axis=0)
+    X[:, bnorm == 0.0] = 0.0
+    R = B - columns_product(A, X)
+    beta = np.linalg.norm(R, axis=0)
+    target = np.maximum(rtol * bnorm, forcing * beta)
+    active = beta > target
+    if not active.any():
+        return X, 0, True
+    # the Krylov vectors as (k, n) rows: one contiguous vector per right-hand side for the products
+    # (k sparse products of a vector are faster than one of an (n, k) block), and V[j].T in the
+    # column-major layout of the LU's block solve
+    V = np.zeros((maxiter + 1, k, n))
+    Z = np.zeros((maxiter, k, n))
+    H = np.zeros((maxiter + 1, maxiter, k))          # rotated to upper triangular as it grows
+    cs, sn = np.zeros((maxiter, k)), np.zeros((maxiter, k))
+    g = np.zeros((maxiter + 1, k))                   # rotated β e₁
+    g[0] = beta
+    V[0] = (R / np.where(beta > 0.0, beta, 1.0)).T
+    steps = np.zeros(k, dtype=np.int64)              # the iteration at which a column stopped
+    history = [beta]
+    j = 0
+    for j in range(1, maxiter + 1):
+        c = j - 1                                    # the new column of H
+        Z[c] = np.asarray(precondition(V[c].T)).reshape(n, k).T
+        W = np.stack([A @ z for z in Z[c]])
+        for _ in range(2):                           # classical Gram–Schmidt, twice
+            h = np.einsum("jkn,kn->jk", V[:j], W)
+            W -= np.einsum("jkn,jk->kn", V[:j], h)
+            H[:j, c] += h
+        hn = np.linalg.norm(W, axis=1)
+        H[j, c] = hn
+        keep = active & (hn > 0.0)
+        V[j] = np.where(keep[:, None], W / np.where(hn > 0.0, hn, 1.0)[:, None], 0.0)
+        for i in range(c):                           # earlier rotations on the new column
+            a, b = H[i, c].copy(), H[i + 1, c].copy()
+            H[i, c], H[i + 1, c] = cs[i] * a + sn[i] * b, -sn[i] * a + cs[i] * b
+        rho = np.hypot(H[c, c], H[j, c])
+        safe = np.where(rho > 0.0, rho, 1.0)
+        cs[c], sn[c] = np.where(rho > 0.0, H[c, c] / safe, 1.0), np.where(rho > 0.0, H[j, c] / safe, 0.0)
+        H[c, c], H[j, c] = rho, 0.0
+        g[j], g[c] = -sn[c] * g[c], cs[c] * g[c]
+        res = np.where(active, np.abs(g[j]), history[-1])
+        history.append(res)
+        steps[active] = j
+        active &= (res > target) & (hn > 0.0)
+        if not active.any():
+            break
+        if predict_from and j >= max(predict_from, 2):
+            rate = (np.log(res[active]) - np.log(history[-3][active])) / 2.0
+            need = np.where(rate < 0.0, np.log(target[active] / res[active]) / np.minimum(rate, -1e-300),
+                            np.inf)
+            if np.any(j + need > maxiter + 0.5):
+                break
+    for col in np.flatnonzero(steps):
+        m = steps[col]
+        y = np.linalg.solve(np.triu(H[:m, :m, col]), g[:m, col])
+        X[:, col] += y @ Z[:m, col]
+    converged = bool(np.all(np.linalg.norm(B - columns_product(A, X), axis=0) <= target * (1.0 + 1e-6)))
+    return X, j, converged
