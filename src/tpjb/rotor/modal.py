@@ -33,11 +33,13 @@ forward and mixed ones kept (a mixed mode is excited by unbalance through its fo
 
 from __future__ import annotations
 
+import warnings
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
 import numpy as np
 import scipy.linalg as sla
+from scipy.sparse.linalg import ArpackError
 
 from tpjb.coefficients import BearingCoefficients
 from tpjb.rotor.bearings import two_by_two
@@ -53,6 +55,13 @@ DEGENERATE_RTOL = 1e-5
 #: Damping ratio above which a 1× crossing is not a critical speed in the API 617 sense: its
 #: amplification factor 1/(2ζ) is below 2.5 (critically damped).
 API_MAX_DAMPING_RATIO = 0.2
+#: First-order size (2 × coordinates) from which :func:`damped_modes` (``method="auto"``) solves for
+#: the eigenvalues of smallest |λ| (ARPACK) instead of all of them (LAPACK); below it dense is faster.
+NEAREST_FROM = 160
+#: Radius of the disc of eigenvalues ARPACK must fill, in units of the highest damped frequency kept.
+COMPLETE_RADIUS = 2.5
+#: Smallest pivot of the LU of K, relative to the largest, below which K counts as singular.
+SINGULAR_RTOL = 1e-13
 
 
 def whirl_of(forward_fraction: float) -> str:
@@ -119,13 +128,18 @@ def eigen_nearest(sm: SystemMatrices, k: int) -> tuple[np.ndarray, np.ndarray]:
 
     Shift-invert at σ = 0 of the pencil ``A z = λ B z``: ``(A⁻¹B) z = z/λ``, applied with one LU
     factorisation of K per speed (``A⁻¹B v = [−K⁻¹(M v₂ + (C + ΩG) v₁); v₁]``), so it works for a
-    singular M. Needs a non-singular K (the rotor on its bearings).
+    singular M. Needs a non-singular K (the rotor on its bearings): ``LinAlgError`` otherwise.
     """
     from scipy.sparse.linalg import LinearOperator, eigs
 
     n = sm.M.shape[0]
     Ct = sm.C + sm.omega * sm.G
-    lu = sla.lu_factor(sm.K, check_finite=False)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", sla.LinAlgWarning)     # singular K: told below
+        lu = sla.lu_factor(sm.K, check_finite=False)
+    pivots = np.abs(np.diag(lu[0]))
+    if not pivots.min() > SINGULAR_RTOL * pivots.max():
+        raise np.linalg.LinAlgError("K is singular (a free rotor?): no shift-invert at 0")
 
     def op(v: np.ndarray) -> np.ndarray:
         v = np.asarray(v).ravel()
@@ -142,7 +156,7 @@ def eigen_nearest(sm: SystemMatrices, k: int) -> tuple[np.ndarray, np.ndarray]:
 
 def damped_modes(sm: SystemMatrices, n_modes: int | None = 8, min_rotor_fraction: float = 0.5,
                  min_frequency_hz: float = 1e-3, max_frequency_hz: float | None = None,
-                 method: str = "dense") -> Modes:
+                 method: str = "auto") -> Modes:
     """Rotor modes of the assembled system at its speed (see module docstring).
 
     Parameters
@@ -152,27 +166,68 @@ def damped_modes(sm: SystemMatrices, n_modes: int | None = 8, min_rotor_fraction
         pair the limit would split (so one more); None: all
     min_rotor_fraction : drop modes with less of their kinetic-energy norm in the rotor
     min_frequency_hz, max_frequency_hz : band of damped frequencies kept [Hz]
-    method : ``"dense"`` (all eigenvalues, LAPACK) or ``"arpack"`` (:func:`eigen_nearest`: the
-        eigenvalues of smallest |λ|, as many as needed for ``n_modes`` rotor modes; fast for big
-        models; a very heavily damped mode whose |λ| exceeds that of the n-th mode kept can be
-        missed where the dense method would list it by its lower damped frequency)
+    method : ``"dense"`` (all eigenvalues, LAPACK), ``"arpack"`` (:func:`eigen_nearest`: the
+        eigenvalues of smallest |λ|, as many as the modes kept need, see below) or ``"auto"``
+        (ARPACK for a first-order size of :data:`NEAREST_FROM` or more when ``n_modes`` or
+        ``max_frequency_hz`` bounds the modes kept, else dense). ARPACK finds every eigenvalue
+        inside a disc |λ| ≤ R, R grown until it is :data:`COMPLETE_RADIUS` times the highest damped
+        frequency kept: the modes kept are the dense method's unless one with a lower damped
+        frequency is damped beyond ζ = √(1 − 1/COMPLETE_RADIUS²) ≈ 0.92 (outside the disc).
     """
-    if method == "arpack" and n_modes is not None:
-        k = 2 * n_modes + 12
-        while True:
-            lam, V = eigen_nearest(sm, k)
-            found = np.count_nonzero(lam.imag > 2 * np.pi * min_frequency_hz)
-            if found >= n_modes + 4 or k >= 2 * sm.M.shape[0] - 2:
-                break
-            k *= 2
-    elif method in ("dense", "arpack"):
-        lam, V = eigen(sm)
-    else:
-        raise ValueError(f"method must be 'dense' or 'arpack', got {method!r}")
+    if method not in ("auto", "dense", "arpack"):
+        raise ValueError(f"method must be 'auto', 'dense' or 'arpack', got {method!r}")
+    bounded = n_modes is not None or max_frequency_hz is not None
+    if method == "auto":
+        method = "arpack" if bounded and 2 * sm.M.shape[0] >= NEAREST_FROM else "dense"
+    if method == "arpack" and bounded:
+        return _nearest_modes(sm, n_modes, min_rotor_fraction, min_frequency_hz, max_frequency_hz)
+    lam, V = eigen(sm)
+    return modes_from_eigen(sm, *_band(lam, V, min_frequency_hz, max_frequency_hz), n_modes,
+                            min_rotor_fraction)
+
+
+def _band(lam: np.ndarray, V: np.ndarray, min_frequency_hz: float,
+          max_frequency_hz: float | None) -> tuple[np.ndarray, np.ndarray]:
+    """The eigenpairs with damped frequencies in the band (min, max] [Hz]."""
     keep = lam.imag > 2 * np.pi * min_frequency_hz
     if max_frequency_hz is not None:
         keep &= lam.imag <= 2 * np.pi * max_frequency_hz
-    return modes_from_eigen(sm, lam[keep], V[:, keep], n_modes, min_rotor_fraction)
+    return lam[keep], V[:, keep]
+
+
+def _nearest_modes(sm: SystemMatrices, n_modes: int | None, min_rotor_fraction: float,
+                   min_frequency_hz: float, max_frequency_hz: float | None) -> Modes:
+    """:func:`damped_modes` from the eigenvalues of smallest |λ|, as many as make the disc they fill
+    :data:`COMPLETE_RADIUS` times the highest damped frequency kept (dense when that is nearly all)."""
+    n2 = 2 * sm.M.shape[0]
+    k = 5 * (n_modes or 8) + 12
+    w_max = np.inf if max_frequency_hz is None else 2 * np.pi * max_frequency_hz
+    while k < n2 - 2:
+        try:
+            lam, V = eigen_nearest(sm, k)
+        except (np.linalg.LinAlgError, ArpackError):
+            break
+        md = modes_from_eigen(sm, *_band(lam, V, min_frequency_hz, max_frequency_hz), n_modes,
+                              min_rotor_fraction)
+        full = n_modes is not None and len(md) >= n_modes
+        top = min(float(md.eigenvalues.imag.max()), w_max) if full else w_max
+        if np.abs(lam).max() >= COMPLETE_RADIUS * top:
+            return md
+        k *= 2
+    lam, V = eigen(sm)
+    return modes_from_eigen(sm, *_band(lam, V, min_frequency_hz, max_frequency_hz), n_modes,
+                            min_rotor_fraction)
+
+
+def truncate(md: Modes, n_modes: int) -> Modes:
+    """The first ``n_modes`` of ``md`` without splitting a near-degenerate cluster: the modes
+    :func:`damped_modes` keeps with ``n_modes`` when ``md`` came from it with more."""
+    k = _whole_clusters(np.sort(md.frequencies_hz), n_modes)
+    return Modes(speed_rpm=md.speed_rpm, eigenvalues=md.eigenvalues[:k],
+                 frequencies_hz=md.frequencies_hz[:k], damping_ratios=md.damping_ratios[:k],
+                 log_decrements=md.log_decrements[:k], whirl=md.whirl[:k],
+                 forward_fraction=md.forward_fraction[:k], shapes=md.shapes[:k],
+                 rotor_fraction=md.rotor_fraction[:k])
 
 
 def modes_from_eigen(sm: SystemMatrices, lam: np.ndarray, V: np.ndarray, n_modes: int | None = 8,
@@ -373,7 +428,7 @@ def track(modes: Sequence[Modes], n_modes: int, frequency_weight: float = 1.0) -
 
 def campbell(system: RotorSystem, speeds_rpm: Sequence[float], p_inj_bar: float = 0.0,
              n_modes: int = 8, *, reduced: bool = False, spare: int = 4,
-             extra: Sequence[tuple[int, BearingCoefficients]] = (), method: str = "dense") -> Campbell:
+             extra: Sequence[tuple[int, BearingCoefficients]] = (), method: str = "auto") -> Campbell:
     """Campbell diagram: damped modes at each speed with the bearings evaluated there.
 
     ``spare`` extra candidate modes per speed let the tracker follow modes that change order.
@@ -498,4 +553,5 @@ def level_one(system: RotorSystem, speed_rpm: float, node: int, q_n_m: Sequence[
 
 __all__ = ["Modes", "Campbell", "Critical", "whirl_of", "forward_fraction", "WHIRL_BAND",
            "API_MAX_DAMPING_RATIO", "StabilityMap", "LevelOneMap", "eigen", "damped_modes", "track",
-           "campbell", "stability_map", "level_one", "cross_coupling", "crossing", "RPM", "eigen_nearest"]
+           "campbell", "stability_map", "level_one", "cross_coupling", "crossing", "RPM", "eigen_nearest",
+           "truncate", "NEAREST_FROM", "COMPLETE_RADIUS"]
