@@ -1,75 +1,50 @@
-# Rotor studies on the bearings' coefficients, one job per injection pressure {kpa}.
+# Rotor studies on the bearings' coefficients: one job per injection pressure {kpa} (and the passive
+# baseline) writes its Campbell diagram, stability map and unbalance response.
 
 
-rule rotor_campbell:
-    """Damped natural frequencies and log decrements against speed (Campbell diagram)."""
+def case_outputs(case):
+    """The three studies' files of one bearing case (``pinj~{kpa}`` or ``passive``), NetCDF and figure."""
+    caption = "../report/rotor.rst" if case != "passive" else "../report/rotor_cases.rst"
+    label = "{kpa}" if case != "passive" else "no holes"
+    out = {}
+    for kind, sub in (("campbell", "Campbell diagram"), ("stability", "stability map"),
+                      ("unbalance", "unbalance response")):
+        out[f"{kind}_nc"] = f"{RESULTS}/rotor/{kind}_{case}.nc"
+        out[f"{kind}_fig"] = report(f"{RESULTS}/rotor/{kind}_{case}.{FMT}", caption=caption,
+                                    category="3 Rotor", subcategory=sub,
+                                    labels={"study": sub, "P_inj [kPa]": label})
+    return out
+
+
+CASE_STUDY_PARAMS = {
+    "campbell_speeds": config["rotor"]["campbell_speeds_rpm"],
+    "unbalance_speeds": config["rotor"]["unbalance_speeds_rpm"],
+    "cases": config["rotor"]["unbalance_cases"],
+    "probe_node": config["rotor"]["probe_node"],
+}
+
+
+rule rotor_case_studies:
+    """One bearing case's Campbell diagram (damped natural frequencies and log decrements against
+    speed), stability map (least log decrement, onset speed) and synchronous unbalance response at the
+    probe node for each unbalance case with the API 617 figures: one process, the Campbell diagram and
+    the stability map from the same eigenproblems."""
     input:
         unpack(rotor_inputs),
     output:
-        nc=f"{RESULTS}/rotor/campbell_pinj~{{kpa}}.nc",
-        fig=report(f"{RESULTS}/rotor/campbell_pinj~{{kpa}}.{FMT}", caption="../report/rotor.rst",
-                   category="3 Rotor", subcategory="Campbell diagram",
-                   labels={"study": "Campbell diagram", "P_inj [kPa]": "{kpa}"}),
+        **case_outputs("pinj~{kpa}"),
     params:
         **ROTOR_PARAMS,
+        **CASE_STUDY_PARAMS,
         p_inj_bar=lambda wc: int(wc.kpa) / 100.0,
-        speeds=config["rotor"]["campbell_speeds_rpm"],
     log:
-        f"{LOGS}/rotor/campbell_pinj~{{kpa}}.log",
+        f"{LOGS}/rotor/case_studies_pinj~{{kpa}}.log",
     benchmark:
-        f"{BENCH}/rotor/campbell_pinj~{{kpa}}.tsv"
+        f"{BENCH}/rotor/case_studies_pinj~{{kpa}}.tsv"
     conda:
         "../envs/tpjb.yaml"
     script:
-        "../scripts/rotor_campbell.py"
-
-
-rule rotor_stability:
-    """Least log decrement against speed and the instability onset speed."""
-    input:
-        unpack(rotor_inputs),
-    output:
-        nc=f"{RESULTS}/rotor/stability_pinj~{{kpa}}.nc",
-        fig=report(f"{RESULTS}/rotor/stability_pinj~{{kpa}}.{FMT}", caption="../report/rotor.rst",
-                   category="3 Rotor", subcategory="stability map",
-                   labels={"study": "stability map", "P_inj [kPa]": "{kpa}"}),
-    params:
-        **ROTOR_PARAMS,
-        p_inj_bar=lambda wc: int(wc.kpa) / 100.0,
-        speeds=config["rotor"]["campbell_speeds_rpm"],
-    log:
-        f"{LOGS}/rotor/stability_pinj~{{kpa}}.log",
-    benchmark:
-        f"{BENCH}/rotor/stability_pinj~{{kpa}}.tsv"
-    conda:
-        "../envs/tpjb.yaml"
-    script:
-        "../scripts/rotor_stability.py"
-
-
-rule rotor_unbalance:
-    """Synchronous unbalance response at the probe node for each unbalance case, with API 617 figures."""
-    input:
-        unpack(rotor_inputs),
-    output:
-        nc=f"{RESULTS}/rotor/unbalance_pinj~{{kpa}}.nc",
-        fig=report(f"{RESULTS}/rotor/unbalance_pinj~{{kpa}}.{FMT}", caption="../report/rotor.rst",
-                   category="3 Rotor", subcategory="unbalance response",
-                   labels={"study": "unbalance response", "P_inj [kPa]": "{kpa}"}),
-    params:
-        **ROTOR_PARAMS,
-        p_inj_bar=lambda wc: int(wc.kpa) / 100.0,
-        speeds=config["rotor"]["unbalance_speeds_rpm"],
-        cases=config["rotor"]["unbalance_cases"],
-        probe_node=config["rotor"]["probe_node"],
-    log:
-        f"{LOGS}/rotor/unbalance_pinj~{{kpa}}.log",
-    benchmark:
-        f"{BENCH}/rotor/unbalance_pinj~{{kpa}}.tsv"
-    conda:
-        "../envs/tpjb.yaml"
-    script:
-        "../scripts/rotor_unbalance.py"
+        "../scripts/rotor_case_studies.py"
 
 
 # The same studies on the passive baseline (the bearing without holes, grid.passive): always from the
@@ -84,57 +59,18 @@ def rotor_inputs_passive(wildcards):
 PASSIVE_ROTOR_PARAMS = {**ROTOR_PARAMS, "coefficients": "database (passive)", "p_inj_bar": 0.0, "case": "passive"}
 
 
-use rule rotor_campbell as rotor_campbell_passive with:
+use rule rotor_case_studies as rotor_case_studies_passive with:
     input:
         unpack(rotor_inputs_passive),
     output:
-        nc=f"{RESULTS}/rotor/campbell_passive.nc",
-        fig=report(f"{RESULTS}/rotor/campbell_passive.{FMT}", caption="../report/rotor_cases.rst",
-                   category="3 Rotor", subcategory="Campbell diagram",
-                   labels={"study": "Campbell diagram", "P_inj [kPa]": "no holes"}),
+        **case_outputs("passive"),
     params:
         **PASSIVE_ROTOR_PARAMS,
-        speeds=config["rotor"]["campbell_speeds_rpm"],
+        **CASE_STUDY_PARAMS,
     log:
-        f"{LOGS}/rotor/campbell_passive.log",
+        f"{LOGS}/rotor/case_studies_passive.log",
     benchmark:
-        f"{BENCH}/rotor/campbell_passive.tsv"
-
-
-use rule rotor_stability as rotor_stability_passive with:
-    input:
-        unpack(rotor_inputs_passive),
-    output:
-        nc=f"{RESULTS}/rotor/stability_passive.nc",
-        fig=report(f"{RESULTS}/rotor/stability_passive.{FMT}", caption="../report/rotor_cases.rst",
-                   category="3 Rotor", subcategory="stability map",
-                   labels={"study": "stability map", "P_inj [kPa]": "no holes"}),
-    params:
-        **PASSIVE_ROTOR_PARAMS,
-        speeds=config["rotor"]["campbell_speeds_rpm"],
-    log:
-        f"{LOGS}/rotor/stability_passive.log",
-    benchmark:
-        f"{BENCH}/rotor/stability_passive.tsv"
-
-
-use rule rotor_unbalance as rotor_unbalance_passive with:
-    input:
-        unpack(rotor_inputs_passive),
-    output:
-        nc=f"{RESULTS}/rotor/unbalance_passive.nc",
-        fig=report(f"{RESULTS}/rotor/unbalance_passive.{FMT}", caption="../report/rotor_cases.rst",
-                   category="3 Rotor", subcategory="unbalance response",
-                   labels={"study": "unbalance response", "P_inj [kPa]": "no holes"}),
-    params:
-        **PASSIVE_ROTOR_PARAMS,
-        speeds=config["rotor"]["unbalance_speeds_rpm"],
-        cases=config["rotor"]["unbalance_cases"],
-        probe_node=config["rotor"]["probe_node"],
-    log:
-        f"{LOGS}/rotor/unbalance_passive.log",
-    benchmark:
-        f"{BENCH}/rotor/unbalance_passive.tsv"
+        f"{BENCH}/rotor/case_studies_passive.tsv"
 
 
 def rotor_passive_targets():

@@ -484,17 +484,30 @@ def stability_map(system: RotorSystem, speeds_rpm: Sequence[float], p_inj_bar: S
     """
     sp = np.asarray(speeds_rpm, float)
     P = np.asarray(p_inj_bar, float)
-    least = np.zeros((P.size, sp.size))
-    f = np.zeros_like(least)
-    for a, p in enumerate(P):
-        for k, s in enumerate(sp):
-            md = damped_modes(system.matrices(s, p, reduced=reduced), n_modes,
-                              max_frequency_hz=max_frequency_hz)
-            j = int(np.argmin(md.log_decrements))
-            least[a, k], f[a, k] = md.log_decrements[j], md.frequencies_hz[j]
-    onset = np.array([np.nan if (c := crossing(sp, least[a])) is None else c for a in range(P.size)])
-    return StabilityMap(speeds_rpm=sp, p_inj_bar=P, least_log_decrement=least, least_mode_hz=f,
-                        onset_speed_rpm=onset)
+    return least_damped(sp, P, [[damped_modes(system.matrices(s, p, reduced=reduced), n_modes,
+                                              max_frequency_hz=max_frequency_hz) for s in sp] for p in P])
+
+
+def least_damped(speeds_rpm: np.ndarray, p_inj_bar: np.ndarray,
+                 modes: Sequence[Sequence[Modes]]) -> StabilityMap:
+    """The :class:`StabilityMap` of modes already solved: ``modes[a][k]`` at pressure a, speed k."""
+    least = np.array([[np.min(md.log_decrements) for md in row] for row in modes])
+    f = np.array([[md.frequencies_hz[int(np.argmin(md.log_decrements))] for md in row] for row in modes])
+    onset = np.array([np.nan if (c := crossing(speeds_rpm, least[a])) is None else c
+                      for a in range(p_inj_bar.size)])
+    return StabilityMap(speeds_rpm=speeds_rpm, p_inj_bar=p_inj_bar, least_log_decrement=least,
+                        least_mode_hz=f, onset_speed_rpm=onset)
+
+
+def campbell_and_stability(system: RotorSystem, speeds_rpm: Sequence[float], p_inj_bar: float = 0.0,
+                           n_modes: int = 8, *, reduced: bool = False, spare: int = 4
+                           ) -> tuple[Campbell, StabilityMap]:
+    """:func:`campbell` and :func:`stability_map` at one pressure from one eigenproblem per speed: the
+    stability map's modes are the Campbell candidates' first ``n_modes`` (:func:`truncate`)."""
+    sp = np.asarray(speeds_rpm, float)
+    modes = [damped_modes(system.matrices(s, p_inj_bar, reduced=reduced), n_modes + spare) for s in sp]
+    return track(modes, n_modes), least_damped(sp, np.array([float(p_inj_bar)]),
+                                               [[truncate(md, n_modes) for md in modes]])
 
 
 def cross_coupling(q_n_m: float) -> BearingCoefficients:
@@ -554,4 +567,4 @@ def level_one(system: RotorSystem, speed_rpm: float, node: int, q_n_m: Sequence[
 __all__ = ["Modes", "Campbell", "Critical", "whirl_of", "forward_fraction", "WHIRL_BAND",
            "API_MAX_DAMPING_RATIO", "StabilityMap", "LevelOneMap", "eigen", "damped_modes", "track",
            "campbell", "stability_map", "level_one", "cross_coupling", "crossing", "RPM", "eigen_nearest",
-           "truncate", "NEAREST_FROM", "COMPLETE_RADIUS"]
+           "truncate", "NEAREST_FROM", "COMPLETE_RADIUS", "least_damped", "campbell_and_stability"]

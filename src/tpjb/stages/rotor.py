@@ -1,4 +1,5 @@
-"""The pipeline's rotor stages: static loads, onset map, physical modes compared, sensitivity.
+"""The pipeline's rotor stages: static loads, the studies of one bearing case (Campbell diagram,
+stability map, unbalance response), onset map, physical modes compared, sensitivity.
 
 Each function takes the stage's files and settings (as the rule passes them) and returns what the
 stage writes; the workflow script only unpacks Snakemake's objects, calls one, and writes.
@@ -8,6 +9,7 @@ from __future__ import annotations
 
 import logging
 from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -41,6 +43,49 @@ def case_systems(rotor: Any, passive: Mapping[str, str] | None, files: Mapping[s
         rf, system = rotor_system(rotor, main, bearing_nodes, pb, reduced=reduced)
         cases[case_label(pb)] = (system, pb)
     return rf, cases
+
+
+@dataclass(frozen=True)
+class CaseStudies:
+    """The three studies of one bearing case (:func:`case_studies_stage`): the rotor file, the
+    Campbell diagram and stability map (for their figures) and the datasets ``campbell``,
+    ``stability``, ``unbalance`` the pipeline writes."""
+
+    rotor_file: Any
+    campbell: Any
+    stability: Any
+    datasets: dict[str, xr.Dataset]
+
+
+def case_studies_stage(rotor: str, files: Mapping[str, str], bearing_nodes: Mapping[str, Sequence[int]],
+                       p_inj_bar: float, *, case: str, campbell_speeds: Mapping[str, Any],
+                       unbalance_speeds: Mapping[str, Any], unbalance_cases: Sequence[str] | None,
+                       probe_node: int, n_modes: int, reduced: bool, coefficients: str) -> CaseStudies:
+    """Campbell diagram, stability map and unbalance response (with the API 617 figures) of one bearing
+    case (``files``: bearing → coefficient file; ``case``: its label) in one process: the Campbell
+    diagram and the stability map share their eigenproblems (:func:`tpjb.rotor.modal.
+    campbell_and_stability`), the unbalance cases share the rotor system."""
+    from tpjb import export
+    from tpjb.rotor import api617, unbalance_response
+    from tpjb.rotor.modal import campbell_and_stability
+
+    rf, system = rotor_system(rotor, load_sources(files), bearing_nodes, p_inj_bar, reduced=reduced)
+    attrs = {"rotor_file": rotor, "coefficients": coefficients, "bearing_case": case}
+    camp, smap = campbell_and_stability(system, speed_grid(campbell_speeds), p_inj_bar, n_modes,
+                                        reduced=reduced)
+    speeds = speed_grid(unbalance_speeds)
+    names = unbalance_cases or sorted({u.name for u in rf.unbalance})
+    responses = {c: unbalance_response(system, speeds, rf.case(c), probe_node, p_inj_bar, reduced=reduced)
+                 for c in names}
+    reports = {c: api617(r, rf.speed_range_rpm) for c, r in responses.items()}
+    for c, r in reports.items():
+        log.info("%s: criticals %s rpm, AF %s, max amplitude %.2f um (limit %.2f), passes %s", c,
+                 r.critical_speeds_rpm, r.amplification_factors, r.max_amplitude_um_pkpk, r.limit_um_pkpk,
+                 r.passes)
+    datasets = {"campbell": export.campbell_dataset(camp, p_inj_bar, attrs),
+                "stability": export.stability_dataset(smap, attrs),
+                "unbalance": export.unbalance_dataset(responses, reports, p_inj_bar, attrs)}
+    return CaseStudies(rotor_file=rf, campbell=camp, stability=smap, datasets=datasets)
 
 
 def static_loads(bearings: Mapping[str, Mapping[str, Any]], rotor_file: str | None) -> dict[str, Any]:
