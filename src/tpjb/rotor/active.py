@@ -41,6 +41,7 @@ response and valve pressures.
 
 from __future__ import annotations
 
+import warnings
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
@@ -49,7 +50,14 @@ import scipy.linalg as sla
 
 from tpjb.bearing.control import ControlCoefficients
 from tpjb.coefficients import BearingCoefficients
-from tpjb.rotor.modal import Modes, cross_coupling, modes_from_eigen
+from tpjb.rotor.modal import (
+    NEAREST_FROM,
+    SINGULAR_RTOL,
+    Modes,
+    cross_coupling,
+    modes_from_eigen,
+    nearest_modes,
+)
 from tpjb.rotor.system import RotorSystem, SystemMatrices
 from tpjb.rotor.unbalance import Unbalance
 
@@ -370,12 +378,28 @@ class ClosedLoop:
         return descriptor_eig(self.A, self.plant.E, self.plant.n)[0]
 
     def modes(self, n_modes: int | None = 8, min_rotor_fraction: float = 0.5,
-              min_frequency_hz: float = 1e-3) -> Modes:
-        """Closed-loop rotor modes, as :func:`tpjb.rotor.modal.damped_modes` selects them."""
-        lam, Z = descriptor_eig(self.A, self.plant.E, self.plant.n)
+              min_frequency_hz: float = 1e-3, method: str = "auto") -> Modes:
+        """Closed-loop rotor modes, as :func:`tpjb.rotor.modal.damped_modes` selects them (``method``
+        as there: ``"auto"`` takes the eigenvalues of smallest |λ| by shift-invert ARPACK,
+        :func:`descriptor_nearest`, for a big model and a bounded ``n_modes``)."""
+        A, E, n = self.A, self.plant.E, self.plant.n
+        if method not in ("auto", "dense", "arpack"):
+            raise ValueError(f"method must be 'auto', 'dense' or 'arpack', got {method!r}")
+
+        def dense() -> tuple[np.ndarray, np.ndarray]:
+            lam, Z = descriptor_eig(A, E, n)
+            return lam, Z[:n]
+
+        if n_modes is not None and (method == "arpack" or (method == "auto" and A.shape[0] >= NEAREST_FROM)):
+            def nearest(k: int) -> tuple[np.ndarray, np.ndarray]:
+                lam, Z = descriptor_nearest(A, E, k)
+                return lam, Z[:n]
+
+            return nearest_modes(self.plant.sm, nearest, dense, A.shape[0], n_modes, min_rotor_fraction,
+                                 min_frequency_hz)
+        lam, Z = dense()
         ok = lam.imag > 2 * np.pi * min_frequency_hz
-        lam, Z = lam[ok], Z[:, ok]
-        return modes_from_eigen(self.plant.sm, lam, Z[:self.plant.n], n_modes, min_rotor_fraction)
+        return modes_from_eigen(self.plant.sm, lam[ok], Z[:, ok], n_modes, min_rotor_fraction)
 
     def forced(self, s: complex, f: np.ndarray) -> np.ndarray:
         """State amplitude z at s for a generalised force amplitude f (n,) on q."""
@@ -401,6 +425,27 @@ def descriptor_eig(A: np.ndarray, E: np.ndarray, n: int) -> tuple[np.ndarray, np
     Ax[n:2 * n] = sla.cho_solve(cho, A[n:2 * n])
     lam, Z = sla.eig(Ax)
     return lam, Z
+
+
+def descriptor_nearest(A: np.ndarray, E: np.ndarray, k: int) -> tuple[np.ndarray, np.ndarray]:
+    """The ``k`` eigenvalues of A z = λ E z of smallest |λ| and their eigenvectors (ARPACK,
+    shift-invert at 0: ``A⁻¹E z = z/λ``, one LU of A), on the states balanced as in
+    :func:`descriptor_eig`. ``LinAlgError`` for a singular A."""
+    from scipy.sparse.linalg import LinearOperator, eigs
+
+    _, (d, _) = sla.matrix_balance(np.abs(A) + np.abs(E), permute=False, separate=True)
+    As, Es = A * d[None, :] / d[:, None], E * d[None, :] / d[:, None]
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", sla.LinAlgWarning)
+        lu = sla.lu_factor(As, check_finite=False)
+    pivots = np.abs(np.diag(lu[0]))
+    if not pivots.min() > SINGULAR_RTOL * pivots.max():
+        raise np.linalg.LinAlgError("the closed-loop matrix is singular: no shift-invert at 0")
+    N = A.shape[0]
+    mu, Z = eigs(LinearOperator((N, N), matvec=lambda v: sla.lu_solve(lu, Es @ np.ravel(v), check_finite=False),
+                                dtype=float), k=min(int(k), N - 2), which="LM", v0=np.ones(N), tol=1e-13)
+    ok = np.abs(mu) > 0
+    return 1.0 / mu[ok], d[:, None] * Z[:, ok]
 
 
 @dataclass(frozen=True)
@@ -568,5 +613,5 @@ def closed_loop_modes(system: RotorSystem, controller,
 
 __all__ = ["ServoValve", "ActiveBearing", "ActivePlant", "ClosedLoop", "LQRDesign", "ActiveResponse",
            "active_bearing", "active_plant", "pd_gain", "state_weights", "lqr_gain", "lqr_feedback", "riccati",
-           "closed_loop_unbalance", "descriptor_eig", "active_supports", "closed_loop",
+           "closed_loop_unbalance", "descriptor_eig", "descriptor_nearest", "active_supports", "closed_loop",
            "closed_loop_modes", "solved_control"]

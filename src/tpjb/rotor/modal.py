@@ -197,14 +197,25 @@ def _band(lam: np.ndarray, V: np.ndarray, min_frequency_hz: float,
 
 def _nearest_modes(sm: SystemMatrices, n_modes: int | None, min_rotor_fraction: float,
                    min_frequency_hz: float, max_frequency_hz: float | None) -> Modes:
-    """:func:`damped_modes` from the eigenvalues of smallest |λ|, as many as make the disc they fill
-    :data:`COMPLETE_RADIUS` times the highest damped frequency kept (dense when that is nearly all)."""
-    n2 = 2 * sm.M.shape[0]
-    k = 5 * (n_modes or 8) + 12
+    """:func:`damped_modes` by :func:`nearest_modes` on :func:`eigen_nearest`, :func:`eigen` the
+    fallback."""
+    return nearest_modes(sm, lambda k: eigen_nearest(sm, k), lambda: eigen(sm), 2 * sm.M.shape[0],
+                         n_modes, min_rotor_fraction, min_frequency_hz, max_frequency_hz)
+
+
+def nearest_modes(sm: SystemMatrices, nearest: Callable[[int], tuple[np.ndarray, np.ndarray]],
+                  dense: Callable[[], tuple[np.ndarray, np.ndarray]], size: int, n_modes: int | None,
+                  min_rotor_fraction: float = 0.5, min_frequency_hz: float = 1e-3,
+                  max_frequency_hz: float | None = None) -> Modes:
+    """:func:`modes_from_eigen` of the ``k`` eigenvalues of smallest |λ| (``nearest(k)``: eigenvalues
+    and displacement vectors), ``k`` doubled until they fill a disc of :data:`COMPLETE_RADIUS` times
+    the highest damped frequency kept; ``dense()`` (all of them) when ``k`` nears the problem's
+    ``size`` or ``nearest`` fails (``LinAlgError``, ``ArpackError``)."""
+    k = 4 * (n_modes or 8) + 12
     w_max = np.inf if max_frequency_hz is None else 2 * np.pi * max_frequency_hz
-    while k < n2 - 2:
+    while k < size - 2:
         try:
-            lam, V = eigen_nearest(sm, k)
+            lam, V = nearest(k)
         except (np.linalg.LinAlgError, ArpackError):
             break
         md = modes_from_eigen(sm, *_band(lam, V, min_frequency_hz, max_frequency_hz), n_modes,
@@ -214,7 +225,7 @@ def _nearest_modes(sm: SystemMatrices, n_modes: int | None, min_rotor_fraction: 
         if np.abs(lam).max() >= COMPLETE_RADIUS * top:
             return md
         k *= 2
-    lam, V = eigen(sm)
+    lam, V = dense()
     return modes_from_eigen(sm, *_band(lam, V, min_frequency_hz, max_frequency_hz), n_modes,
                             min_rotor_fraction)
 
@@ -567,4 +578,5 @@ def level_one(system: RotorSystem, speed_rpm: float, node: int, q_n_m: Sequence[
 __all__ = ["Modes", "Campbell", "Critical", "whirl_of", "forward_fraction", "WHIRL_BAND",
            "API_MAX_DAMPING_RATIO", "StabilityMap", "LevelOneMap", "eigen", "damped_modes", "track",
            "campbell", "stability_map", "level_one", "cross_coupling", "crossing", "RPM", "eigen_nearest",
-           "truncate", "NEAREST_FROM", "COMPLETE_RADIUS", "least_damped", "campbell_and_stability"]
+           "truncate", "NEAREST_FROM", "COMPLETE_RADIUS", "least_damped", "campbell_and_stability",
+           "nearest_modes"]
