@@ -48,7 +48,7 @@ class CachedSurrogate:
         self._memo: dict[tuple[float, float], xr.Dataset] = {}
         self._speeds: set[float] = set()
 
-    def predict(self, *, speed_rpm: float, p_inj_bar: float) -> xr.Dataset:
+    def predict(self, *, speed_rpm: float, p_inj_bar: float) -> Mapping[str, xr.DataArray]:
         key = (float(speed_rpm), float(p_inj_bar))
         if key not in self._memo:
             ps = [key[1]]
@@ -56,12 +56,29 @@ class CachedSurrogate:
                 ps = sorted({key[1], *self.prefetch.tolist()})
                 self._speeds.add(key[0])
             pr = self.surrogate.predict(speed_rpm=np.full(len(ps), key[0]), p_inj_bar=np.asarray(ps))
-            values = {name: da.values for name, da in pr.data_vars.items()}
             for i, p in enumerate(ps):
-                self._memo[(key[0], float(p))] = xr.Dataset(
-                    {name: (pr[name].dims[1:], v[i]) for name, v in values.items()},
-                    coords={d: pr[d] for d in pr.dims if d != "point" and d in pr.coords})
+                self._memo[(key[0], float(p))] = _Point(pr, i)
         return self._memo[key]
+
+
+class _Point(Mapping):
+    """One point of a vectorised prediction (dim ``point``): a variable is taken out of it when first
+    read (most of a surrogate's outputs never are)."""
+
+    def __init__(self, prediction: xr.Dataset, i: int) -> None:
+        self._prediction, self._i = prediction, i
+        self._vars: dict[str, xr.DataArray] = {}
+
+    def __getitem__(self, name: str) -> xr.DataArray:
+        if name not in self._vars:
+            self._vars[name] = self._prediction[name].isel(point=self._i)
+        return self._vars[name]
+
+    def __iter__(self):
+        return iter(self._prediction.data_vars)
+
+    def __len__(self) -> int:
+        return len(self._prediction.data_vars)
 
 
 def schedule_predictor(system: RotorSystem, unbalances: Sequence[Unbalance], probe_node: int, surrogate: Any,
