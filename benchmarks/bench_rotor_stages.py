@@ -86,7 +86,8 @@ def main() -> None:
     res = args.results.resolve()
     name, b = next((k, v) for k, v in cfg["bearings"].items() if v["rotor_nodes"])
     nodes = {name: b["rotor_nodes"]}
-    main_db, passive = {name: str(res / f"database/{name}.nc")}, {name: str(res / f"database/{name}_passive.nc")}
+    main_db = {name: str(res / f"database/{name}.nc")}
+    passive = {name: str(res / f"database/{name}_passive.nc")}
     rc, rotor = cfg["rotor"], str(ROOT / cfg["rotor"]["file"])
     pressures = [float(p) for p in cfg["grid"]["p_inj_bar"]]
     common = {"n_modes": rc["n_modes"]}
@@ -103,11 +104,13 @@ def main() -> None:
     influence = res / f"thermal/{name}.nc"
 
     def case_studies() -> None:
-        for label, files, p in [("passive", passive, 0.0)] + [(f"{p:g} bar", main_db, p) for p in pressures]:
-            case_studies_stage(rotor, files, nodes, p, case=label, campbell_speeds=rc["campbell_speeds_rpm"],
-                               unbalance_speeds=rc["unbalance_speeds_rpm"], unbalance_cases=rc["unbalance_cases"],
-                               probe_node=rc["probe_node"], reduced=rc["reduced"], coefficients="database",
-                               **common)
+        cases = [("passive", passive, 0.0)] + [(f"{p:g} bar", main_db, p) for p in pressures]
+        for label, files, p in cases:
+            case_studies_stage(rotor, files, nodes, p, case=label,
+                               campbell_speeds=rc["campbell_speeds_rpm"],
+                               unbalance_speeds=rc["unbalance_speeds_rpm"],
+                               unbalance_cases=rc["unbalance_cases"], probe_node=rc["probe_node"],
+                               reduced=rc["reduced"], coefficients="database", **common)
 
     def onset() -> None:
         ds, _ = onset_stage(rotor, passive, main_db, nodes, pressures, cfg["onset"], reduced=rc["reduced"],
@@ -117,9 +120,10 @@ def main() -> None:
     def modes_compared() -> None:
         if not onset_file.exists():
             onset()
-        modes_compared_stage(rotor, passive, main_db, nodes, pressures, str(onset_file), case=cfg["schedule"]["case"],
-                             speeds=rc["campbell_speeds_rpm"], nodes=cfg["onset"]["nodes"], reduced=rc["reduced"],
-                             coefficients="database", **common)
+        modes_compared_stage(rotor, passive, main_db, nodes, pressures, str(onset_file),
+                             case=cfg["schedule"]["case"], speeds=rc["campbell_speeds_rpm"],
+                             nodes=cfg["onset"]["nodes"], reduced=rc["reduced"], coefficients="database",
+                             **common)
 
     def sensitivity() -> None:
         sensitivity_stage(rotor, passive, main_db, nodes, pressures, case=cfg["schedule"]["case"],

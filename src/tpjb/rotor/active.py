@@ -61,7 +61,6 @@ from tpjb.rotor.modal import (
 from tpjb.rotor.system import RotorSystem, SystemMatrices
 from tpjb.rotor.unbalance import Unbalance
 
-
 #: Largest Riccati residual of :func:`riccati`, relative to its largest term, accepted from the Schur
 #: method before falling back to SciPy's solver.
 RICCATI_RTOL = 1e-9
@@ -442,8 +441,11 @@ def descriptor_nearest(A: np.ndarray, E: np.ndarray, k: int) -> tuple[np.ndarray
     if not pivots.min() > SINGULAR_RTOL * pivots.max():
         raise np.linalg.LinAlgError("the closed-loop matrix is singular: no shift-invert at 0")
     N = A.shape[0]
-    mu, Z = eigs(LinearOperator((N, N), matvec=lambda v: sla.lu_solve(lu, Es @ np.ravel(v), check_finite=False),
-                                dtype=float), k=min(int(k), N - 2), which="LM", v0=np.ones(N), tol=1e-13)
+    def op(v: np.ndarray) -> np.ndarray:
+        return sla.lu_solve(lu, Es @ np.ravel(v), check_finite=False)
+
+    mu, Z = eigs(LinearOperator((N, N), matvec=op, dtype=float), k=min(int(k), N - 2), which="LM",
+                 v0=np.ones(N), tol=1e-13)
     ok = np.abs(mu) > 0
     return 1.0 / mu[ok], d[:, None] * Z[:, ok]
 
@@ -612,6 +614,7 @@ def closed_loop_modes(system: RotorSystem, controller,
 
 
 __all__ = ["ServoValve", "ActiveBearing", "ActivePlant", "ClosedLoop", "LQRDesign", "ActiveResponse",
-           "active_bearing", "active_plant", "pd_gain", "state_weights", "lqr_gain", "lqr_feedback", "riccati",
+           "active_bearing", "active_plant", "pd_gain", "state_weights", "lqr_gain", "lqr_feedback",
+           "riccati",
            "closed_loop_unbalance", "descriptor_eig", "descriptor_nearest", "active_supports", "closed_loop",
            "closed_loop_modes", "solved_control"]
