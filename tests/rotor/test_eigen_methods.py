@@ -8,7 +8,7 @@ References (independent of the fast paths):
   same modes, eigenvalues to ARPACK's tolerance (10⁻¹³, asserted 10⁻⁹), the same whirl;
 * the same for the closed loop of an active bearing (descriptor form, :func:`descriptor_eig`);
 * SciPy's Riccati solver (QZ of the extended pencil, :func:`scipy.linalg.solve_continuous_are`) for
-  the Schur-method solver :func:`tpjb.rotor.active.riccati`, and the Riccati residual itself;
+  the Schur-method solver :func:`tpjb.rotor.riccati.riccati`, and the Riccati residual itself;
 * :func:`tpjb.rotor.campbell` and :func:`tpjb.rotor.stability_map`, each with its own eigenproblems,
   for :func:`tpjb.rotor.modal.campbell_and_stability`, which shares them.
 """
@@ -37,7 +37,6 @@ from tpjb.rotor.active import (
     active_bearing,
     active_plant,
     pd_gain,
-    riccati,
 )
 from tpjb.rotor.modal import (
     NEAREST_FROM,
@@ -46,6 +45,7 @@ from tpjb.rotor.modal import (
     cross_coupling,
     stability_map,
 )
+from tpjb.rotor.riccati import riccati
 
 E, G, RHO = 2.1e11, 8.1e10, 7850.0
 PIVOTS = np.radians([60, 132, 204, 276, 348])

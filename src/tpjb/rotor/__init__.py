@@ -14,6 +14,7 @@ module                          owns
 ``tpjb.rotor.sources``          coefficient sources: database grids and surrogates of the pipeline
 ``tpjb.rotor.active``           servo-valves, PD/LQR feedback, the closed-loop rotor (import it
                                 from its module: it is not loaded with the package)
+``tpjb.rotor.riccati``          the LQR's Riccati equation by the Schur method
 ``tpjb.rotor.onset``            instability onset against cross-coupling, Wachel's estimate
 ``tpjb.rotor.identify``         modes matched by shape (MAC) across cases
 ``tpjb.rotor.schedule``         injection-pressure schedule under predictive uncertainty
