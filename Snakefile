@@ -1,6 +1,6 @@
 # tpjb pipeline: mesh -> modal basis -> grid of bearing solves -> coefficient database -> surrogate
 # -> rotor studies -> validation and paper figures -> report. See docs/pipeline.md.
-from snakemake.utils import min_version, validate
+from snakemake.utils import min_version
 
 min_version("8.20")
 
@@ -15,10 +15,10 @@ if not workflow.overwrite_configfiles:
 
 
 # the config files re-read strictly (no aliases or duplicate keys) before the schema walks them
-from tpjb.config.pipeline import check_config_files, exit_on_config_error
+from tpjb.config.pipeline import check_config_files, exit_on_config_error, validate_config
 
 exit_on_config_error(check_config_files, workflow.configfiles)
-validate(config, "config/schema.yaml")
+exit_on_config_error(validate_config, config, f"{workflow.basedir}/config/schema.yaml")
 
 
 include: "workflow/rules/common.smk"
@@ -27,6 +27,7 @@ include: "workflow/rules/mesh.smk"
 include: "workflow/rules/ethd.smk"
 include: "workflow/rules/database.smk"
 include: "workflow/rules/compare.smk"
+include: "workflow/rules/chains.smk"
 include: "workflow/rules/surrogate.smk"
 include: "workflow/rules/rotor.smk"
 include: "workflow/rules/active.smk"

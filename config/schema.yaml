@@ -90,6 +90,13 @@ properties:
           Fig. 8's counterpart beside the configured model; null skips it
         enum: [null, adiabatic, conductive, cross_film]
         default: adiabatic
+      jobs:
+        description: >-
+          how the grid is solved: chain = one job per bearing variant and injection pressure, its
+          speeds solved in one process as a continuation chain (one start-up, each point from its
+          neighbour's converged state); point = one job per point (a cluster's fan-out)
+        enum: [chain, point]
+        default: chain
   design:
     description: space-filling (scrambled Halton) points for the surrogate, and held-out points
     type: object
@@ -320,6 +327,13 @@ properties:
     additionalProperties: false
     default: {}
     properties:
+      stop_chains_after:
+        description: >-
+          chain jobs stop with an error after solving this many points (tests of their resumption);
+          null = never
+        type: [integer, "null"]
+        minimum: 1
+        default: null
       fail_points:
         description: "[rpm, bar] points recorded as failed without solving (tests of failure handling)"
         type: array

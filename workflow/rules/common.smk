@@ -91,6 +91,7 @@ BEARINGS = list(config["bearings"])
 PRESSURES_KPA = grid_pressures_kpa()
 FAIL_POINTS = {(rpm_key(s), kpa(p)) for s, p in config["debug"]["fail_points"]}
 ROTOR = config["rotor"]["file"] is not None
+GRID_JOBS = config["grid"]["jobs"]           # chain (workflow/rules/chains.smk) | point (ethd.smk)
 FMT = config["figures"]["format"]
 
 

@@ -57,24 +57,26 @@ use rule thermal_influence as compare_thermal_influence with:
         f"{BENCH}/compare/thermal/{{bearing}}.tsv"
 
 
-use rule ethd_point as compare_point with:
-    input:
-        start=lambda wc: ancient(f"{RESULTS}/start/{wc.bearing}.json"),
-        bearing=f"{RESULTS}/compare/{{bearing}}.yaml",
-        loads=f"{RESULTS}/rotor/static_loads.json",
-        modal=lambda wc: [f"{RESULTS}/modal/{wc.bearing}.nc"] if config["solver"]["modes_per_pad"] > 1 else [],
-        influence=lambda wc: [f"{RESULTS}/compare/thermal/{wc.bearing}.nc"] if COMPARE_WALLS == "adiabatic" else [],
-    output:
-        f"{RESULTS}/compare/ethd/{{bearing}}/rpm~{{rpm}}/pinj~{{kpa}}.nc",
-    params:
-        settings=lambda wc: compare_params(wc.bearing),
-        speed_rpm=lambda wc: float(wc.rpm),
-        p_inj_bar=lambda wc: int(wc.kpa) / 100.0,
-        force_failure=False,
-    log:
-        f"{LOGS}/compare/ethd/{{bearing}}/rpm~{{rpm}}/pinj~{{kpa}}.log",
-    benchmark:
-        f"{BENCH}/compare/ethd/{{bearing}}/rpm~{{rpm}}/pinj~{{kpa}}.tsv"
+if GRID_JOBS == "point":
+
+    use rule ethd_point as compare_point with:
+        input:
+            start=lambda wc: ancient(f"{RESULTS}/start/{wc.bearing}.json"),
+            bearing=f"{RESULTS}/compare/{{bearing}}.yaml",
+            loads=f"{RESULTS}/rotor/static_loads.json",
+            modal=lambda wc: [f"{RESULTS}/modal/{wc.bearing}.nc"] if config["solver"]["modes_per_pad"] > 1 else [],
+            influence=lambda wc: [f"{RESULTS}/compare/thermal/{wc.bearing}.nc"] if COMPARE_WALLS == "adiabatic" else [],
+        output:
+            f"{RESULTS}/compare/ethd/{{bearing}}/rpm~{{rpm}}/pinj~{{kpa}}.nc",
+        params:
+            settings=lambda wc: compare_params(wc.bearing),
+            speed_rpm=lambda wc: float(wc.rpm),
+            p_inj_bar=lambda wc: int(wc.kpa) / 100.0,
+            force_failure=False,
+        log:
+            f"{LOGS}/compare/ethd/{{bearing}}/rpm~{{rpm}}/pinj~{{kpa}}.log",
+        benchmark:
+            f"{BENCH}/compare/ethd/{{bearing}}/rpm~{{rpm}}/pinj~{{kpa}}.tsv"
 
 
 if COMPARE_WALLS:

@@ -170,25 +170,27 @@ use rule start_states as passive_start_states with:
         f"{BENCH}/passive/start/{{bearing}}.tsv"
 
 
-use rule ethd_point as passive_point with:
-    input:
-        start=lambda wc: ancient(f"{RESULTS}/passive/start/{wc.bearing}.json"),
-        bearing=f"{RESULTS}/passive/{{bearing}}.yaml",
-        loads=f"{RESULTS}/rotor/static_loads.json",
-        modal=lambda wc: [f"{RESULTS}/passive/modal/{wc.bearing}.nc"] if config["solver"]["modes_per_pad"] > 1 else [],
-        influence=lambda wc: ([f"{RESULTS}/passive/thermal/{wc.bearing}.nc"]
-                              if needs_thermal_influence(wc.bearing) else []),
-    output:
-        f"{RESULTS}/passive/ethd/{{bearing}}/rpm~{{rpm}}/pinj~{{kpa}}.nc",
-    params:
-        settings=lambda wc: passive_params(wc.bearing),
-        speed_rpm=lambda wc: float(wc.rpm),
-        p_inj_bar=0.0,
-        force_failure=False,
-    log:
-        f"{LOGS}/passive/ethd/{{bearing}}/rpm~{{rpm}}/pinj~{{kpa}}.log",
-    benchmark:
-        f"{BENCH}/passive/ethd/{{bearing}}/rpm~{{rpm}}/pinj~{{kpa}}.tsv"
+if GRID_JOBS == "point":
+
+    use rule ethd_point as passive_point with:
+        input:
+            start=lambda wc: ancient(f"{RESULTS}/passive/start/{wc.bearing}.json"),
+            bearing=f"{RESULTS}/passive/{{bearing}}.yaml",
+            loads=f"{RESULTS}/rotor/static_loads.json",
+            modal=lambda wc: [f"{RESULTS}/passive/modal/{wc.bearing}.nc"] if config["solver"]["modes_per_pad"] > 1 else [],
+            influence=lambda wc: ([f"{RESULTS}/passive/thermal/{wc.bearing}.nc"]
+                                  if needs_thermal_influence(wc.bearing) else []),
+        output:
+            f"{RESULTS}/passive/ethd/{{bearing}}/rpm~{{rpm}}/pinj~{{kpa}}.nc",
+        params:
+            settings=lambda wc: passive_params(wc.bearing),
+            speed_rpm=lambda wc: float(wc.rpm),
+            p_inj_bar=0.0,
+            force_failure=False,
+        log:
+            f"{LOGS}/passive/ethd/{{bearing}}/rpm~{{rpm}}/pinj~{{kpa}}.log",
+        benchmark:
+            f"{BENCH}/passive/ethd/{{bearing}}/rpm~{{rpm}}/pinj~{{kpa}}.tsv"
 
 
 use rule database as database_passive with:

@@ -33,39 +33,44 @@ rule start_states:
         "../scripts/start_states.py"
 
 
-rule ethd_point:
-    """One bearing solve (static equilibrium, THD/ETHD loop, coefficients) at one speed and pressure,
-    started from the point's state of the isothermal continuation pass (rule start_states).
+# grid.jobs: point — one job per point (clusters: the grid fans out point by point); grid.jobs:
+# chain (the default) solves the same files in chains instead (workflow/rules/chains.smk).
+if GRID_JOBS == "point":
 
-    A point that fails still writes its file (converged = 0, the error as an attribute), so the
-    grid completes; finished points are never recomputed on resumption (the start states are an
-    ``ancient`` input: a new continuation pass does not invalidate finished points).
-    """
-    input:
-        start=lambda wc: ancient(f"{RESULTS}/start/{wc.bearing}.json"),
-        bearing=lambda wc: repo_file(config["bearings"][wc.bearing]["file"]),
-        loads=f"{RESULTS}/rotor/static_loads.json",
-        # the pad basis only matters (and is only waited for) with flexible pads
-        modal=lambda wc: [f"{RESULTS}/modal/{wc.bearing}.nc"] if config["solver"]["modes_per_pad"] > 1 else [],
-        # ETHD with the paper's adiabatic film: the pad's thermal influence map spares every point
-        # the elastic factorisation (the cross-film and conductive models solve their own pads)
-        influence=lambda wc: [f"{RESULTS}/thermal/{wc.bearing}.nc"] if needs_thermal_influence(wc.bearing) else [],
-    output:
-        f"{RESULTS}/ethd/{{bearing}}/rpm~{{rpm}}/pinj~{{kpa}}.nc",
-    params:
-        settings=lambda wc: bearing_params(wc.bearing),
-        speed_rpm=lambda wc: float(wc.rpm),
-        p_inj_bar=lambda wc: int(wc.kpa) / 100.0,
-        force_failure=lambda wc: (int(wc.rpm), int(wc.kpa)) in FAIL_POINTS,
-    log:
-        f"{LOGS}/ethd/{{bearing}}/rpm~{{rpm}}/pinj~{{kpa}}.log",
-    benchmark:
-        f"{BENCH}/ethd/{{bearing}}/rpm~{{rpm}}/pinj~{{kpa}}.tsv"
-    threads: 1
-    resources:
-        mem_mb=config["resources"]["ethd_point_mem_mb"],
-        runtime=config["resources"]["ethd_point_runtime_min"],
-    conda:
-        "../envs/tpjb.yaml"
-    script:
-        "../scripts/ethd_point.py"
+    rule ethd_point:
+        """One bearing solve (static equilibrium, THD/ETHD loop, coefficients) at one speed and pressure,
+        started from the point's state of the isothermal continuation pass (rule start_states), in a
+        job of its own (grid.jobs: point).
+
+        A point that fails still writes its file (converged = 0, the error as an attribute), so the
+        grid completes; finished points are never recomputed on resumption (the start states are an
+        ``ancient`` input: a new continuation pass does not invalidate finished points).
+        """
+        input:
+            start=lambda wc: ancient(f"{RESULTS}/start/{wc.bearing}.json"),
+            bearing=lambda wc: repo_file(config["bearings"][wc.bearing]["file"]),
+            loads=f"{RESULTS}/rotor/static_loads.json",
+            # the pad basis only matters (and is only waited for) with flexible pads
+            modal=lambda wc: [f"{RESULTS}/modal/{wc.bearing}.nc"] if config["solver"]["modes_per_pad"] > 1 else [],
+            # ETHD with the paper's adiabatic film: the pad's thermal influence map spares every point
+            # the elastic factorisation (the cross-film and conductive models solve their own pads)
+            influence=lambda wc: [f"{RESULTS}/thermal/{wc.bearing}.nc"] if needs_thermal_influence(wc.bearing) else [],
+        output:
+            f"{RESULTS}/ethd/{{bearing}}/rpm~{{rpm}}/pinj~{{kpa}}.nc",
+        params:
+            settings=lambda wc: bearing_params(wc.bearing),
+            speed_rpm=lambda wc: float(wc.rpm),
+            p_inj_bar=lambda wc: int(wc.kpa) / 100.0,
+            force_failure=lambda wc: (int(wc.rpm), int(wc.kpa)) in FAIL_POINTS,
+        log:
+            f"{LOGS}/ethd/{{bearing}}/rpm~{{rpm}}/pinj~{{kpa}}.log",
+        benchmark:
+            f"{BENCH}/ethd/{{bearing}}/rpm~{{rpm}}/pinj~{{kpa}}.tsv"
+        threads: 1
+        resources:
+            mem_mb=config["resources"]["ethd_point_mem_mb"],
+            runtime=config["resources"]["ethd_point_runtime_min"],
+        conda:
+            "../envs/tpjb.yaml"
+        script:
+            "../scripts/ethd_point.py"

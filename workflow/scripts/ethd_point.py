@@ -7,11 +7,9 @@ from tpjb.pipeline_job import start_job
 snakemake = globals()["snakemake"]  # injected by the script: directive
 log = start_job(snakemake, "ethd_point")
 
-import numpy as np  # noqa: E402
-
 from tpjb import database  # noqa: E402
-from tpjb.bearing.point import StartState  # noqa: E402
 from tpjb.config.pipeline import stop_on_config_error  # noqa: E402
+from tpjb.database.chain import read_start_states  # noqa: E402
 
 s = dict(snakemake.params.settings)
 with open(snakemake.input.loads) as f:
@@ -20,11 +18,7 @@ s.pop("load_angle_deg")
 configured = s.pop("bearing_file")  # recorded as configured when it resolves from here
 bearing_file = configured if os.path.exists(configured) else snakemake.input.bearing
 influence = snakemake.input.influence[0] if snakemake.input.influence else None
-with open(snakemake.input.start) as f:
-    state = json.load(f)["points"].get(f"rpm~{snakemake.wildcards.rpm}/pinj~{snakemake.wildcards.kpa}")
-start = None
-if state and state.get("X"):
-    start = StartState(X=np.asarray(state["X"], dtype=float))
+start = read_start_states(snakemake.input.start).get((snakemake.params.speed_rpm, snakemake.params.p_inj_bar))
 ds = database.solve_point_dataset(bearing_file, speed_rpm=snakemake.params.speed_rpm,
                                   p_inj_bar=snakemake.params.p_inj_bar, load_n=load["load_n"],
                                   load_angle_deg=load["load_angle_deg"],

@@ -209,6 +209,24 @@ def check_config_files(files: Iterable[str | Path]) -> None:
         load_pipeline_config(f)
 
 
+def validate_config(cfg: Any, schema: str | Path) -> None:
+    """``snakemake.utils.validate`` against the JSON ``schema`` file (types, allowed values,
+    defaults filled in), its refusal as one :class:`ConfigError` naming the key, the value and
+    what is allowed (instead of Snakemake's page of schema text)."""
+    from snakemake.utils import validate
+
+    try:
+        validate(cfg, str(schema))
+    except Exception as err:
+        cause = err.__context__                  # the jsonschema ValidationError
+        if not hasattr(cause, "absolute_path"):
+            raise
+        field = ".".join(str(k) for k in cause.absolute_path) or "config"
+        allowed = (f"must be one of {list(cause.validator_value)}" if cause.validator == "enum"
+                   else cause.message)
+        raise ConfigError(field, cause.instance, allowed) from None
+
+
 def exit_on_config_error(check: Any, *args: Any, **kwargs: Any) -> None:
     """Run a check for the Snakefile; a ConfigError ends Snakemake with its one line."""
     try:

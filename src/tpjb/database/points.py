@@ -151,9 +151,58 @@ def solve_point_dataset(bearing_file: str | Path, *, speed_rpm: float, p_inj_bar
     start : a :class:`tpjb.bearing.point.StartState` to start the solve from (the pipeline's
         isothermal continuation pass); the result's ``warnings`` become the ``warnings`` attribute.
     """
+    inputs = PointInputs(bearing_file, physics=physics, modes_per_pad=modes_per_pad, mesh=mesh,
+                         basis_file=basis_file, influence_file=influence_file)
+    return solve_point_record(inputs, speed_rpm=speed_rpm, p_inj_bar=p_inj_bar, load_n=load_n,
+                              load_angle_deg=load_angle_deg, cavitation=cavitation,
+                              viscosity_pa_s=viscosity_pa_s, force_failure=force_failure, solver=solver,
+                              start=start)[0]
+
+
+class PointInputs:
+    """What every point of one bearing shares: the bearing file and solver settings, and (loaded on
+    first use, once per process) the bearing, its pad basis and thermal influence map.
+
+    Parameters
+    ----------
+    bearing_file : bearing YAML path; physics, modes_per_pad, mesh, basis_file, influence_file : as
+        in :func:`solve_point_dataset`.
+    """
+
+    def __init__(self, bearing_file: str | Path, *, physics: str = "ethd", modes_per_pad: int = 1,
+                 mesh: Mapping[str, Any] | None = None, basis_file: str | Path | None = None,
+                 influence_file: str | Path | None = None) -> None:
+        self.bearing_file, self.physics, self.modes_per_pad = bearing_file, physics, modes_per_pad
+        self.mesh, self.basis_file, self.influence_file = mesh, basis_file, influence_file
+        self._loaded: tuple[Any, dict[str, Any]] | None = None
+
+    def load(self) -> tuple[Any, dict[str, Any]]:
+        """(bearing, solver keywords ``basis`` / ``thermal_influence`` where they apply); raises
+        what loading raises (a ConfigError, a refused pad file)."""
+        if self._loaded is None:
+            from tpjb.config import load_bearing
+
+            bearing = load_bearing(self.bearing_file, mesh=dict(self.mesh) if self.mesh else None)
+            extra: dict[str, Any] = {}
+            if self.basis_file is not None and int(self.modes_per_pad) > 1:
+                extra["basis"] = pad_basis(self.basis_file, bearing, int(self.modes_per_pad))
+            if self.influence_file is not None and self.physics == "ethd":
+                extra["thermal_influence"] = thermal_influence(self.influence_file, bearing)
+            self._loaded = (bearing, extra)
+        return self._loaded
+
+
+def solve_point_record(inputs: PointInputs, *, speed_rpm: float, p_inj_bar: float, load_n: float,
+                       load_angle_deg: float = 270.0, cavitation: str = "gumbel",
+                       viscosity_pa_s: float | None = None, force_failure: bool = False,
+                       solver: Callable[..., Any] | None = None,
+                       start: Any = None) -> tuple[xr.Dataset, Any]:
+    """:func:`solve_point_dataset` for a bearing's shared :class:`PointInputs`: the point's Dataset
+    and the solver's result (None where the solve raised or was forced to fail)."""
+    physics, modes_per_pad, bearing_file = inputs.physics, inputs.modes_per_pad, inputs.bearing_file
     attrs = global_attrs(bearing_file=str(bearing_file), load_n=load_n, load_angle_deg=load_angle_deg,
-                         physics=physics, modes_per_pad=modes_per_pad, cavitation=cavitation, mesh=mesh,
-                         viscosity_pa_s=viscosity_pa_s, title="tpjb bearing operating point")
+                         physics=physics, modes_per_pad=modes_per_pad, cavitation=cavitation,
+                         mesh=inputs.mesh, viscosity_pa_s=viscosity_pa_s, title="tpjb bearing operating point")
     attrs["command"] = solve_command(attrs, speed_rpm, p_inj_bar)
     if force_failure:
         from tpjb.config import load_bearing
@@ -162,22 +211,15 @@ def solve_point_dataset(bearing_file: str | Path, *, speed_rpm: float, p_inj_bar
         attrs.update(bearing_attrs(bearing_file, known))
         log.warning("point %g rpm / %g bar: failure forced by configuration", speed_rpm, p_inj_bar)
         return point_dataset(None, speed_rpm=speed_rpm, p_inj_bar=p_inj_bar, attrs=attrs,
-                             error="failure forced by configuration (debug.fail_points)")
+                             error="failure forced by configuration (debug.fail_points)"), None
     t0 = time.perf_counter()
     try:
         if solver is None:
             solver = _solver()
-        from tpjb.config import load_bearing
-
-        bearing = load_bearing(bearing_file, mesh=dict(mesh) if mesh else None)
+        bearing, extra = inputs.load()
         attrs.update(bearing_attrs(bearing_file, bearing))
-        extra = {}
-        if basis_file is not None and int(modes_per_pad) > 1:
-            extra["basis"] = pad_basis(basis_file, bearing, int(modes_per_pad))
-        if influence_file is not None and physics == "ethd":
-            extra["thermal_influence"] = thermal_influence(influence_file, bearing)
         if start is not None:
-            extra["start"] = start
+            extra = {**extra, "start": start}
         log.info("solving %s at %g rpm, %g bar, %g N (%s)", bearing_file, speed_rpm, p_inj_bar, load_n,
                  physics)
         res = solver(bearing, speed_rpm=float(speed_rpm), load_n=float(load_n),
@@ -188,7 +230,7 @@ def solve_point_dataset(bearing_file: str | Path, *, speed_rpm: float, p_inj_bar
         tb = traceback.format_exc().strip().splitlines()
         msg = f"{type(exc).__name__}: {exc}"
         log.error("point %g rpm / %g bar raised %s\n%s", speed_rpm, p_inj_bar, msg, "\n".join(tb))
-        return point_dataset(None, speed_rpm=speed_rpm, p_inj_bar=p_inj_bar, attrs=attrs, error=msg)
+        return point_dataset(None, speed_rpm=speed_rpm, p_inj_bar=p_inj_bar, attrs=attrs, error=msg), None
     result = res.to_json_dict()
     log.info("point %g rpm / %g bar: converged=%s iterations=%s eps=%s (%.2f s)", speed_rpm, p_inj_bar,
              result.get("converged"), result.get("iterations"), result.get("eccentricity_ratio"),
@@ -202,7 +244,7 @@ def solve_point_dataset(bearing_file: str | Path, *, speed_rpm: float, p_inj_bar
             ds["B_inj_full"] = control_dataarray(res, viscosity_pa_s, extra.get("basis"))
     if result.get("warnings"):
         ds.attrs["warnings"] = "; ".join(str(w) for w in result["warnings"])
-    return ds
+    return ds, res
 
 
 def control_from_json(result: Mapping[str, Any]) -> xr.DataArray:
