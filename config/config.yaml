@@ -31,6 +31,10 @@ grid:
   # the same speeds and physics, 13 more points and its own pad thermal map (about +2 min CPU)
   passive: true
   compare_film_walls: adiabatic  # the paper's averaged adiabatic film on the grid too (Fig. 8, dashed); null = skip
+  # chain: one job per bearing variant and pressure solves its speeds from the fastest down, each
+  # point from its neighbour's converged state (one start-up per chain); point: one job per point
+  # (a cluster's fan-out; the SLURM profile sets it). docs/pipeline.md, "How the grid is solved".
+  jobs: chain
 
 design:                          # surrogate training points besides the grid, and held-out points
   n_points: 20

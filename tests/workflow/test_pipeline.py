@@ -1,10 +1,12 @@
 """Workflow integration: the `.test` configuration end to end in a temporary directory.
 
-Checks: the run completes; database variables carry ``units`` and ``long_name``; a second
-``snakemake -n`` has nothing to do; a point forced to fail (``debug.fail_points``) is recorded with
-``converged = 0`` and its message, masked in the database and listed in the report; removing one
-point file reruns that point and what depends on it, nothing else; the surrogate's held-out error
-table is written.
+Checks: the run completes (the grid as continuation chains, ``grid.jobs: chain``); database
+variables carry ``units`` and ``long_name``; a second ``snakemake -n`` has nothing to do; a point
+forced to fail (``debug.fail_points``) is recorded with ``converged = 0`` and its message, masked
+in the database and listed in the report; removing one point file reruns its chain, which takes
+its finished points from the store, and what depends on it, nothing else; a chain job stopped
+after one solved point, rerun, solves only the others; the point jobs of ``grid.jobs: point`` give
+the chains' database to the solver's tolerance; the surrogate's held-out error table is written.
 """
 
 from __future__ import annotations
@@ -31,12 +33,27 @@ except ImportError:  # the solver has not landed
     pytest.skip("tpjb.bearing.solve_point not available", allow_module_level=True)
 
 
-def run(workdir: Path, *args: str) -> subprocess.CompletedProcess:
+def run(workdir: Path, *args: str,
+        configfile: Path = REPO / ".test" / "config.yaml") -> subprocess.CompletedProcess:
     exe = str(SNAKEMAKE) if SNAKEMAKE.exists() else shutil.which("snakemake")
-    cmd = [exe, "--snakefile", str(REPO / "Snakefile"), "--configfile", str(REPO / ".test" / "config.yaml"),
+    cmd = [exe, "--snakefile", str(REPO / "Snakefile"), "--configfile", str(configfile),
            "--directory", str(workdir), "--cores", "2", *args]
     env = {**os.environ, "PYTHONWARNINGS": "ignore"}
     return subprocess.run(cmd, capture_output=True, text=True, env=env, timeout=600)
+
+
+def job_counts(out: str) -> dict[str, int]:
+    """{rule: jobs} of a ``--quiet rules`` dry run's table."""
+    return {line.split()[0]: int(line.split()[-1]) for line in out.splitlines()
+            if line.strip() and line.split()[-1].isdigit() and not line.startswith("total")}
+
+
+def chain_log_lines(workdir: Path, chain: str) -> list[str]:
+    """The per-point lines of a chain job's last run in its log (``[i/n] ... (solved | from the store
+    | forced failure)``; a rerun appends to the log)."""
+    text = (workdir / f"results/logs/chains/ethd/bearing2/{chain}.log").read_text()
+    last = text.split("ethd_chain: chain at")[-1]
+    return [line for line in last.splitlines() if "tpjb.database.chain: [" in line]
 
 
 @pytest.fixture(scope="module")
@@ -140,28 +157,39 @@ def test_resume_recomputes_only_the_missing_point(workdir):
     proc = run(workdir, "-n", "--quiet", "rules")
     out = proc.stdout + proc.stderr
     assert proc.returncode == 0, out[-2000:]
-    lines = {line.split()[0]: line.split()[-1] for line in out.splitlines()
-             if line.strip() and line.split()[-1].isdigit() and not line.startswith("total")}
-    assert lines.get("ethd_point") == "1", out
+    counts = job_counts(out)
+    assert counts.get("ethd_chain_pinj4000") == 1 and "ethd_chain_pinj0" not in counts, out
+    assert "ethd_point" not in counts, out
     proc = run(workdir)
     assert proc.returncode == 0, proc.stderr[-4000:]
+    lines = chain_log_lines(workdir, "pinj~4000")
+    assert lines and all("(from the store)" in line or "(forced failure)" in line for line in lines), lines
 
 
 def test_default_ethd_run_solves_the_cross_film_model_without_the_influence_map(tmp_path):
     """The default configuration (the paper's ETHD case, with the default film model resolved across
-    the film): no ``thermal_influence`` job (it serves only the paper's adiabatic film), every grid
-    point an ``ethd_point`` job (dry run)."""
-    exe = str(SNAKEMAKE) if SNAKEMAKE.exists() else shutil.which("snakemake")
-    cmd = [exe, "--snakefile", str(REPO / "Snakefile"), "--configfile", str(REPO / "config" / "config.yaml"),
-           "--directory", str(tmp_path), "--cores", "2", "-n", "--quiet", "rules"]
-    proc = subprocess.run(cmd, capture_output=True, text=True, timeout=600,
-                          env={**os.environ, "PYTHONWARNINGS": "ignore"})
+    the film): no ``thermal_influence`` job (it serves only the paper's adiabatic film); the grid as
+    one chain job per bearing variant and pressure, or with ``grid.jobs: point`` every grid point an
+    ``ethd_point`` job (dry runs); a bad ``grid.jobs`` is refused in one line."""
+    default = REPO / "config" / "config.yaml"
+    proc = run(tmp_path, "-n", "--quiet", "rules", configfile=default)
     out = proc.stdout + proc.stderr
     assert proc.returncode == 0, out[-2000:]
-    counts = {line.split()[0]: int(line.split()[-1]) for line in out.splitlines()
-              if line.strip() and line.split()[-1].isdigit() and not line.startswith("total")}
+    counts = job_counts(out)
     assert counts.get("thermal_influence", 0) == 0, out
-    assert counts.get("ethd_point", 0) > 30, out
+    chains = {r for r in counts if "_chain_" in r}
+    assert chains == {f"{v}_chain_pinj{p}" for v in ("ethd", "compare") for p in (0, 2000, 4000)} | {
+        "passive_chain_pinj0"}, out
+    assert not {"ethd_point", "passive_point", "compare_point"} & set(counts), out
+    proc = run(tmp_path, "-n", "--quiet", "rules", "--config", "grid={jobs: point}", configfile=default)
+    out = proc.stdout + proc.stderr
+    assert proc.returncode == 0, out[-2000:]
+    counts = job_counts(out)
+    assert counts.get("ethd_point", 0) > 30 and not [r for r in counts if "_chain_" in r], out
+    proc = run(tmp_path, "-n", "--config", "grid={jobs: bogus}", configfile=default)
+    err = [line for line in (proc.stdout + proc.stderr).splitlines() if line.startswith("tpjb config:")]
+    assert proc.returncode != 0
+    assert err == ["tpjb config: grid.jobs = 'bogus': must be one of ['chain', 'point']"]
 
 
 def _k_reduced(workdir: Path) -> xr.DataArray:
@@ -230,3 +258,36 @@ def test_kill_mid_run_keeps_the_database_and_resumes(workdir):
     assert done.returncode == 0, done.stderr[-4000:]
     assert all(database.unreadable_reason(f) is None for f in pts.glob("rpm~*/pinj~*.nc"))
     xr.testing.assert_allclose(_k_reduced(workdir), before, rtol=1e-9)
+
+
+def test_point_mode_gives_the_chains_database(workdir, tmp_path):
+    """``grid.jobs: point`` (one job per point, each from its isothermal start state) gives the
+    database of the chains to the isothermal Newton tolerance (equilibrium residual 1e-9 of the load,
+    tpjb.bearing.equilibrium: the coefficients agree to far better than 1e-6)."""
+    proc = run(tmp_path, "--config", "grid={jobs: point}", "--", "results/database/bearing2.nc")
+    assert proc.returncode == 0, proc.stderr[-4000:]
+    assert not (tmp_path / "results/store").exists()
+    assert (tmp_path / "results/logs/ethd/bearing2/rpm~4500/pinj~0.log").is_file()
+    with xr.open_dataset(tmp_path / "results/database/bearing2.nc") as pt, \
+            xr.open_dataset(workdir / "results/database/bearing2.nc") as ch:
+        np.testing.assert_array_equal(pt["converged"].values, ch["converged"].values)
+        for name in ("K_reduced", "C_reduced", "h_min", "eccentricity_ratio"):
+            xr.testing.assert_allclose(pt[name], ch[name], rtol=1e-6)
+
+
+def test_a_stopped_chain_job_resumes_from_the_store(tmp_path):
+    """A single point file as the target runs its chain; stopped with an error after one solved point
+    (``debug.stop_chains_after``), the job fails and Snakemake deletes its outputs; the rerun takes
+    that point from the store and solves the others only."""
+    target = "results/ethd/bearing2/rpm~9000/pinj~0.nc"
+    proc = run(tmp_path, "--config", "debug={stop_chains_after: 1}", "--", target)
+    assert proc.returncode != 0 and not (tmp_path / target).exists()
+    log = (tmp_path / "results/logs/chains/ethd/bearing2/pinj~0.log").read_text()
+    assert "stopped after 1 solved points" in log
+    proc = run(tmp_path, target)
+    assert proc.returncode == 0, proc.stderr[-4000:]
+    lines = chain_log_lines(tmp_path, "pinj~0")
+    assert len(lines) >= 3 and "(from the store)" in lines[0], lines
+    assert all("(solved)" in line for line in lines[1:]), lines
+    with xr.open_dataset(tmp_path / target) as p:
+        assert int(p["converged"]) == 1

@@ -5,7 +5,7 @@ Snakemake or the SLURM plugin knows; every rule the profile names exists and is 
 local rule); every resource is a positive integer the plugin passes to sbatch (``--mem`` [MB], ``-t``
 [min]) on the first and the retried attempt; no placeholder account or partition (sbatch refuses
 them); no default ``cpus_per_task`` (it would override every rule's ``threads``); the grid's resources
-come from the config, not from the profile.
+come from the config, not from the profile; the grid point by point (``grid.jobs: point``).
 """
 
 from __future__ import annotations
@@ -30,7 +30,7 @@ def workflow_rules() -> tuple[set[str], set[str]]:
     """(all rule names, local rule names) of the Snakefile and workflow/rules/*.smk."""
     files = [REPO / "Snakefile", *sorted((REPO / "workflow/rules").glob("*.smk"))]
     text = "\n".join(p.read_text() for p in files)
-    rules = set(re.findall(r"^rule (\w+):", text, flags=re.M))
+    rules = set(re.findall(r"^\s*rule (\w+):", text, flags=re.M))      # (also defined under an if)
     local = set()
     for block in re.findall(r"^localrules:\s*\n((?:[ \t]+\w+,?\s*\n)+)", text, flags=re.M):
         local |= set(re.findall(r"\w+", block))
@@ -64,6 +64,8 @@ def test_named_rules_exist_and_go_to_slurm(profile):
     assert not named - rules, f"rules in the profile but not in the workflow: {named - rules}"
     assert not named & local, f"local rules never reach SLURM: {named & local}"
     assert "ethd_point" in str(profile["slurm-array-jobs"]), "the grid goes out as job arrays"
+    # ethd_point exists with grid.jobs: point only (workflow/rules/ethd.smk): the profile selects it
+    assert "grid={jobs: point}" in profile["config"], "the cluster's grid fans out point by point"
 
 
 @pytest.mark.parametrize("attempt", [1, 2])

@@ -48,7 +48,8 @@ log = logging.getLogger(__name__)
 JUMP_TOL = 0.05
 
 
-def plan_chains(points: Iterable[tuple[int, int]], chain_kpa: Sequence[int]) -> dict[int, list[tuple[int, int, bool]]]:
+def plan_chains(points: Iterable[tuple[int, int]],
+                chain_kpa: Sequence[int]) -> dict[int, list[tuple[int, int, bool]]]:
     """Each chain's points in solve order.
 
     Parameters
@@ -214,7 +215,7 @@ def _add_branch_notes(ds: Any, inputs: PointInputs, result: Any, prev_result: An
             moved = _moved_pads(history[-1][1].X, state.X, scale, JUMP_TOL, per_pad)
             notes.append(f"branch check: the state lies {jump:.3g} clearances from the extrapolation of "
                          f"the chain's previous points (more than {JUMP_TOL:g}){moved}")
-    if getattr(prev_result, "coefficients", None) is not None and getattr(result, "coefficients", None) is not None:
+    if all(getattr(r, "coefficients", None) is not None for r in (prev_result, result)):
         before = list(result.warnings)
         _check_stiffness_sign(prev_result, result)
         notes += [w for w in result.warnings if w not in before]

@@ -202,7 +202,8 @@ def solve_point_record(inputs: PointInputs, *, speed_rpm: float, p_inj_bar: floa
     physics, modes_per_pad, bearing_file = inputs.physics, inputs.modes_per_pad, inputs.bearing_file
     attrs = global_attrs(bearing_file=str(bearing_file), load_n=load_n, load_angle_deg=load_angle_deg,
                          physics=physics, modes_per_pad=modes_per_pad, cavitation=cavitation,
-                         mesh=inputs.mesh, viscosity_pa_s=viscosity_pa_s, title="tpjb bearing operating point")
+                         mesh=inputs.mesh, viscosity_pa_s=viscosity_pa_s,
+                         title="tpjb bearing operating point")
     attrs["command"] = solve_command(attrs, speed_rpm, p_inj_bar)
     if force_failure:
         from tpjb.config import load_bearing

@@ -5,6 +5,11 @@
 # the cluster's default partition. To set them, add `slurm_account: ...` / `slurm_partition: ...` under
 # default-resources below (a command-line --default-resources replaces this whole block).
 executor: slurm
+# The grid point by point (grid.jobs: point): every point its own job, all of them in parallel across
+# the cluster's nodes; the default chain jobs (one per injection pressure, its points in one process)
+# pay the start-up once but run a chain's points one after another, which suits 2 cores, not a
+# cluster. A command-line --config replaces this line: repeat it there.
+config: ["grid={jobs: point}"]
 jobs: 200                      # jobs (array tasks count one each) in the queue at once: keep below your
                                # site's MaxSubmitJobs per user
 latency-wait: 60               # shared file systems are slow to show new files
