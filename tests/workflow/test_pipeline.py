@@ -20,6 +20,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 import xarray as xr
+import yaml
 
 REPO = Path(__file__).resolve().parents[2]
 SNAKEMAKE = Path(sys.executable).with_name("snakemake")
@@ -280,10 +281,13 @@ def test_a_stopped_chain_job_resumes_from_the_store(tmp_path):
     (``debug.stop_chains_after``), the job fails and Snakemake deletes its outputs; the rerun takes
     that point from the store and solves the others only."""
     target = "results/ethd/bearing2/rpm~9000/pinj~0.nc"
-    proc = run(tmp_path, "--config", "debug={stop_chains_after: 1}", "--", target)
+    cfg = yaml.safe_load((REPO / ".test" / "config.yaml").read_text())
+    cfg["debug"]["stop_chains_after"] = 1          # (--config would pass the number as a string)
+    stopping = tmp_path / "stopping.yaml"
+    stopping.write_text(yaml.safe_dump(cfg, sort_keys=False))   # (the same params as .test: no rerun)
+    proc = run(tmp_path, target, configfile=stopping)
     assert proc.returncode != 0 and not (tmp_path / target).exists()
-    log = (tmp_path / "results/logs/chains/ethd/bearing2/pinj~0.log").read_text()
-    assert "stopped after 1 solved points" in log
+    assert "stopped after 1 solved points" in proc.stdout + proc.stderr
     proc = run(tmp_path, target)
     assert proc.returncode == 0, proc.stderr[-4000:]
     lines = chain_log_lines(tmp_path, "pinj~0")
