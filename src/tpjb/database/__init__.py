@@ -9,6 +9,8 @@ module                         owns
 :mod:`~tpjb.database.schema`   variables, units, long names; the attributes that reproduce a point
 :mod:`~tpjb.database.points`   one operating point as a Dataset; solve-and-record
 :mod:`~tpjb.database.grid`     many points along ``point``; the speed × pressure grid
+:mod:`~tpjb.database.chain`    the pipeline's continuation chains: one pressure's points in one process
+:mod:`~tpjb.database.store`    finished points kept across jobs, keyed by a fingerprint of their settings
 :mod:`~tpjb.database.artefacts` the pad's modal basis and thermal influence map, checked on reading
 :mod:`~tpjb.database.film_mesh` the film mesh of one pad (the mesh stage)
 :mod:`~tpjb.database.files`    reading and writing through :mod:`tpjb.io.netcdf`
