@@ -121,34 +121,77 @@ def _coordinate_scales(bearing: Bearing, n_coords: int) -> tuple[np.ndarray, int
 
 
 def _predict(history: list[tuple], s: float, order: int = 2, target: Point | None = None) -> StartState:
-    """Extrapolation of X to parameter ``s`` (thermal data and stiffness: the last state's).
+    """Extrapolation of X and of the driver's temperatures to parameter ``s`` (stiffness: the last
+    state's).
 
     History entries are (s, state) or (s, state, point). When the last states carry their exact
     derivatives (``StartState.dX``, isothermal points) and lie with ``target`` on one line of
-    operating points, the prediction is the Hermite extrapolation along that line through up to
-    three of them (values and slopes: degree 5; the tangent alone from one state). Otherwise it is
-    the polynomial through the last ``order`` + 1 states: in the position along that line where at
-    least two of them lie on it (so that intervals of different lengths are weighted by their
-    lengths), else in s.
+    operating points, the prediction of X is the Hermite extrapolation along that line through up
+    to three of them (values and slopes: degree 5; the tangent alone from one state). Otherwise it
+    is the polynomial through the last ``order`` + 1 states: in the position along that line where
+    at least two of them lie on it (so that intervals of different lengths are weighted by their
+    lengths; in log speed along a pure speed line, :func:`_log_speed`), else in s. The same
+    polynomial extrapolates the arrays of the states' ``thermal``
+    data (THD/ETHD: film, groove and wall temperatures, thermal distortion;
+    :func:`_extrapolated_thermal`).
     """
     st_last = history[-1][1]
     X = _hermite(history[-3:], target)
+    thermal = st_last.thermal
     if X is None:
         last = history[-(order + 1):]
-        sig, Xs, _ = _on_line(last, target)
+        sig, _, _ = _on_line(last, target)
         if len(sig) < 2:
-            sig, Xs = [h[0] for h in last], [h[1].X for h in last]
-            at = s
-        else:
-            at = 1.0
-        X = np.zeros_like(st_last.X)
-        for i, (si, Xi) in enumerate(zip(sig, Xs, strict=True)):
-            w = 1.0
-            for j, sj in enumerate(sig):
-                if j != i:
-                    w *= (at - sj) / (si - sj)
-            X = X + w * Xi
-    return StartState(X=X, thermal=st_last.thermal, K=st_last.K)
+            sig, states, at = [h[0] for h in last], [h[1] for h in last], s
+        else:                                   # (newest first, as _on_line walks back)
+            states = [h[1] for h in last[::-1][:len(sig)]]
+            sig, at = _log_speed(sig, last[-1][2], target)
+        weights = _lagrange_weights(sig, at)
+        X = sum(w * st.X for w, st in zip(weights, states, strict=True))
+        thermal = _extrapolated_thermal(st_last.thermal, [st.thermal for st in states], weights)
+    return StartState(X=X, thermal=thermal, K=st_last.K)
+
+
+def _log_speed(sig: list[float], a: Point, b: Point) -> tuple[list[float], float]:
+    """Abscissae for the polynomial along the line from ``a`` (σ = 0) to ``b`` (σ = 1): log speed
+    where only the speed changes along it (a speed sweep, whose states vary smoothly in log speed:
+    the quadratic's error on the paper bearing's ETHD chain is 3–5 times smaller in X and a fifth
+    smaller in the film temperature than in speed), else σ itself; and the target's."""
+    da = np.array(b.values()) - np.array(a.values())
+    if da[0] == 0.0 or np.any(da[1:]) or min(a.speed_rpm, b.speed_rpm) <= 0.0:
+        return sig, 1.0
+    return [float(np.log(a.speed_rpm + t * da[0])) for t in sig], float(np.log(b.speed_rpm))
+
+
+def _lagrange_weights(nodes: Sequence[float], at: float) -> list[float]:
+    """Weights w_i of the interpolating polynomial through ``nodes`` evaluated at ``at``:
+    p(at) = Σ w_i y_i."""
+    weights = []
+    for i, si in enumerate(nodes):
+        w = 1.0
+        for j, sj in enumerate(nodes):
+            if j != i:
+                w *= (at - sj) / (si - sj)
+        weights.append(w)
+    return weights
+
+
+def _extrapolated_thermal(newest: Any, thermals: list[Any], weights: list[float]) -> Any:
+    """The driver's thermal data extrapolated like X: each entry of the ``newest`` state's that is
+    an array of one shape in every state (THD/ETHD: ``T``, ``T_mix``, ``walls``,
+    ``extra_thickness``) becomes Σ w_i v_i; any other entry, and data that is not a dict in every
+    state, is the newest state's."""
+    if len(thermals) < 2 or not all(isinstance(t, dict) for t in thermals):
+        return newest
+    out = dict(newest)
+    for key, value in newest.items():
+        vals = [t.get(key) for t in thermals]
+        if value is None or any(v is None for v in vals):
+            continue
+        arrs = [np.asarray(v, dtype=float) for v in vals]
+        if all(a.shape == arrs[0].shape for a in arrs):
+            out[key] = sum(w * a for w, a in zip(weights, arrs, strict=True))
+    return out
 
 
 _DERIVATIVE_KEYS = ("speed_rpm", "load_n", None, "p_inj_bar")   # as Point.values(); angle: none
@@ -220,25 +263,37 @@ def _advance(a: Point, b: Point, s_a: float, history: list[tuple], solve: Any,
     failed = ""                             # the last failure on the continued branch
     ahead = np.inf                          # the nearest rejected parameter beyond t
     jumps: list[float] = []                 # distances from the prediction of the rejected attempts
+    rejected: dict[float, BearingResult] = {}   # converged states of rejected steps, by parameter
     while t < 1.0 - 1e-12:
         h = min(h, 1.0 - t, ahead - t)      # (never again beyond a rejected point from nearer)
         p = a.towards(b, t + h)
         pred = _predict(history, s_a + t + h, target=p)
         trial = h > min_step * (1.0 + 1e-9)
-        if trial:       # a state farther than the trust radius would be rejected: stop Newton there
-            pred = replace(pred, trust=TRUST * jump_tol)
-        r = solve(p, pred)
+        # a state rejected here from a cruder prediction that the prediction from nearer accepts is
+        # this point's solution (the test of a fresh solve, on the same state): no second solve
+        r = rejected.pop(round(t + h, 12), None)
+        if r is not None and _distance(r.start_state.X, pred.X, scale) > jump_tol:
+            r = None
+        if r is None:
+            if trial:   # a state farther than the trust radius would be rejected: stop Newton there
+                pred = replace(pred, trust=TRUST * jump_tol)
+            r = solve(p, pred)
         left = trial and r.message.startswith(LEFT_TRUST)
         jump = (TRUST * jump_tol if left           # (a lower bound: Newton stopped there)
                 else np.inf if r.start_state is None
-                else float(np.max(np.abs((r.start_state.X - pred.X) / scale))))
+                else _distance(r.start_state.X, pred.X, scale))
         if not (r.converged or left):
             failed = r.message
         # on a smooth branch the prediction error falls at least linearly with the step: a jump
-        # that halving has shrunk is the branch itself, one that stays is another branch
+        # that halving has shrunk is the branch itself, one that stays is another branch. From a
+        # single state without derivatives (a THD/ETHD chain's first interval, or after a switch)
+        # the prediction is that state and its error the change itself, linear in the step: the
+        # first halving that shrinks it so shows the branch (the rejected longer step's state is
+        # then tested against the secant through the two, as any other prediction)
         finite = [j for j in jumps if np.isfinite(j)]
         smooth = r.converged and bool(finite) and jump < 0.6 * finite[-1]
-        if r.converged and (jump <= jump_tol or (smooth and h <= min_step * (1.0 + 1e-9))):
+        constant = len(history) == 1 and history[0][1].dX is None
+        if r.converged and (jump <= jump_tol or (smooth and (constant or h <= min_step * (1.0 + 1e-9)))):
             t += h
             history.append((s_a + t, r.start_state, p))
             last, h = r, min(1.0, 2.0 * h)
@@ -247,6 +302,8 @@ def _advance(a: Point, b: Point, s_a: float, history: list[tuple], solve: Any,
             continue
         ahead = t + h
         jumps.append(jump)
+        if r.converged:
+            rejected[round(t + h, 12)] = r
         if h > min_step * (1.0 + 1e-9):
             h *= 0.5
             continue
@@ -271,6 +328,11 @@ def _advance(a: Point, b: Point, s_a: float, history: list[tuple], solve: Any,
         if not last.message.startswith("no equilibrium"):
             last.message = f"{last.message} ({tag})"
     return last
+
+
+def _distance(X: np.ndarray, X_pred: np.ndarray, scale: np.ndarray) -> float:
+    """Largest distance of a state from its prediction, in coordinate scales (clearances)."""
+    return float(np.max(np.abs((X - X_pred) / scale)))
 
 
 def _moved_pads(X_old: np.ndarray, X_new: np.ndarray, scale: np.ndarray, tol: float, per_pad: int) -> str:
