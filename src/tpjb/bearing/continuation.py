@@ -78,7 +78,8 @@ def load_ramp(bearing: Bearing, loads_n: Sequence[float], *, speed_rpm: float, p
 
 def continuation(bearing: Bearing, points: Sequence[Point], *, physics: str = "isothermal",
                  jump_tol: float = 0.05, min_step: float = 1.0 / 8.0,
-                 start: StartState | None = None, **solve_options: Any) -> list[BearingResult]:
+                 start: StartState | None = None, thermal_predictor: bool = True,
+                 **solve_options: Any) -> list[BearingResult]:
     """Solve ``points`` in order, each from its neighbour's state; one result per point.
 
     Parameters
@@ -90,6 +91,8 @@ def continuation(bearing: Bearing, points: Sequence[Point], *, physics: str = "i
         clearances (journal C_b, tilts C_b/R_piv); beyond it the step is halved.
     min_step : smallest step, as a fraction of the interval between two points.
     start : state to start the first point from (default: solved from scratch).
+    thermal_predictor : extrapolate the THD/ETHD driver's temperatures along the chain as X is
+        (default); False starts each point from its neighbour's temperatures (for comparison).
     solve_options : passed on to :func:`tpjb.bearing.solve.solve_point` (viscosity, cavitation...).
     """
     def solve(p: Point, st: StartState | None) -> BearingResult:
@@ -104,7 +107,7 @@ def continuation(bearing: Bearing, points: Sequence[Point], *, physics: str = "i
         # the scales of the states' own coordinates (flexible pads: tilt and bending modes)
         scale, pad_coords = _coordinate_scales(bearing, history[-1][1].X.size if history else 2)
         results.append(_advance(points[i - 1], points[i], float(i - 1), history, solve, scale,
-                                jump_tol, min_step, pad_coords))
+                                jump_tol, min_step, pad_coords, thermal_predictor))
         _check_stiffness_sign(results[-2], results[-1])
     return results
 
@@ -120,7 +123,8 @@ def _coordinate_scales(bearing: Bearing, n_coords: int) -> tuple[np.ndarray, int
     return np.concatenate([[Cb, Cb], np.tile(pad, bearing.pads.count)]), per_pad
 
 
-def _predict(history: list[tuple], s: float, order: int = 2, target: Point | None = None) -> StartState:
+def _predict(history: list[tuple], s: float, order: int = 2, target: Point | None = None,
+             thermal: bool = True) -> StartState:
     """Extrapolation of X and of the driver's temperatures to parameter ``s`` (stiffness: the last
     state's).
 
@@ -133,11 +137,11 @@ def _predict(history: list[tuple], s: float, order: int = 2, target: Point | Non
     lengths; in log speed along a pure speed line, :func:`_log_speed`), else in s. The same
     polynomial extrapolates the arrays of the states' ``thermal``
     data (THD/ETHD: film, groove and wall temperatures, thermal distortion;
-    :func:`_extrapolated_thermal`).
+    :func:`_extrapolated_thermal`; ``thermal`` False: the last state's).
     """
     st_last = history[-1][1]
     X = _hermite(history[-3:], target)
-    thermal = st_last.thermal
+    temperatures = st_last.thermal
     if X is None:
         last = history[-(order + 1):]
         sig, _, _ = _on_line(last, target)
@@ -148,8 +152,9 @@ def _predict(history: list[tuple], s: float, order: int = 2, target: Point | Non
             sig, at = _log_speed(sig, last[-1][2], target)
         weights = _lagrange_weights(sig, at)
         X = sum(w * st.X for w, st in zip(weights, states, strict=True))
-        thermal = _extrapolated_thermal(st_last.thermal, [st.thermal for st in states], weights)
-    return StartState(X=X, thermal=thermal, K=st_last.K)
+        if thermal:
+            temperatures = _extrapolated_thermal(st_last.thermal, [st.thermal for st in states], weights)
+    return StartState(X=X, thermal=temperatures, K=st_last.K)
 
 
 def _log_speed(sig: list[float], a: Point, b: Point) -> tuple[list[float], float]:
@@ -249,7 +254,8 @@ def _hermite(last: list[tuple], target: Point | None) -> np.ndarray | None:
 
 
 def _advance(a: Point, b: Point, s_a: float, history: list[tuple], solve: Any,
-             scale: np.ndarray, jump_tol: float, min_step: float, pad_coords: int = 0) -> BearingResult:
+             scale: np.ndarray, jump_tol: float, min_step: float, pad_coords: int = 0,
+             thermal_predictor: bool = True) -> BearingResult:
     """Go from point ``a`` (parameter s_a, already solved) to ``b`` with step halving (``pad_coords``:
     coordinates per tilting pad, to name the pads of a branch switch; 0 for none)."""
     if not history:                         # the neighbour did not converge: start b afresh
@@ -267,7 +273,7 @@ def _advance(a: Point, b: Point, s_a: float, history: list[tuple], solve: Any,
     while t < 1.0 - 1e-12:
         h = min(h, 1.0 - t, ahead - t)      # (never again beyond a rejected point from nearer)
         p = a.towards(b, t + h)
-        pred = _predict(history, s_a + t + h, target=p)
+        pred = _predict(history, s_a + t + h, target=p, thermal=thermal_predictor)
         trial = h > min_step * (1.0 + 1e-9)
         # a state rejected here from a cruder prediction that the prediction from nearer accepts is
         # this point's solution (the test of a fresh solve, on the same state): no second solve
@@ -374,22 +380,43 @@ def curve_deviation(results: Sequence[BearingResult], parameter: Sequence[float]
 
     The cubic is fitted in ``log(parameter)`` (e.g. speed) through points i−2, i−1, i+1, i+2 and
     evaluated at point i, for the interior points. K and C (synchronously reduced) are measured
-    relative to the point's direct terms, h_min relative to itself. Returns {"K", "C", "h_min"}.
+    relative to the point's direct terms, h_min relative to itself. Returns {"K", "C", "h_min"}
+    (:func:`curve_deviation_absolute`: h_min and the temperatures in their own units).
     """
     x = np.log(np.asarray(parameter, dtype=float))
-    series = {"K": np.array([r.reduced()[0] for r in results]),
-              "C": np.array([r.reduced()[1] for r in results]),
-              "h_min": np.array([r.h_min for r in results])}
-    worst = dict.fromkeys(series, 0.0)
+    K = np.array([r.reduced()[0] for r in results])
+    C = np.array([r.reduced()[1] for r in results])
+    h = np.array([r.h_min for r in results])
+    direct = lambda M: np.abs(np.einsum("...ii->...i", M))[..., :, None]     # noqa: E731
+    return {"K": _cubic_misfit(x, K, direct(K)), "C": _cubic_misfit(x, C, direct(C)),
+            "h_min": _cubic_misfit(x, h, h)}
+
+
+def curve_deviation_absolute(results: Sequence[BearingResult],
+                             parameter: Sequence[float]) -> dict[str, float]:
+    """As :func:`curve_deviation`, in the quantities' own units: {"h_min_m" [m], "T_max_k",
+    "T_mean_k" [K]} (the temperatures NaN where a result has none, e.g. isothermal)."""
+    x = np.log(np.asarray(parameter, dtype=float))
+    out = {"h_min_m": _cubic_misfit(x, np.array([r.h_min for r in results]), 1.0)}
+    for key, attr in (("T_max_k", "T_max_c"), ("T_mean_k", "T_mean_c")):
+        vals = [getattr(r, attr) for r in results]
+        out[key] = (float("nan") if any(v is None for v in vals)
+                    else _cubic_misfit(x, np.array(vals, dtype=float), 1.0))
+    return out
+
+
+def _cubic_misfit(x: np.ndarray, Y: np.ndarray, unit: np.ndarray | float) -> float:
+    """max over the interior points i (two on each side) and the entries of Y[i] of
+    |cubic(x_i) − Y[i]| / unit[i], the cubic through the points i−2, i−1, i+1, i+2 (``unit``
+    broadcasts against Y: a scalar, or one value per point and entry)."""
+    unit = np.broadcast_to(np.asarray(unit, dtype=float), Y.shape) if np.ndim(unit) else unit
+    worst = 0.0
     for i in range(2, len(x) - 2):
         nb = [i - 2, i - 1, i + 1, i + 2]
-        for name, Y in series.items():
-            Yn = Y[nb].reshape(4, -1)
-            fit = np.array([np.polyval(np.polyfit(x[nb], Yn[:, j], 3), x[i])
-                            for j in range(Yn.shape[1])]).reshape(np.shape(Y[i]))
-            d = (abs(fit - Y[i]) / Y[i] if name == "h_min"
-                 else np.max(np.abs(fit - Y[i]) / np.abs(np.diag(Y[i]))[:, None]))
-            worst[name] = max(worst[name], float(d))
+        coef = np.polyfit(x[nb], Y[nb].reshape(4, -1), 3)                   # (4, entries)
+        fit = (x[i] ** np.arange(3, -1, -1)) @ coef
+        u = unit[i] if np.ndim(unit) else unit
+        worst = max(worst, float(np.max(np.abs(fit - Y[i].ravel()) / np.ravel(u))))
     return worst
 
 
