@@ -183,7 +183,7 @@ def _lagrange_weights(nodes: Sequence[float], at: float) -> list[float]:
 
 def _extrapolated_thermal(newest: Any, thermals: list[Any], weights: list[float]) -> Any:
     """The driver's thermal data extrapolated like X: each entry of the ``newest`` state's that is
-    an array of one shape in every state (THD/ETHD: ``T``, ``T_mix``, ``walls``,
+    a floating-point array of one shape in every state (THD/ETHD: ``T``, ``T_mix``, ``walls``,
     ``extra_thickness``) becomes Σ w_i v_i; any other entry, and data that is not a dict in every
     state, is the newest state's."""
     if len(thermals) < 2 or not all(isinstance(t, dict) for t in thermals):
@@ -191,11 +191,8 @@ def _extrapolated_thermal(newest: Any, thermals: list[Any], weights: list[float]
     out = dict(newest)
     for key, value in newest.items():
         vals = [t.get(key) for t in thermals]
-        if value is None or any(v is None for v in vals):
-            continue
-        arrs = [np.asarray(v, dtype=float) for v in vals]
-        if all(a.shape == arrs[0].shape for a in arrs):
-            out[key] = sum(w * a for w, a in zip(weights, arrs, strict=True))
+        if all(isinstance(v, np.ndarray) and v.dtype.kind == "f" and v.shape == value.shape for v in vals):
+            out[key] = sum(w * v for w, v in zip(weights, vals, strict=True))
     return out
 
 
