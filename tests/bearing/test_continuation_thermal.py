@@ -37,6 +37,20 @@ def coarse():
     return dataclasses.replace(b, mesh=dataclasses.replace(b.mesh, circumferential=20, axial=6, radial=2))
 
 
+def _same_as_from_scratch(bearing, physics: str, speed_rpm: float, r):
+    """The point solved from scratch, asserted equal to ``r`` to the loop's tolerance (module
+    docstring); returned."""
+    d = solve_point(bearing, speed_rpm=speed_rpm, load_n=1918, p_inj_bar=20.0, physics=physics,
+                    modes_per_pad=MODES[physics])
+    assert d.converged
+    (K, C), (Kd, Cd) = r.reduced(), d.reduced()
+    assert np.max(np.abs(K - Kd) / np.abs(np.diag(Kd))[:, None]) < 1e-3
+    assert np.max(np.abs(C - Cd) / np.abs(np.diag(Cd))[:, None]) < 1e-3
+    assert abs(r.h_min - d.h_min) < 1e-3 * d.h_min
+    assert abs(r.T_max_c - d.T_max_c) < 0.1 and abs(r.T_mean_c - d.T_mean_c) < 0.1
+    return d
+
+
 @pytest.mark.parametrize("physics", ["thd", pytest.param("ethd", marks=pytest.mark.slow)])
 def test_thermal_speed_sweep_carries_temperatures(coarse, monkeypatch, physics) -> None:
     starts = []
@@ -53,14 +67,7 @@ def test_thermal_speed_sweep_carries_temperatures(coarse, monkeypatch, physics) 
     assert starts[1:] and all(s is not None and s.thermal is not None and s.thermal.get("T") is not None
                               for s in starts[1:])
     for n, r in zip(SPEEDS[physics], rs, strict=True):
-        d = solve_point(coarse, speed_rpm=n, load_n=1918, p_inj_bar=20.0, physics=physics,
-                        modes_per_pad=MODES[physics])
-        assert d.converged
-        (K, C), (Kd, Cd) = r.reduced(), d.reduced()
-        assert np.max(np.abs(K - Kd) / np.abs(np.diag(Kd))[:, None]) < 1e-3
-        assert np.max(np.abs(C - Cd) / np.abs(np.diag(Cd))[:, None]) < 1e-3
-        assert abs(r.h_min - d.h_min) < 1e-3 * d.h_min
-        assert abs(r.T_max_c - d.T_max_c) < 0.1 and abs(r.T_mean_c - d.T_mean_c) < 0.1
+        d = _same_as_from_scratch(coarse, physics, n, r)
         if n != SPEEDS[physics][0]:
             assert r.iterations <= d.iterations      # the neighbour's temperatures are a better start
 
@@ -104,14 +111,7 @@ def test_thermal_predictor_same_points_fewer_outer_iterations(coarse, monkeypatc
     assert all(r.converged and not r.warnings for r in rs + plain), [(r.message, r.warnings) for r in rs]
     assert its < its_plain, (its, its_plain)
     for n, r in zip(PREDICTOR_SPEEDS, rs, strict=True):
-        d = solve_point(coarse, speed_rpm=n, load_n=1918, p_inj_bar=20.0, physics=physics,
-                        modes_per_pad=MODES[physics])
-        assert d.converged
-        (K, C), (Kd, Cd) = r.reduced(), d.reduced()
-        assert np.max(np.abs(K - Kd) / np.abs(np.diag(Kd))[:, None]) < 1e-3
-        assert np.max(np.abs(C - Cd) / np.abs(np.diag(Cd))[:, None]) < 1e-3
-        assert abs(r.h_min - d.h_min) < 1e-3 * d.h_min
-        assert abs(r.T_max_c - d.T_max_c) < 0.1 and abs(r.T_mean_c - d.T_mean_c) < 0.1
+        _same_as_from_scratch(coarse, physics, n, r)
 
 
 def test_thermal_prediction_is_the_polynomial_of_x() -> None:
