@@ -126,18 +126,32 @@ def ethd_chains(pressures: list[float], with_independent: bool, thermal_predicto
               f"outer iterations per point ({len(rest)} solves for {n_cont} points); "
               f"converged {sum(r.converged for r in rs)}/{len(rs)}")
         print(f"    outer iterations per point {[r.iterations for r in rs]}")
-        ends = [i for i, r in enumerate(rs)
-                if any(w.startswith(("branch switch", "fold")) for w in r.warnings)]
-        n = ends[0] if ends else len(rs)
-        dev, ab = curve_deviation(rs[:n], SPEEDS[:n]), curve_deviation_absolute(rs[:n], SPEEDS[:n])
-        print(f"    smoothness up to {SPEEDS[n - 1]} rpm: K {dev['K']:.2e}  C {dev['C']:.2e}  "
-              f"h_min {ab['h_min_m'] * 1e6:.3f} µm  T_max {ab['T_max_k']:.3f} K  "
-              f"T_mean {ab['T_mean_k']:.3f} K; unloaded pads {sorted({tuple(r.unloaded_pads) for r in rs})}")
+        for line in _segments(rs):
+            print(line)
         for i, r in enumerate(rs):
             for w in r.warnings:
                 print(f"    {int(SPEEDS[i])} rpm: {w}")
         if with_independent:
             print(independent_ethd(paper, rs, p))
+
+
+def _segments(rs) -> list[str]:
+    """The smoothness of each stretch of the chain between reported branch switches or folds (the
+    cubic needs five points; shorter stretches are only listed), one line each."""
+    ends = [i for i, r in enumerate(rs) if any(w.startswith(("branch switch", "fold")) for w in r.warnings)]
+    bounds = [0, *ends, len(rs)]
+    lines = []
+    for lo, hi in zip(bounds[:-1], bounds[1:], strict=True):
+        seg, sp = rs[lo:hi], SPEEDS[lo:hi]
+        where = f"{sp[0]}–{sp[-1]} rpm, unloaded pads {sorted({tuple(r.unloaded_pads) for r in seg})}"
+        if len(seg) < 5:
+            lines.append(f"    {where}: {len(seg)} point(s), too few for the cubic")
+            continue
+        dev, ab = curve_deviation(seg, sp), curve_deviation_absolute(seg, sp)
+        lines.append(f"    smoothness {where}: K {dev['K']:.2e}  C {dev['C']:.2e}  "
+                     f"h_min {ab['h_min_m'] * 1e6:.3f} µm  T_max {ab['T_max_k']:.3f} K  "
+                     f"T_mean {ab['T_mean_k']:.3f} K")
+    return lines
 
 
 def independent_ethd(bearing, chain, p: float) -> str:
