@@ -1,12 +1,17 @@
 """Continuation along a sequence of operating points (docs/theory/equilibrium.md §3).
 
 A speed sweep at fixed injection pressure, an injection sweep at fixed speed or a load ramp is
-solved point after point, each started from its neighbour's converged state (journal position, pad
+solved point after point, each started from its neighbours' converged states (journal position, pad
 coordinates and, for THD/ETHD, the driver's temperatures in ``StartState.thermal``). The start is a
-quadratic predictor through the last three accepted states (a secant with two). A step that fails —
-Newton does not converge, or the converged state lies farther from the prediction than ``jump_tol``
-(a jump to another branch) — is halved, down to ``min_step`` of the interval; there a distance that
-shrank with the step (to less than 0.6 of the last converged larger step's) is the branch itself.
+quadratic predictor through the last three accepted states (a secant with two; Hermite where the
+states carry exact derivatives), which extrapolates the temperatures with the same weights as X. A
+step that fails — Newton does not converge, or the converged state lies farther from the prediction
+than ``jump_tol`` (a jump to another branch) — is halved, down to ``min_step`` of the interval; there
+a distance that shrank with the step (to less than 0.6 of the last converged larger step's) is the
+branch itself (from a single state without derivatives, whose prediction is that state, already at
+the first halving). The jump test always compares a converged state with the prediction from
+converged states of the same physics; a rejected step's converged state is taken over when the
+prediction from nearer puts it within ``jump_tol``.
 What cannot be resolved that way is reported, never silent, in the point's ``message`` and
 ``warnings``:
 
