@@ -40,7 +40,9 @@ class StartState:
 
     X : journal position and pad coordinates in the solver's frame (as ``Equilibrium.X``: a
         clockwise bearing is solved mirrored, so these are the mirrored coordinates) [m, rad].
-    thermal : opaque data of the THD/ETHD driver (temperatures), filled and read only by it.
+    thermal : data of the THD/ETHD driver (a dict of its temperatures: film ``T``, groove ``T_mix``,
+        wall state ``walls``, thermal distortion ``extra_thickness``), filled and read by it;
+        continuation extrapolates its floating-point arrays along the chain as it does X.
     K : optional film stiffness at X (n_coords × n_coords) [N/m, N/rad, N m/rad] in the same frame
         (kept for callers; the isothermal restart evaluates the stiffness at its start instead,
         which converges in fewer steps from continuation's predictor).
