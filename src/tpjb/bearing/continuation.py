@@ -1,12 +1,17 @@
 """Continuation along a sequence of operating points (docs/theory/equilibrium.md §3).
 
 A speed sweep at fixed injection pressure, an injection sweep at fixed speed or a load ramp is
-solved point after point, each started from its neighbour's converged state (journal position, pad
+solved point after point, each started from its neighbours' converged states (journal position, pad
 coordinates and, for THD/ETHD, the driver's temperatures in ``StartState.thermal``). The start is a
-quadratic predictor through the last three accepted states (a secant with two). A step that fails —
-Newton does not converge, or the converged state lies farther from the prediction than ``jump_tol``
-(a jump to another branch) — is halved, down to ``min_step`` of the interval; there a distance that
-shrank with the step (to less than 0.6 of the last converged larger step's) is the branch itself.
+quadratic predictor through the last three accepted states (a secant with two; Hermite where the
+states carry exact derivatives), which extrapolates the temperatures with the same weights as X. A
+step that fails — Newton does not converge, or the converged state lies farther from the prediction
+than ``jump_tol`` (a jump to another branch) — is halved, down to ``min_step`` of the interval; there
+a distance that shrank with the step (to less than 0.6 of the last converged larger step's) is the
+branch itself (from a single state without derivatives, whose prediction is that state, already at
+the first halving). The jump test always compares a converged state with the prediction from
+converged states of the same physics; a rejected step's converged state is taken over when the
+prediction from nearer puts it within ``jump_tol``.
 What cannot be resolved that way is reported, never silent, in the point's ``message`` and
 ``warnings``:
 
@@ -78,7 +83,8 @@ def load_ramp(bearing: Bearing, loads_n: Sequence[float], *, speed_rpm: float, p
 
 def continuation(bearing: Bearing, points: Sequence[Point], *, physics: str = "isothermal",
                  jump_tol: float = 0.05, min_step: float = 1.0 / 8.0,
-                 start: StartState | None = None, **solve_options: Any) -> list[BearingResult]:
+                 start: StartState | None = None, thermal_predictor: bool = True,
+                 **solve_options: Any) -> list[BearingResult]:
     """Solve ``points`` in order, each from its neighbour's state; one result per point.
 
     Parameters
@@ -90,6 +96,8 @@ def continuation(bearing: Bearing, points: Sequence[Point], *, physics: str = "i
         clearances (journal C_b, tilts C_b/R_piv); beyond it the step is halved.
     min_step : smallest step, as a fraction of the interval between two points.
     start : state to start the first point from (default: solved from scratch).
+    thermal_predictor : extrapolate the THD/ETHD driver's temperatures along the chain as X is
+        (default); False starts each point from its neighbour's temperatures (for comparison).
     solve_options : passed on to :func:`tpjb.bearing.solve.solve_point` (viscosity, cavitation...).
     """
     def solve(p: Point, st: StartState | None) -> BearingResult:
@@ -104,7 +112,7 @@ def continuation(bearing: Bearing, points: Sequence[Point], *, physics: str = "i
         # the scales of the states' own coordinates (flexible pads: tilt and bending modes)
         scale, pad_coords = _coordinate_scales(bearing, history[-1][1].X.size if history else 2)
         results.append(_advance(points[i - 1], points[i], float(i - 1), history, solve, scale,
-                                jump_tol, min_step, pad_coords))
+                                jump_tol, min_step, pad_coords, thermal_predictor))
         _check_stiffness_sign(results[-2], results[-1])
     return results
 
@@ -120,35 +128,77 @@ def _coordinate_scales(bearing: Bearing, n_coords: int) -> tuple[np.ndarray, int
     return np.concatenate([[Cb, Cb], np.tile(pad, bearing.pads.count)]), per_pad
 
 
-def _predict(history: list[tuple], s: float, order: int = 2, target: Point | None = None) -> StartState:
-    """Extrapolation of X to parameter ``s`` (thermal data and stiffness: the last state's).
+def _predict(history: list[tuple], s: float, order: int = 2, target: Point | None = None,
+             thermal: bool = True) -> StartState:
+    """Extrapolation of X and of the driver's temperatures to parameter ``s`` (stiffness: the last
+    state's).
 
     History entries are (s, state) or (s, state, point). When the last states carry their exact
     derivatives (``StartState.dX``, isothermal points) and lie with ``target`` on one line of
-    operating points, the prediction is the Hermite extrapolation along that line through up to
-    three of them (values and slopes: degree 5; the tangent alone from one state). Otherwise it is
-    the polynomial through the last ``order`` + 1 states: in the position along that line where at
-    least two of them lie on it (so that intervals of different lengths are weighted by their
-    lengths), else in s.
+    operating points, the prediction of X is the Hermite extrapolation along that line through up
+    to three of them (values and slopes: degree 5; the tangent alone from one state). Otherwise it
+    is the polynomial through the last ``order`` + 1 states: in the position along that line where
+    at least two of them lie on it (so that intervals of different lengths are weighted by their
+    lengths; in log speed along a pure speed line, :func:`_log_speed`), else in s. The same
+    polynomial extrapolates the arrays of the states' ``thermal``
+    data (THD/ETHD: film, groove and wall temperatures, thermal distortion;
+    :func:`_extrapolated_thermal`; ``thermal`` False: the last state's).
     """
     st_last = history[-1][1]
     X = _hermite(history[-3:], target)
+    temperatures = st_last.thermal
     if X is None:
         last = history[-(order + 1):]
-        sig, Xs, _ = _on_line(last, target)
+        sig, _, _ = _on_line(last, target)
         if len(sig) < 2:
-            sig, Xs = [h[0] for h in last], [h[1].X for h in last]
-            at = s
-        else:
-            at = 1.0
-        X = np.zeros_like(st_last.X)
-        for i, (si, Xi) in enumerate(zip(sig, Xs, strict=True)):
-            w = 1.0
-            for j, sj in enumerate(sig):
-                if j != i:
-                    w *= (at - sj) / (si - sj)
-            X = X + w * Xi
-    return StartState(X=X, thermal=st_last.thermal, K=st_last.K)
+            sig, states, at = [h[0] for h in last], [h[1] for h in last], s
+        else:                                   # (newest first, as _on_line walks back)
+            states = [h[1] for h in last[::-1][:len(sig)]]
+            sig, at = _log_speed(sig, last[-1][2], target)
+        weights = _lagrange_weights(sig, at)
+        X = sum(w * st.X for w, st in zip(weights, states, strict=True))
+        if thermal:
+            temperatures = _extrapolated_thermal(st_last.thermal, [st.thermal for st in states], weights)
+    return StartState(X=X, thermal=temperatures, K=st_last.K)
+
+
+def _log_speed(sig: list[float], a: Point, b: Point) -> tuple[list[float], float]:
+    """Abscissae for the polynomial along the line from ``a`` (σ = 0) to ``b`` (σ = 1): log speed
+    where only the speed changes along it (a speed sweep, whose states vary smoothly in log speed:
+    the quadratic's error on the paper bearing's ETHD chain is 3–5 times smaller in X and a fifth
+    smaller in the film temperature than in speed), else σ itself; and the target's."""
+    da = np.array(b.values()) - np.array(a.values())
+    if da[0] == 0.0 or np.any(da[1:]) or min(a.speed_rpm, b.speed_rpm) <= 0.0:
+        return sig, 1.0
+    return [float(np.log(a.speed_rpm + t * da[0])) for t in sig], float(np.log(b.speed_rpm))
+
+
+def _lagrange_weights(nodes: Sequence[float], at: float) -> list[float]:
+    """Weights w_i of the interpolating polynomial through ``nodes`` evaluated at ``at``:
+    p(at) = Σ w_i y_i."""
+    weights = []
+    for i, si in enumerate(nodes):
+        w = 1.0
+        for j, sj in enumerate(nodes):
+            if j != i:
+                w *= (at - sj) / (si - sj)
+        weights.append(w)
+    return weights
+
+
+def _extrapolated_thermal(newest: Any, thermals: list[Any], weights: list[float]) -> Any:
+    """The driver's thermal data extrapolated like X: each entry of the ``newest`` state's that is
+    a floating-point array of one shape in every state (THD/ETHD: ``T``, ``T_mix``, ``walls``,
+    ``extra_thickness``) becomes Σ w_i v_i; any other entry, and data that is not a dict in every
+    state, is the newest state's."""
+    if len(thermals) < 2 or not all(isinstance(t, dict) for t in thermals):
+        return newest
+    out = dict(newest)
+    for key, value in newest.items():
+        vals = [t.get(key) for t in thermals]
+        if all(isinstance(v, np.ndarray) and v.dtype.kind == "f" and v.shape == value.shape for v in vals):
+            out[key] = sum(w * v for w, v in zip(weights, vals, strict=True))
+    return out
 
 
 _DERIVATIVE_KEYS = ("speed_rpm", "load_n", None, "p_inj_bar")   # as Point.values(); angle: none
@@ -206,7 +256,8 @@ def _hermite(last: list[tuple], target: Point | None) -> np.ndarray | None:
 
 
 def _advance(a: Point, b: Point, s_a: float, history: list[tuple], solve: Any,
-             scale: np.ndarray, jump_tol: float, min_step: float, pad_coords: int = 0) -> BearingResult:
+             scale: np.ndarray, jump_tol: float, min_step: float, pad_coords: int = 0,
+             thermal_predictor: bool = True) -> BearingResult:
     """Go from point ``a`` (parameter s_a, already solved) to ``b`` with step halving (``pad_coords``:
     coordinates per tilting pad, to name the pads of a branch switch; 0 for none)."""
     if not history:                         # the neighbour did not converge: start b afresh
@@ -220,25 +271,37 @@ def _advance(a: Point, b: Point, s_a: float, history: list[tuple], solve: Any,
     failed = ""                             # the last failure on the continued branch
     ahead = np.inf                          # the nearest rejected parameter beyond t
     jumps: list[float] = []                 # distances from the prediction of the rejected attempts
+    rejected: dict[float, BearingResult] = {}   # converged states of rejected steps, by parameter
     while t < 1.0 - 1e-12:
         h = min(h, 1.0 - t, ahead - t)      # (never again beyond a rejected point from nearer)
         p = a.towards(b, t + h)
-        pred = _predict(history, s_a + t + h, target=p)
+        pred = _predict(history, s_a + t + h, target=p, thermal=thermal_predictor)
         trial = h > min_step * (1.0 + 1e-9)
-        if trial:       # a state farther than the trust radius would be rejected: stop Newton there
-            pred = replace(pred, trust=TRUST * jump_tol)
-        r = solve(p, pred)
+        # a state rejected here from a cruder prediction that the prediction from nearer accepts is
+        # this point's solution (the test of a fresh solve, on the same state): no second solve
+        r = rejected.pop(round(t + h, 12), None)
+        if r is not None and _distance(r.start_state.X, pred.X, scale) > jump_tol:
+            r = None
+        if r is None:
+            if trial:   # a state farther than the trust radius would be rejected: stop Newton there
+                pred = replace(pred, trust=TRUST * jump_tol)
+            r = solve(p, pred)
         left = trial and r.message.startswith(LEFT_TRUST)
         jump = (TRUST * jump_tol if left           # (a lower bound: Newton stopped there)
                 else np.inf if r.start_state is None
-                else float(np.max(np.abs((r.start_state.X - pred.X) / scale))))
+                else _distance(r.start_state.X, pred.X, scale))
         if not (r.converged or left):
             failed = r.message
         # on a smooth branch the prediction error falls at least linearly with the step: a jump
-        # that halving has shrunk is the branch itself, one that stays is another branch
+        # that halving has shrunk is the branch itself, one that stays is another branch. From a
+        # single state without derivatives (a THD/ETHD chain's first interval, or after a switch)
+        # the prediction is that state and its error the change itself, linear in the step: the
+        # first halving that shrinks it so shows the branch (the rejected longer step's state is
+        # then tested against the secant through the two, as any other prediction)
         finite = [j for j in jumps if np.isfinite(j)]
         smooth = r.converged and bool(finite) and jump < 0.6 * finite[-1]
-        if r.converged and (jump <= jump_tol or (smooth and h <= min_step * (1.0 + 1e-9))):
+        constant = len(history) == 1 and history[0][1].dX is None
+        if r.converged and (jump <= jump_tol or (smooth and (constant or h <= min_step * (1.0 + 1e-9)))):
             t += h
             history.append((s_a + t, r.start_state, p))
             last, h = r, min(1.0, 2.0 * h)
@@ -247,6 +310,8 @@ def _advance(a: Point, b: Point, s_a: float, history: list[tuple], solve: Any,
             continue
         ahead = t + h
         jumps.append(jump)
+        if r.converged:
+            rejected[round(t + h, 12)] = r
         if h > min_step * (1.0 + 1e-9):
             h *= 0.5
             continue
@@ -271,6 +336,11 @@ def _advance(a: Point, b: Point, s_a: float, history: list[tuple], solve: Any,
         if not last.message.startswith("no equilibrium"):
             last.message = f"{last.message} ({tag})"
     return last
+
+
+def _distance(X: np.ndarray, X_pred: np.ndarray, scale: np.ndarray) -> float:
+    """Largest distance of a state from its prediction, in coordinate scales (clearances)."""
+    return float(np.max(np.abs((X - X_pred) / scale)))
 
 
 def _moved_pads(X_old: np.ndarray, X_new: np.ndarray, scale: np.ndarray, tol: float, per_pad: int) -> str:
@@ -312,22 +382,43 @@ def curve_deviation(results: Sequence[BearingResult], parameter: Sequence[float]
 
     The cubic is fitted in ``log(parameter)`` (e.g. speed) through points i−2, i−1, i+1, i+2 and
     evaluated at point i, for the interior points. K and C (synchronously reduced) are measured
-    relative to the point's direct terms, h_min relative to itself. Returns {"K", "C", "h_min"}.
+    relative to the point's direct terms, h_min relative to itself. Returns {"K", "C", "h_min"}
+    (:func:`curve_deviation_absolute`: h_min and the temperatures in their own units).
     """
     x = np.log(np.asarray(parameter, dtype=float))
-    series = {"K": np.array([r.reduced()[0] for r in results]),
-              "C": np.array([r.reduced()[1] for r in results]),
-              "h_min": np.array([r.h_min for r in results])}
-    worst = dict.fromkeys(series, 0.0)
+    K = np.array([r.reduced()[0] for r in results])
+    C = np.array([r.reduced()[1] for r in results])
+    h = np.array([r.h_min for r in results])
+    direct = lambda M: np.abs(np.einsum("...ii->...i", M))[..., :, None]     # noqa: E731
+    return {"K": _cubic_misfit(x, K, direct(K)), "C": _cubic_misfit(x, C, direct(C)),
+            "h_min": _cubic_misfit(x, h, h)}
+
+
+def curve_deviation_absolute(results: Sequence[BearingResult],
+                             parameter: Sequence[float]) -> dict[str, float]:
+    """As :func:`curve_deviation`, in the quantities' own units: {"h_min_m" [m], "T_max_k",
+    "T_mean_k" [K]} (the temperatures NaN where a result has none, e.g. isothermal)."""
+    x = np.log(np.asarray(parameter, dtype=float))
+    out = {"h_min_m": _cubic_misfit(x, np.array([r.h_min for r in results]), 1.0)}
+    for key, attr in (("T_max_k", "T_max_c"), ("T_mean_k", "T_mean_c")):
+        vals = [getattr(r, attr) for r in results]
+        out[key] = (float("nan") if any(v is None for v in vals)
+                    else _cubic_misfit(x, np.array(vals, dtype=float), 1.0))
+    return out
+
+
+def _cubic_misfit(x: np.ndarray, Y: np.ndarray, unit: np.ndarray | float) -> float:
+    """max over the interior points i (two on each side) and the entries of Y[i] of
+    |cubic(x_i) − Y[i]| / unit[i], the cubic through the points i−2, i−1, i+1, i+2 (``unit``
+    broadcasts against Y: a scalar, or one value per point and entry)."""
+    unit = np.broadcast_to(np.asarray(unit, dtype=float), Y.shape) if np.ndim(unit) else unit
+    worst = 0.0
     for i in range(2, len(x) - 2):
         nb = [i - 2, i - 1, i + 1, i + 2]
-        for name, Y in series.items():
-            Yn = Y[nb].reshape(4, -1)
-            fit = np.array([np.polyval(np.polyfit(x[nb], Yn[:, j], 3), x[i])
-                            for j in range(Yn.shape[1])]).reshape(np.shape(Y[i]))
-            d = (abs(fit - Y[i]) / Y[i] if name == "h_min"
-                 else np.max(np.abs(fit - Y[i]) / np.abs(np.diag(Y[i]))[:, None]))
-            worst[name] = max(worst[name], float(d))
+        coef = np.polyfit(x[nb], Y[nb].reshape(4, -1), 3)                   # (4, entries)
+        fit = (x[i] ** np.arange(3, -1, -1)) @ coef
+        u = unit[i] if np.ndim(unit) else unit
+        worst = max(worst, float(np.max(np.abs(fit - Y[i].ravel()) / np.ravel(u))))
     return worst
 
 
