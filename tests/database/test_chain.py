@@ -84,9 +84,20 @@ def test_chain_points_equal_points_solved_from_scratch(tmp_path):
         assert dh <= 2 * TOL_POSITION * cb_um, n
 
 
+def _predicted(speeds: list[float], states: list, at: float, p_inj_bar: float) -> np.ndarray:
+    """Continuation's prediction at ``at`` rpm from converged ``states`` at ``speeds`` (oldest first;
+    the predictor itself is tested in tests/bearing/test_continuation*.py): what the chain must
+    start a point from after two or more converged neighbours."""
+    from tpjb.bearing.continuation import Point, _predict
+
+    history = [(float(i), st, Point(float(n), LOAD, 270.0, p_inj_bar))
+               for i, (n, st) in enumerate(zip(speeds, states, strict=True))]
+    return _predict(history, float(len(states)), target=Point(float(at), LOAD, 270.0, p_inj_bar)).X
+
+
 def test_a_failed_point_does_not_stop_the_chain(tmp_path):
     """The failed point is written with converged = 0 and its reason; the next point starts from
-    the last converged state (the point before the failure)."""
+    the extrapolation of the last converged states (the two points before the failure)."""
     inputs = PointInputs(PAPER, physics="isothermal", mesh=MESH)
     pts = _chain(tmp_path, [9000, 7500], 20.0) + [ChainPoint(6000.0, 20.0, str(tmp_path / "rpm~6000.nc"),
                                                                force_failure=True),
@@ -99,7 +110,8 @@ def test_a_failed_point_does_not_stop_the_chain(tmp_path):
     at_7500 = solve_point(inputs.load()[0], speed_rpm=7500.0, load_n=LOAD, p_inj_bar=20.0,
                           viscosity_pa_s=0.014, start=rec.starts[1])
     assert len(rec.starts) == 3                             # the forced failure is not solved
-    np.testing.assert_allclose(rec.starts[2].X, at_7500.start_state.X, rtol=0, atol=1e-12)
+    expected = _predicted([9000.0, 7500.0], [rec.starts[1], at_7500.start_state], 4500.0, 20.0)
+    np.testing.assert_allclose(rec.starts[2].X, expected, rtol=0, atol=1e-12)
 
 
 def test_a_killed_chain_is_resumed_without_solving_its_finished_points(tmp_path):
@@ -123,8 +135,9 @@ def test_a_killed_chain_is_resumed_without_solving_its_finished_points(tmp_path)
     rec = Recorder()
     out = solve_chain(inputs, _chain(run, speeds, 0.0), solver=rec, **kw)
     assert len(rec.starts) == 3 and [o.reused for o in out] == [True] * 3 + [False] * 3
-    np.testing.assert_array_equal(rec.starts[0].X, store.get(point_fingerprint(
-        base, speed_rpm=9000.0, p_inj_bar=0.0))[1].X)       # from the stored neighbour
+    stored = [store.get(point_fingerprint(base, speed_rpm=float(n), p_inj_bar=0.0))[1] for n in speeds[:3]]
+    np.testing.assert_allclose(rec.starts[0].X,             # from the stored neighbours
+                               _predicted(speeds[:3], stored, 7500.0, 0.0), rtol=0, atol=1e-12)
     ref = tmp_path / "ref"
     ref.mkdir()
     solve_chain(inputs, _chain(ref, speeds, 0.0), load_n=LOAD, viscosity_pa_s=0.014)

@@ -5,9 +5,10 @@
     fastest down, then the points off the grid's pressures (the surrogate's design and held-out
     points) whose pressure is nearest the chain's.
 ``solve_chain``
-    solve them: the first from its start state (the isothermal continuation pass), every next
-    chain point from its neighbour's converged state (journal position, pad coordinates and, for
-    THD/ETHD, temperatures), each point off the chain from the chain's converged state at the
+    solve them: the first from its start state (the isothermal continuation pass), the second
+    from its neighbour's converged state (journal position, pad coordinates and, for THD/ETHD,
+    temperatures), every next one from continuation's extrapolation of the last three converged
+    states (quadratic in log speed, the temperatures with the same weights), each point off the chain from the chain's converged state at the
     nearest speed. Each point file is written (atomically) as soon as it is solved; a failed point
     is written with ``converged = 0`` and the reason and the chain goes on from its last converged
     state. Finished points are kept in a :class:`~tpjb.database.store.PointStore` and reused on a
@@ -150,7 +151,7 @@ def solve_chain(inputs: PointInputs, points: Sequence[ChainPoint], *, load_n: fl
             ds, state = hit
             result = None
         else:
-            start = _start_for(pt, last, on_chain, starts)
+            start = _start_for(pt, last, on_chain, starts, history, load_n, load_angle_deg)
             ds, result = solve_point_record(inputs, speed_rpm=pt.speed_rpm, p_inj_bar=pt.p_inj_bar,
                                             load_n=load_n, load_angle_deg=load_angle_deg,
                                             cavitation=cavitation, viscosity_pa_s=viscosity_pa_s,
@@ -179,9 +180,18 @@ def solve_chain(inputs: PointInputs, points: Sequence[ChainPoint], *, load_n: fl
 
 
 def _start_for(pt: ChainPoint, last: Any, on_chain: Mapping[float, Any],
-               starts: Mapping[tuple[float, float], Any]) -> Any:
-    """A chain point's neighbour's state; an off-chain point's chain state at the nearest speed
-    (the slower on a tie); the point's own start where there is none."""
+               starts: Mapping[tuple[float, float], Any], history: list[tuple] = (),
+               load_n: float = 0.0, load_angle_deg: float = 0.0) -> Any:
+    """A chain point's start: with two or more converged chain states before it, their
+    extrapolation to the point (continuation's predictor: the quadratic in log speed through the
+    last three, the driver's temperatures with the same weights as X), else its neighbour's state;
+    an off-chain point's chain state at the nearest speed (the slower on a tie); the point's own
+    start where there is none."""
+    if pt.on_chain and len(history) >= 2:
+        from tpjb.bearing.continuation import Point, _predict
+
+        target = Point(float(pt.speed_rpm), float(load_n), float(load_angle_deg), float(pt.p_inj_bar))
+        return _predict(history, history[-1][0] + 1.0, target=target)
     if pt.on_chain and last is not None:
         return last
     if not pt.on_chain and on_chain:
