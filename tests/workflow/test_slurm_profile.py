@@ -31,6 +31,7 @@ def workflow_rules() -> tuple[set[str], set[str]]:
     files = [REPO / "Snakefile", *sorted((REPO / "workflow/rules").glob("*.smk"))]
     text = "\n".join(p.read_text() for p in files)
     rules = set(re.findall(r"^\s*rule (\w+):", text, flags=re.M))      # (also defined under an if)
+    rules |= set(re.findall(r"^\s*use rule \w+ as (\w+)", text, flags=re.M))   # derived rules
     local = set()
     for block in re.findall(r"^localrules:\s*\n((?:[ \t]+\w+,?\s*\n)+)", text, flags=re.M):
         local |= set(re.findall(r"\w+", block))

@@ -86,6 +86,10 @@ if GRID_JOBS == "chain":
                 benchmark:
                     f"{BENCH}/chains/{_variant}/{{bearing}}/pinj~{_kpa}.tsv"
                 threads: 1
+                # the longest chains first, the configured bearing's before the passive and comparison
+                # ones (the database, surrogate and rotor studies wait for it): on 2 cores the others
+                # then fill the second core
+                priority: (100 if _variant == "ethd" else 0) + len(chain_point_rows(_variant, _kpa))
                 resources:
                     mem_mb=config["resources"]["ethd_point_mem_mb"],
                     runtime=config["resources"]["ethd_point_runtime_min"] * len(chain_point_rows(_variant, _kpa)),

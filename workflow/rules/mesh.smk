@@ -51,7 +51,8 @@ rule thermal_influence:
     benchmark:
         f"{BENCH}/thermal/{{bearing}}.tsv"
     resources:
-        mem_mb=config["resources"]["ethd_point_mem_mb"],
+        # one bordered sparse LU of the pad's conduction and elasticity: 2.4 GB peak on the paper mesh
+        mem_mb=3000,
     conda:
         "../envs/tpjb.yaml"
     script:

@@ -33,6 +33,12 @@ set-resources:
   modal_basis:                 # Hex20 pad eigenproblem: 1.1 GB, 18 s at the paper mesh
     mem_mb: "3000*attempt"
     runtime: "20*attempt"
-  thermal_influence:           # pad elastic factorisation + 2533 solves: 1.6 GB, 66 s at the paper mesh
+  thermal_influence:           # one bordered sparse LU of pad conduction + elasticity: 2.4 GB, 17-19 s
+    mem_mb: "3000*attempt"     # CPU at the paper mesh (the passive and comparison maps alike)
+    runtime: "20*attempt"
+  passive_thermal_influence:
+    mem_mb: "3000*attempt"
+    runtime: "20*attempt"
+  compare_thermal_influence:
     mem_mb: "3000*attempt"
     runtime: "20*attempt"
