@@ -215,6 +215,19 @@ def recycled_guess(A, B: np.ndarray, history: list[np.ndarray]) -> np.ndarray:
     return S @ coef
 
 
+#: CPU time of a factorisation over that of one block back-substitution (3 loads), per unit of the
+#: factor's mean fill per row nnz(L + U)/n (a banded factor of half-bandwidth b costs ~n b² to make and
+#: ~n b to apply): measured 14–20 at fill 359 (the paper mesh's film–pad systems, 61–77 ms against
+#: 3.8–5.4 ms) and 12–14 at fill 230 (a 12 × 4 × 2 mesh), so ~1/20 of the fill.
+FACTOR_TO_SOLVE_PER_FILL = 1.0 / 20.0
+
+
+def factor_to_solve_cost(lu: SparseFactor) -> float:
+    """Estimated cost of factorising again over one block back-substitution with ``lu``, from its
+    structure (deterministic: a solve does not depend on the machine's load or on what ran before)."""
+    return FACTOR_TO_SOLVE_PER_FILL * lu.nnz / max(lu.n, 1)
+
+
 def unit_responses(Kff: sp.spmatrix, rhs: dict[str, np.ndarray], pattern: CrossFilmPattern,
                    factorise, previous: UnitResponses | None, *, rtol: float, maxiter: int,
                    share: float, keep: int, forcing: float = 0.0) -> UnitResponses:
@@ -223,11 +236,12 @@ def unit_responses(Kff: sp.spmatrix, rhs: dict[str, np.ndarray], pattern: CrossF
     With ``previous`` (the same pad's earlier problem on the same ``pattern`` with the same loads):
     GMRES on all loads in lockstep, preconditioned by its LU and started from the least-residual
     combination of its ``history``, with a budget of ``share`` × (factorisation time / block
-    back-substitution time) iterations (at most ``maxiter``; at least 4 or not tried); accepted at
+    back-substitution cost, :func:`factor_to_solve_cost`) iterations (at most ``maxiter``; at least
+    4 or not tried); accepted at
     the relative residual ``rtol`` of each load, or at ``forcing`` times its initial residual where
     that is larger (:func:`tpjb.pad.linalg.block_gmres`). Otherwise, or when GMRES does not converge (or
     will not, by its rate) within the budget, ``factorise()`` (a :class:`SparseFactor` of K_ff)
-    and one block back-substitution, both timed for the next decision. ``keep`` solution blocks
+    and one block back-substitution (both timed, for the record). ``keep`` solution blocks
     are carried on.
     """
     keys = tuple(rhs)
@@ -235,7 +249,7 @@ def unit_responses(Kff: sp.spmatrix, rhs: dict[str, np.ndarray], pattern: CrossF
     usable = (previous is not None and previous.pattern is pattern and previous.keys == keys)
     if usable:
         lu = previous.lu
-        budget = min(int(maxiter), int(share * lu.factor_seconds / lu.solve_seconds))
+        budget = min(int(maxiter), int(share * factor_to_solve_cost(lu)))
         if budget >= 4:
             X0 = recycled_guess(Kff, B, previous.history)
             X, its, ok = block_gmres(Kff, B, X0, lu.precondition, rtol, budget, forcing=forcing)

@@ -170,7 +170,8 @@ class CrossFilmEnergy:
         factorisation preconditions GMRES on all unit loads at once (one block back-substitution
         per iteration), started from the least-residual combination of that pad's last
         ``KRYLOV_HISTORY`` solutions, where that is cheaper than a factorisation: at most
-        ``KRYLOV_SHARE`` × (factorisation time / block back-substitution time) iterations, and at
+        ``KRYLOV_SHARE`` × (factorisation cost / block back-substitution cost, estimated from the
+        factor's fill: :func:`tpjb.film.cross_film_system.factor_to_solve_cost`) iterations, and at
         most ``KRYLOV_MAXITER`` (:func:`tpjb.film.cross_film_system.unit_responses`); a fresh
         factorisation is made when GMRES does not reach ``KRYLOV_RTOL`` within that budget.
         ``krylov_iterations`` records the iterations (0: factorised).

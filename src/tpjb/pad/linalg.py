@@ -86,8 +86,9 @@ class SparseFactor:
 
     @property
     def nnz(self) -> int:
-        """Entries in L + U."""
-        return int(self._lu.L.nnz + self._lu.U.nnz)
+        """Entries SuperLU stores for L and U (its supernodal count, a little above nnz(L) + nnz(U);
+        read without building copies of the factors)."""
+        return int(self._lu.nnz)
 
     def solve(self, b: np.ndarray) -> np.ndarray:
         """Solve A x = b for one (n,) or several (n, k) right-hand sides."""
