@@ -63,3 +63,42 @@ def test_growing_residual_restarts_the_history():
     s = acc.step(x + 1.5, 3.0 * np.ones(4), omega=1.0, bound=1e6)     # residual grew by 6x
     np.testing.assert_array_equal(s, 3.0 * np.ones(4))
     assert not acc.dF
+
+
+def test_kept_history_reaches_the_fixed_point_through_a_growing_residual():
+    # a strongly unstable mode (λ = 5): the residual grows by more than half on the way, which
+    # restarts the default history each time (it then diverges); kept, the secants span the space
+    # and the steps reach x* in n + 3 steps, as on the mildly unstable map above
+    rng = np.random.default_rng(3)
+    n = 6
+    Q, _ = np.linalg.qr(rng.standard_normal((n, n)))
+    A = Q @ np.diag([5.0, 0.9, -0.5, 0.3, -0.9, 0.0]) @ Q.T
+    b = rng.standard_normal(n)
+    x_star = np.linalg.solve(np.eye(n) - A, b)
+    ends = {}
+    for keep in (True, False):
+        acc = _Anderson(depth=n, keep_history=keep)
+        x, norms = np.zeros(n), []
+        for _ in range(n + 3):
+            f = A @ x + b - x
+            norms.append(np.linalg.norm(f))
+            x = x + acc.step(x, f, omega=0.8, bound=1e6)
+        ends[keep] = x
+        assert max(b / a for a, b in zip(norms, norms[1:])) > 1.5      # it did grow by half
+    np.testing.assert_allclose(ends[True], x_star, atol=1e-9 * np.linalg.norm(x_star))
+    assert np.linalg.norm(ends[False] - x_star) > np.linalg.norm(x_star)
+
+
+def test_kept_history_shortens_a_step_beyond_the_bound():
+    A, b, _ = _linear_map()
+    free, kept = _Anderson(depth=3), _Anderson(depth=3, keep_history=True)
+    x = np.zeros_like(b)
+    for k in range(3):
+        f = A @ x + b - x
+        s_free = free.step(x, f, omega=0.5, bound=1e6)
+        bound = 0.25 * float(np.abs(s_free).max()) if k == 2 else 1e6
+        s_kept = kept.step(x, f, omega=0.5, bound=bound)
+        x = x + s_free
+    # the last mixed step, shortened to the bound along its own direction; the history kept
+    np.testing.assert_allclose(s_kept, 0.25 * s_free, rtol=1e-12)
+    assert len(kept.dF) == 2
