@@ -28,16 +28,10 @@ class Anderson:
     step, which can settle a fixed point whose slow mode the relaxed iteration circles around (it
     needs no contraction). A step larger than ``bound`` [K] anywhere, or a residual that grew by
     half since the last iterate, restarts the history with the plain relaxed step.
-
-    ``keep_history=True``: neither restarts the history; a step larger than ``bound`` is shortened
-    to it along its own direction, so a map that is not a contraction may let the residual grow on
-    the way without losing its secants (an option of the loop, measured in docs/theory/energy.md
-    §9). A non-finite step restarts the history in both modes.
     """
 
-    def __init__(self, depth: int, keep_history: bool = False) -> None:
+    def __init__(self, depth: int) -> None:
         self.depth = int(depth)
-        self.keep_history = bool(keep_history)
         self.prev: tuple[np.ndarray, np.ndarray] | None = None
         self.dX: list[np.ndarray] = []
         self.dF: list[np.ndarray] = []
@@ -50,8 +44,7 @@ class Anderson:
     def step(self, x: np.ndarray, f: np.ndarray, omega: float, bound: float) -> np.ndarray:
         xv, fv = x.ravel(), f.ravel()
         relaxed = omega * f
-        if (not self.keep_history and self.prev is not None
-                and np.linalg.norm(fv) > 1.5 * np.linalg.norm(self.prev[1])):
+        if self.prev is not None and np.linalg.norm(fv) > 1.5 * np.linalg.norm(self.prev[1]):
             self.reset()
         if self.prev is not None:
             self.dX.append(xv - self.prev[0])
@@ -63,10 +56,7 @@ class Anderson:
         dF, dX = np.column_stack(self.dF), np.column_stack(self.dX)
         gamma = np.linalg.lstsq(dF, fv, rcond=1e-8)[0]
         s = omega * fv - (dX + omega * dF) @ gamma
-        too_long = np.all(np.isfinite(s)) and np.max(np.abs(s)) > bound
-        if too_long and self.keep_history:
-            return (s * (bound / np.max(np.abs(s)))).reshape(x.shape)
-        if not np.all(np.isfinite(s)) or too_long:
+        if not np.all(np.isfinite(s)) or np.max(np.abs(s)) > bound:
             self.reset()
             self.prev = (xv.copy(), fv.copy())
             return relaxed

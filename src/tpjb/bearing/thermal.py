@@ -176,7 +176,6 @@ def thermal_equilibrium(model: BearingModel, *, surface_speed: float, load: floa
                         pseudo_time_transits: float | None = 2.0, pseudo_time_after: int = 6,
                         T0: tuple[np.ndarray, np.ndarray] | None = None,
                         anderson: int = ANDERSON_DEPTH, anderson_after: int = 2,
-                        anderson_keep_history: bool = False,
                         ) -> ThermalState:
     """THD equilibrium of one operating point (module docstring; the options' measured effects on
     the paper bearing are in docs/theory/energy.md §9).
@@ -219,9 +218,6 @@ def thermal_equilibrium(model: BearingModel, *, surface_speed: float, load: floa
         temperatures, and the wall state where the wall model's ``anderson`` is true; otherwise the
         loop runs relaxed); 0 = plain relaxation (:class:`_OuterUpdate`).
     anderson_after : outer iterations with the plain relaxed update before the mixing starts.
-    anderson_keep_history : keep the mixing's history through a growing residual and shorten an
-        over-long step instead of restarting (:class:`~tpjb.bearing.accelerator.Anderson`
-        ``keep_history``; measured in docs/theory/energy.md §9, not the default).
     walls : two-way wall model (:class:`~tpjb.bearing.walls.WallModel`: conductive or cross-film)
         or None for the adiabatic film; convergence then also needs its state to settle.
     """
@@ -242,8 +238,7 @@ def thermal_equilibrium(model: BearingModel, *, surface_speed: float, load: floa
     mu_g = law(rs.at_gauss(T))
     if relaxation is None:
         relaxation = walls.relaxation if walls is not None else ADIABATIC_RELAXATION
-    mixer = Anderson(anderson, keep_history=anderson_keep_history) if anderson else None
-    update = _OuterUpdate(mixer if (walls is None or walls.anderson) else None,
+    update = _OuterUpdate(Anderson(anderson) if anderson and (walls is None or walls.anderson) else None,
                           Relaxation(relaxation, min_relaxation), walls, anderson_after, T_mix,
                           float(np.mean(T)))
     monitor = ConvergenceMonitor(float(tol_temperature), float(tol_temperature_max), float(tol_position),
@@ -315,8 +310,7 @@ class _OuterUpdate:
     ``after`` + 1 on, with an ``acc`` — Anderson-mixed over everything the next iteration depends
     on: film, groove and shaft temperatures, and the wall state where the wall model is mixed along.
     Each Anderson step is bounded by three relaxed steps (at least 1 K); the history restarts when
-    the pseudo-time steps begin, and (``Anderson.keep_history`` false) when the residual grows by
-    half or a step exceeds the bound."""
+    the residual grows by half or the pseudo-time steps begin."""
 
     def __init__(self, acc: Anderson | None, relax: Relaxation, walls: WallModel | None, after: int,
                  T_mix: np.ndarray, T_shaft: float) -> None:
