@@ -84,13 +84,15 @@ class _Exact(CrossFilmEnergy):
     KRYLOV_FORCING = 0.0        # every solve to KRYLOV_RTOL
 
 
-def test_reused_factorisation_gives_the_fresh_solution():
+def test_reused_factorisation_gives_the_fresh_solution(monkeypatch):
+    # as on the paper mesh, where a factorisation costs ~18 block back-substitutions: GMRES pays
+    # (this small mesh's own fill would make the factorisation the cheaper choice)
+    monkeypatch.setattr("tpjb.film.cross_film_system.factor_to_solve_cost", lambda lu: 1e3)
     m, holes, h = _pad(30, 8, True, True)
     p, p_raw = _reynolds(m, h, holes, 40e5)
     inj = Injection(holes, D0, L0, 40e5, MU_INJ, 50.0)
     old = CrossFilmEnergy(m, h, p, MU, U, OIL, inj, p_injection=p_raw, layers=2, order=2,
                           T_journal_c=60.0)
-    old._lu.factor_seconds = 1e3 * old._lu.solve_seconds    # as on the paper mesh: GMRES pays
     new_mu = MU * np.exp(-0.01 * np.linspace(0.0, 5.0, m.n_nodes))     # a warmer film (5 %)
     fresh = CrossFilmEnergy(m, h, p, new_mu, U, OIL, inj, p_injection=p_raw, layers=2, order=2,
                             T_journal_c=60.0)
