@@ -44,3 +44,28 @@ def closed_loop_against_open(tmp_path):
         assert not np.allclose(out["pd"]["log_decrements"], op["log_decrements"], rtol=1e-3)
 
     return check
+
+
+@pytest.fixture
+def film_stiffness_fd():
+    """``fd(model, bearing, result, p_inj_bar, viscosity_pa_s, speed_rpm)`` → (X, conditions, film
+    state, K_fd): the film state of an isoviscous ``model`` at a solved ``result`` and the central
+    finite differences of its forces in every coordinate (steps 1e-5 of the coordinates' scales),
+    the independent reference for the perturbation stiffness."""
+    from tpjb.bearing.equilibrium import FilmConditions, film_state
+    from tpjb.film.reynolds import InjectionState
+
+    def fd(m, b, r, p_inj_bar, mu, speed_rpm):
+        inj = InjectionState(p_inj_bar * 1e5, float(b.oil.viscosity(50.0)), b.injection.length)
+        cond = FilmConditions(speed_rpm * np.pi / 30 * b.journal_radius, mu, inj)
+        X = np.concatenate([r.journal_position, r.pad_coordinates.ravel()])
+        s = m.coordinate_scales()
+        K_fd = np.zeros((m.n_coords, m.n_coords))
+        for j in range(m.n_coords):
+            d = np.zeros(m.n_coords)
+            d[j] = 1e-5 * s[j]
+            fp, fm = m.forces(film_state(m, X + d, cond)), m.forces(film_state(m, X - d, cond))
+            K_fd[:, j] = -(fp - fm) / (2 * d[j])
+        return X, cond, film_state(m, X, cond), K_fd
+
+    return fd

@@ -10,11 +10,9 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from tpjb.bearing.equilibrium import FilmConditions, film_state
 from tpjb.bearing.flexible import pad_basis_for
 from tpjb.bearing.solve import bearing_model, solve_point
 from tpjb.config import load_bearing
-from tpjb.film.reynolds import InjectionState
 
 PAPER = "config/bearings/cerda-varela-santos-2012.yaml"
 
@@ -39,7 +37,7 @@ def test_stiff_pads_reproduce_the_rigid_model(coarse):
     np.testing.assert_allclose(flex.pad_tilts, rigid.pad_tilts, rtol=2e-3, atol=1e-7)
 
 
-def test_perturbation_with_bending_coordinates_matches_finite_differences(coarse):
+def test_perturbation_with_bending_coordinates_matches_finite_differences(coarse, film_stiffness_fd):
     r = solve_point(coarse, speed_rpm=9000, load_n=1918, p_inj_bar=20, viscosity_pa_s=0.014,
                     modes_per_pad=2)
     assert r.converged
@@ -48,18 +46,8 @@ def test_perturbation_with_bending_coordinates_matches_finite_differences(coarse
     from tpjb.bearing.flexible import pad_modes_from_basis
 
     m = bearing_model(coarse, "fine", pad_modes_from_basis(coarse, basis, 2))
-    inj = InjectionState(20e5, float(coarse.oil.viscosity(50.0)), coarse.injection.length)
-    cond = FilmConditions(9000 * np.pi / 30 * coarse.journal_radius, 0.014, inj)
-    X = np.concatenate([r.journal_position, r.pad_coordinates.ravel()])
-    st = film_state(m, X, cond)
+    _, _, st, Kfd = film_stiffness_fd(m, coarse, r, 20.0, 0.014, 9000)
     K, _ = m.film_coefficients(st)
-    s = m.coordinate_scales()
-    Kfd = np.zeros_like(K)
-    for j in range(m.n_coords):
-        d = np.zeros(m.n_coords)
-        d[j] = 1e-5 * s[j]
-        fp, fm = m.forces(film_state(m, X + d, cond)), m.forces(film_state(m, X - d, cond))
-        Kfd[:, j] = -(fp - fm) / (2 * d[j])
     assert np.max(np.abs(K - Kfd) / np.abs(K).max(axis=1, keepdims=True)) < 1e-4
 
 

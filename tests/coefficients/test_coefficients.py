@@ -11,11 +11,9 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from tpjb.bearing.equilibrium import FilmConditions, film_state
 from tpjb.bearing.solve import bearing_model, solve_point
 from tpjb.coefficients import BearingCoefficients
 from tpjb.config import load_bearing
-from tpjb.film.reynolds import InjectionState
 
 PAPER = "config/bearings/cerda-varela-santos-2012.yaml"
 
@@ -26,34 +24,24 @@ def coarse_paper():
 
 
 @pytest.mark.parametrize("p_inj_bar", [0.0, 40.0])
-def test_perturbation_matches_finite_differences(coarse_paper, p_inj_bar):
+def test_perturbation_matches_finite_differences(coarse_paper, p_inj_bar, film_stiffness_fd):
     b = coarse_paper
     r = solve_point(b, speed_rpm=9000, load_n=1918, p_inj_bar=p_inj_bar, viscosity_pa_s=0.014)
     assert r.converged
     m = bearing_model(b)
-    inj = InjectionState(p_inj_bar * 1e5, float(b.oil.viscosity(50.0)), b.injection.length)
-    cond = FilmConditions(9000 * np.pi / 30 * b.journal_radius, 0.014, inj)
-    X = np.concatenate([r.journal_position, r.pad_coordinates.ravel()])
-    st = film_state(m, X, cond)
+    X, cond, st, Kfd = film_stiffness_fd(m, b, r, p_inj_bar, 0.014, 9000)
+    inj = cond.injection
     K, C = m.film_coefficients(st)
     s = m.coordinate_scales()
-    Kfd = np.zeros_like(K)
     Cfd = np.zeros_like(C)
     for j in range(m.n_coords):
-        d = np.zeros(m.n_coords)
-        d[j] = 1e-5 * s[j]
-        fp = m.forces(film_state(m, X + d, cond))
-        fm = m.forces(film_state(m, X - d, cond))
-        Kfd[:, j] = -(fp - fm) / (2 * d[j])
         v = 1e-5 * s[j] * cond.surface_speed / b.journal_radius     # a small squeeze velocity
         g = m.sensitivities
         col = j if j < 2 else 2 + (j - 2) % m.modes.count
         dhdt = v * (g[col] if j < 2 else g[col] * (np.arange(m.n_pads) == (j - 2) // m.modes.count)[:, None])
         sp_ = m.reynolds.solve(st.h, 0.014, cond.surface_speed, inj, "gumbel", dhdt=dhdt)
         sm_ = m.reynolds.solve(st.h, 0.014, cond.surface_speed, inj, "gumbel", dhdt=-dhdt)
-        fp = m.forces(sp_)
-        fm = m.forces(sm_)
-        Cfd[:, j] = -(fp - fm) / (2 * v)
+        Cfd[:, j] = -(m.forces(sp_) - m.forces(sm_)) / (2 * v)
     # 4 digits, relative to each row's largest entry
     assert np.max(np.abs(K - Kfd) / np.abs(K).max(axis=1, keepdims=True)) < 1e-4
     assert np.max(np.abs(C - Cfd) / np.abs(C).max(axis=1, keepdims=True)) < 1e-4

@@ -19,7 +19,6 @@ the unit loads, reusing an earlier outer iteration's factorisation.
 
 from __future__ import annotations
 
-import time
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -241,7 +240,7 @@ def unit_responses(Kff: sp.spmatrix, rhs: dict[str, np.ndarray], pattern: CrossF
     the relative residual ``rtol`` of each load, or at ``forcing`` times its initial residual where
     that is larger (:func:`tpjb.pad.linalg.block_gmres`). Otherwise, or when GMRES does not converge (or
     will not, by its rate) within the budget, ``factorise()`` (a :class:`SparseFactor` of K_ff)
-    and one block back-substitution (both timed, for the record). ``keep`` solution blocks
+    and one block back-substitution. ``keep`` solution blocks
     are carried on.
     """
     keys = tuple(rhs)
@@ -255,15 +254,11 @@ def unit_responses(Kff: sp.spmatrix, rhs: dict[str, np.ndarray], pattern: CrossF
             X, its, ok = block_gmres(Kff, B, X0, lu.precondition, rtol, budget, forcing=forcing)
             if ok:
                 return UnitResponses(keys, X, lu, pattern, (previous.history + [X])[-keep:], its)
-    t0 = time.process_time()
     lu = factorise()
-    t1 = time.process_time()
-    its, ok = 1, False
+    ok = False
     if lu.single:       # single-precision factors: GMRES corrects their rounding (2–3 iterations)
-        X, its, ok = block_gmres(Kff, B, np.zeros_like(B), lu.precondition, rtol, 8)
+        X, _, ok = block_gmres(Kff, B, np.zeros_like(B), lu.precondition, rtol, 8)
     if not ok:
         X = np.asarray(lu.solve(B)).reshape(B.shape)
-    lu.factor_seconds = t1 - t0
-    lu.solve_seconds = max((time.process_time() - t1) / max(its, 1), 1e-6)
     history = previous.history if usable else []
     return UnitResponses(keys, X, lu, pattern, (history + [X])[-keep:], 0)

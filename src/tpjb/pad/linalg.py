@@ -47,10 +47,6 @@ class SparseFactor:
         cond(A) ≪ 1/ε₃₂ ≈ 10⁷ (the cross-film film–pad systems: 3–4 steps). Where the refinement
         does not reach its tolerance a double-precision factorisation is made and used from then
         on (logged; ``fallbacks`` counts them).
-
-    ``factor_seconds`` and ``solve_seconds`` are for callers that record the CPU cost of the
-    factorisation and of one back-substitution (of the block of right-hand sides they solve
-    together; 0 and 1 until set).
     """
 
     #: relative residual of the refined single-precision solves
@@ -62,7 +58,6 @@ class SparseFactor:
                  single: bool = False, ordered: bool = False) -> None:
         A = A if sp.isspmatrix_csc(A) else sp.csc_matrix(A)
         self.n = A.shape[0]
-        self.factor_seconds, self.solve_seconds = 0.0, 1.0
         self.fallbacks = 0
         self._pivot, self._A, self._perm = pivot, None, None
         if single and perm is None and not ordered:
