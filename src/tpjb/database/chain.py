@@ -5,14 +5,14 @@
     fastest down, then the points off the grid's pressures (the surrogate's design and held-out
     points) whose pressure is nearest the chain's.
 ``solve_chain``
-    solve them: the first from its start state (the isothermal continuation pass), the second
-    from its neighbour's converged state (journal position, pad coordinates and, for THD/ETHD,
+    solve them: the first from its start state (the isothermal continuation pass), the second from
+    its neighbour's converged state (journal position, pad coordinates and, for THD/ETHD,
     temperatures), every next one from continuation's extrapolation of the last three converged
     states (quadratic in log speed, the temperatures with the same weights), each point off the
-    chain from the chain's converged state at the nearest speed. Each point file is written (atomically) as soon as it is solved; a failed point
-    is written with ``converged = 0`` and the reason and the chain goes on from its last converged
-    state. Finished points are kept in a :class:`~tpjb.database.store.PointStore` and reused on a
-    rerun when their fingerprint matches.
+    chain from the chain's converged state at the nearest speed. Each point file is written
+    (atomically) as soon as it is solved; a failed point is written with ``converged = 0`` and the
+    reason and the chain goes on from its last converged state. Finished points are kept in a
+    :class:`~tpjb.database.store.PointStore` and reused on a rerun when their fingerprint matches.
 
 Why from the fastest speed down: at high speed every pad carries load and the equilibrium is
 unique; followed downwards, the branch keeps its pads loaded as long as they can carry pressure,
