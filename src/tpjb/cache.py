@@ -1,9 +1,13 @@
-"""Content-addressed user cache of pad data (the pad's pseudo-modal basis), for ``tpjb solve``.
+"""Content-addressed user cache of pad data, for ``tpjb solve``: the pad's pseudo-modal basis
+(``pad-basis-*.npz``) and the thermal distortion map of the energy mesh's pad
+(``energy-pad-distortion-*.npy``, :class:`tpjb.pad.thermal.DistortionMap`), both uncompressed NumPy
+files read in milliseconds.
 
 Location: ``$XDG_CACHE_HOME/tpjb``, default ``~/.cache/tpjb``. An entry is named by the kind of data
-and a fingerprint — SHA-256 of the canonical JSON of everything the data depend on (for the pad
-basis: journal radius, clearances, pad geometry, pad material, mesh block, hole layout, number of
-modes, and the entry format) — so a changed input is a new entry and a stale one is never read.
+and a fingerprint — SHA-256 of the canonical JSON of everything the data depend on (journal radius,
+clearances, pad geometry, pad material, mesh block, hole layout; for the basis the number of modes and
+the axial count of its pad mesh, for the distortion map the energy-mesh setting and a digest of its pad
+mesh; and the entry format) — so a changed input is a new entry and a stale one is never read.
 An entry that cannot be read (truncated, corrupt, from another format) is rebuilt and replaced.
 Entries are written atomically (:func:`tpjb.io.atomic.atomic_path`): two processes filling the same
 entry at once each rename a complete file onto it, and a reader sees either or the other.
@@ -29,7 +33,7 @@ log = logging.getLogger(__name__)
 T = TypeVar("T")
 
 #: entry format; bump when what an entry holds changes
-FORMAT = 1
+FORMAT = 2
 _ENABLED = False
 
 
@@ -71,14 +75,33 @@ def fingerprint(kind: str, inputs: dict[str, Any]) -> str:
     return hashlib.sha256(text.encode()).hexdigest()
 
 
-def pad_basis_inputs(bearing: Any, n_modes: int) -> dict[str, Any]:
-    """Everything the pad's modal basis depends on (the film mesh follows from these too)."""
+def pad_inputs(bearing: Any) -> dict[str, Any]:
+    """The pad's geometry, material and meshes: journal radius, clearances, pad geometry, pad
+    material, mesh block and hole layout (the film mesh follows from these)."""
     inj = bearing.injection
     return {"journal_radius": bearing.journal_radius, "pad_clearance": bearing.pad_clearance,
             "assembled_clearance": bearing.assembled_clearance, "pads": bearing.pads,
             "pad_material": bearing.pad_material, "mesh": bearing.mesh,
             "holes": bearing.hole_centres() if inj is not None else [],
-            "hole_diameter": inj.diameter if inj is not None else 0.0, "n_modes": int(n_modes)}
+            "hole_diameter": inj.diameter if inj is not None else 0.0}
+
+
+def pad_basis_inputs(bearing: Any, n_modes: int) -> dict[str, Any]:
+    """Everything the pad's modal basis depends on: :func:`pad_inputs` and the number of modes."""
+    return {**pad_inputs(bearing), "n_modes": int(n_modes)}
+
+
+def energy_pad_inputs(bearing: Any, pad_mesh: Any) -> dict[str, Any]:
+    """Everything the thermal distortion map of the energy mesh's pad depends on: :func:`pad_inputs`,
+    the ``thermal.energy_mesh`` setting and a digest of that pad mesh (nodes, connectivity, film face
+    and constrained node sets), so that a changed energy-mesh rule is a new entry."""
+    from tpjb.digest import content_digest
+
+    sets = [(k, pad_mesh.node_sets[k]) for k in ("pivot", "pivot_strip", "symmetry")
+            if k in pad_mesh.node_sets]
+    return {**pad_inputs(bearing), "energy_mesh": bearing.thermal.energy_mesh,
+            "pad_mesh": content_digest(pad_mesh.coords, pad_mesh.conn, pad_mesh.film_to_pad,
+                                       *(a for kv in sets for a in kv))}
 
 
 def cached(kind: str, inputs: dict[str, Any], build: Callable[[], T], save: Callable[[T, Path], None],

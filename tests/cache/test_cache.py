@@ -1,9 +1,11 @@
-"""The user cache of pad data (:mod:`tpjb.cache`).
+"""The user cache of pad data (:mod:`tpjb.cache`): the pad basis and the energy mesh's pad
+distortion map.
 
 References: a fingerprint is a hash of the inputs, so it must change with every input the pad data
 depend on and with nothing else; an entry read back equals the object written (the pad basis
-field by field); a corrupt entry is rebuilt and replaced; two processes filling one entry at once
-leave a complete, readable entry (atomic rename).
+field by field, the distortion map entry by entry); a corrupt or truncated entry is rebuilt and
+replaced; two processes filling one entry at once leave a complete, readable entry (atomic rename),
+also for the real pad data.
 """
 
 import multiprocessing as mp
@@ -63,17 +65,88 @@ def _build_basis(b):
 def test_entry_round_trip_and_corrupt_entry_rebuilt(user_cache):
     b = load_bearing(BEARING, mesh=MESH)
     first = _build_basis(b)
-    entries = list(user_cache.glob("pad-basis-*.nc"))
+    entries = list(user_cache.glob("pad-basis-*.npz"))
     assert len(entries) == 1
     again = _build_basis(b)                  # read from the entry
     assert again.equals(first)
-    entries[0].write_bytes(b"not a netcdf file")
+    entries[0].write_bytes(b"not a numpy file")
     rebuilt = _build_basis(b)                # rebuilt: the same pad (the eigensolver's start vector
     np.testing.assert_allclose(rebuilt.frequencies_hz[1:], first.frequencies_hz[1:], rtol=1e-8)
     np.testing.assert_allclose(rebuilt.modal_mass, first.modal_mass, rtol=1e-8)   # is random)
     from tpjb.pad import PadBasis
 
-    assert PadBasis.from_netcdf(entries[0]).equals(rebuilt)   # and the entry replaced by it
+    assert PadBasis.from_npz(entries[0]).equals(rebuilt)   # and the entry replaced by it
+    data = entries[0].read_bytes()
+    entries[0].write_bytes(data[: len(data) // 2])          # truncated: rebuilt too
+    again = _build_basis(b)
+    np.testing.assert_allclose(again.modal_stiffness[1:], rebuilt.modal_stiffness[1:], rtol=1e-8)
+    assert PadBasis.from_npz(entries[0]).equals(again)
+
+
+def _energy_key(b):
+    from tpjb.bearing.thermoelastic import BearingThermalGrowth
+
+    pad = BearingThermalGrowth(b).energy_mesh().pad
+    return cache.fingerprint("energy-pad-distortion", cache.energy_pad_inputs(b, pad))
+
+
+def test_distortion_map_fingerprint_changes_with_every_input_and_only_those():
+    b = load_bearing(BEARING, mesh={"circumferential": 12, "axial": 4, "radial": 2})
+    b = replace(b, thermal=replace(b.thermal, energy_mesh=(6, 2, 1)))
+    k0 = _energy_key(b)
+    mat, th = b.pad_material, b.thermal
+    changed = [
+        replace(b, pads=replace(b.pads, thickness=b.pads.thickness * 1.001)),
+        replace(b, pads=replace(b.pads, arc=b.pads.arc * 0.999)),
+        replace(b, pad_material=replace(mat, youngs_modulus=mat.youngs_modulus * 1.01)),
+        replace(b, pad_material=replace(mat, poisson_ratio=mat.poisson_ratio + 0.01)),
+        replace(b, pad_material=replace(mat, expansion=mat.expansion * 1.01)),
+        replace(b, thermal=replace(th, energy_mesh=(8, 2, 1))),
+        replace(b, thermal=replace(th, energy_mesh=(6, 2, 2))),
+        replace(b, mesh=replace(b.mesh, circumferential=14)),
+        replace(b, assembled_clearance=b.assembled_clearance * 1.0001),
+        replace(b, injection=replace(b.injection, diameter=b.injection.diameter * 1.1)),
+    ]
+    keys = [_energy_key(c) for c in changed]
+    assert k0 not in keys and len(set(keys)) == len(keys)
+    # operating conditions and the oil do not enter the pad's elasticity
+    assert _energy_key(replace(b, oil=replace(b.oil, supply_temperature_c=55.0))) == k0
+    assert _energy_key(replace(b, thermal=replace(th, cross_film_layers=4))) == k0
+
+
+def _distortion(b):
+    from tpjb.bearing.thermoelastic import BearingThermalGrowth
+
+    return BearingThermalGrowth(b).energy_distortion()
+
+
+def test_distortion_map_entry_equals_the_factorised_model_and_corrupt_entry_rebuilt(user_cache):
+    """The cached map applied to temperature fields = the factorised model's direct solves (the
+    adjoint and the direct product of the same linear operator: round-off), before and after an
+    entry is corrupted."""
+    from tpjb.pad.thermal import DistortionMap
+
+    b = load_bearing(BEARING, mesh={"circumferential": 12, "axial": 4, "radial": 2})
+    b = replace(b, thermal=replace(b.thermal, energy_mesh=(6, 2, 1)))
+    built = _distortion(b)
+    assert isinstance(built, DistortionMap)
+    entries = list(user_cache.glob("energy-pad-distortion-*.npy"))
+    assert len(entries) == 1
+    cache.enable(False)
+    direct = _distortion(b)                         # the factorised model (cache off)
+    cache.enable(True)
+    rng = np.random.default_rng(7)
+    T = 50.0 + 30.0 * rng.random((3, built.matrix.shape[1]))
+    ref = direct.radial_film_increments(T - direct.T_ref)
+    scale = np.abs(ref).max()
+    np.testing.assert_allclose(built.radial_film_many(T), ref, rtol=0, atol=1e-10 * scale)
+    read = _distortion(b)                           # read back from the entry
+    np.testing.assert_array_equal(np.asarray(read.matrix), built.matrix)
+    for bad in (b"garbage", entries[0].read_bytes()[:1000]):     # foreign and truncated entries
+        entries[0].write_bytes(bad)
+        again = _distortion(b)
+        np.testing.assert_allclose(again.radial_film_many(T), ref, rtol=0, atol=1e-10 * scale)
+        assert DistortionMap.from_npy(entries[0], 50.0, built.matrix.shape).matrix.shape == built.matrix.shape
 
 
 def _writer(args):
@@ -87,6 +160,33 @@ def _writer(args):
     text = ("x" * 200_000) + str(i)
     return c.cached("probe", {"same": 1}, lambda: text, lambda t, p: Path(p).write_text(t),
                     lambda p: Path(p).read_text(), suffix=".txt")
+
+
+def _basis_writer(args):
+    root, mesh = args
+    import os
+
+    os.environ["XDG_CACHE_HOME"] = root
+    from tpjb import cache as c
+    from tpjb.bearing.flexible import pad_basis_for
+    from tpjb.config import load_bearing as load
+
+    c.enable(True)
+    return pad_basis_for(load(BEARING, mesh=mesh), 2).modal_stiffness.tolist()
+
+
+def test_concurrent_pad_basis_writers_leave_a_readable_entry(tmp_path):
+    """Processes building one pad basis at once: one readable entry, no temporaries, and every
+    process got the same pad (its modal stiffnesses)."""
+    with mp.get_context("spawn").Pool(3) as pool:
+        out = pool.map(_basis_writer, [(str(tmp_path), MESH)] * 3)
+    files = list((tmp_path / "tpjb").glob("pad-basis-*.npz"))
+    assert len(files) == 1 and not list((tmp_path / "tpjb").glob(".pad-basis-*"))
+    from tpjb.pad import PadBasis
+
+    entry = PadBasis.from_npz(files[0])
+    for k in out:
+        np.testing.assert_allclose(k[1:], entry.modal_stiffness[1:], rtol=1e-8)
 
 
 def test_concurrent_writers_leave_a_complete_entry(tmp_path):

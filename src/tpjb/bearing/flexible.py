@@ -1,8 +1,10 @@
 """Flexible pads in the bearing model: the pad's pseudo-modal basis as pad coordinates
 (paper §2.3, eqs. 6–7; docs/pads.md).
 
-The basis (:mod:`tpjb.pad.basis`) is computed on the bearing's own film mesh, so its film-face
-radial fields ``phi_r`` are nodal fields of that mesh; they become the film-thickness sensitivities
+The basis (:mod:`tpjb.pad.basis`) is computed on a pad meshed on the bearing's film mesh with at most
+:data:`PAD_AXIAL_CAP` elements across the width (the bending modes do not change with the axial mesh,
+docs/pads.md "Axially coarser pad mesh"), its film-face radial fields ``phi_r`` interpolated to the
+film mesh's nodes; they become the film-thickness sensitivities
 of the pad coordinates, and the modal masses and stiffnesses (full pad) join the structural
 matrices. The tilt's modal stiffness, numerically ≈ 0 for the frictionless line pivot, is replaced by
 the bearing file's pivot stiffness (0 by default), so that one mode per pad reproduces the rigid
@@ -19,6 +21,10 @@ from tpjb.config.bearing import Bearing
 from tpjb.config.errors import ConfigError
 from tpjb.pad.basis import PadBasis, build_pad_basis
 
+#: axial elements of the pad mesh of the modal basis, per half width (a full pad: twice this): on the
+#: paper bearing 8 instead of 16 changes the bending mode's modal stiffness by −0.003 %, its modal mass
+#: by −0.006 % and its film-face shape by 9·10⁻⁵ of its maximum, for a third of the cost (docs/pads.md)
+PAD_AXIAL_CAP = 8
 _CACHE_SIZE = 16
 _BASES: dict[tuple[Bearing, int], PadBasis] = {}   # keyed on the bearing's content (frozen)
 
@@ -31,23 +37,32 @@ def pad_basis_for(bearing: Bearing, n_modes: int) -> PadBasis:
     key = (bearing, int(n_modes))
     if key not in _BASES:
         mesh = film_mesh_for(bearing)
+        axial = pad_axial_elements(bearing)
 
         def build() -> PadBasis:
+            coarse = None if axial == bearing.mesh.axial else film_mesh_for(bearing, axial=axial)
             return build_pad_basis(**basis_scalars(bearing), film_mesh=mesh, n_radial=bearing.mesh.radial,
-                                   n_modes=n_modes)
+                                   n_modes=n_modes, pad_film_mesh=coarse)
 
         def load(path) -> PadBasis:
-            basis = PadBasis.from_netcdf(path)
+            basis = PadBasis.from_npz(path)
             if not basis.matches(mesh) or basis.n_modes != int(n_modes):
                 raise ValueError("basis of another film mesh or mode count")
             return basis
 
-        basis = cached("pad-basis", pad_basis_inputs(bearing, n_modes), build,
-                       lambda b, path: b.to_netcdf(path), load)
+        basis = cached("pad-basis", {**pad_basis_inputs(bearing, n_modes), "pad_axial": axial}, build,
+                       lambda b, path: b.to_npz(path), load, suffix=".npz")
         if len(_BASES) >= _CACHE_SIZE // 2:
             _BASES.pop(next(iter(_BASES)))
         _BASES[key] = basis
     return _BASES[key]
+
+
+def pad_axial_elements(bearing: Bearing) -> int:
+    """Axial elements of the film mesh the modal basis' pad is meshed on: the bearing's, at most
+    :data:`PAD_AXIAL_CAP` per half width."""
+    cap = PAD_AXIAL_CAP if bearing.mesh.half_symmetry else 2 * PAD_AXIAL_CAP
+    return min(int(bearing.mesh.axial), cap)
 
 
 _MODES: dict[tuple[Bearing, str, int], PadCoordinates] = {}

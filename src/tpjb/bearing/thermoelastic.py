@@ -28,7 +28,13 @@ from tpjb.bearing.energy_mesh import EnergyMesh, energy_mesh_for
 from tpjb.bearing.model import film_mesh_for
 from tpjb.config.bearing import Bearing
 from tpjb.mesh.pad import build_pad_mesh
-from tpjb.pad.thermal import PadThermalModel, PadThermoElastic, own_history, shaft_thermal_growth
+from tpjb.pad.thermal import (
+    DistortionMap,
+    PadThermalModel,
+    PadThermoElastic,
+    own_history,
+    shaft_thermal_growth,
+)
 
 
 @dataclass(frozen=True)
@@ -104,15 +110,33 @@ class BearingThermalGrowth:
             self._built["energy_mesh"] = energy_mesh_for(self.bearing, film_mesh_for(self.bearing))
         return self._built["energy_mesh"]
 
-    def energy_distortion(self) -> PadThermalModel:
-        """The factorised thermal distortion of the energy mesh's pad (built once): the cross-film
-        pad temperatures live there, and its elastic factorisation costs a fraction of the film
-        mesh's pad (0.3 s against 7–11 s on the paper bearing)."""
+    def energy_distortion(self) -> PadThermalModel | DistortionMap:
+        """The thermal distortion of the energy mesh's pad (built once): the cross-film pad
+        temperatures live there, and its elastic factorisation costs a fraction of the film mesh's
+        pad (0.3 s against 7–11 s on the paper bearing). With the user cache on (:mod:`tpjb.cache`,
+        ``tpjb solve``) its explicit :class:`~tpjb.pad.thermal.DistortionMap`, read from the cache
+        (or computed and written there); otherwise the factorised model."""
         if "energy_distortion" not in self._built:
+            from tpjb import cache
+
             mat = self.bearing.pad_material
-            self._built["energy_distortion"] = PadThermalModel(self.energy_mesh().pad, mat.youngs_modulus,
-                                                               mat.poisson_ratio, mat.expansion, self.T_ref)
-        return own_history(self._history, "energy_distortion", self._built["energy_distortion"])
+            pad = self.energy_mesh().pad
+
+            def model() -> PadThermalModel:
+                return PadThermalModel(pad, mat.youngs_modulus, mat.poisson_ratio, mat.expansion, self.T_ref)
+
+            if cache.enabled():
+                shape = (len(pad.film_to_pad), pad.n_nodes)
+                self._built["energy_distortion"] = cache.cached(
+                    "energy-pad-distortion", cache.energy_pad_inputs(self.bearing, pad),
+                    lambda: model().distortion_map(), lambda d, path: d.to_npy(path),
+                    lambda path: DistortionMap.from_npy(path, self.T_ref, shape), suffix=".npy")
+            else:
+                self._built["energy_distortion"] = model()
+        built = self._built["energy_distortion"]
+        if isinstance(built, DistortionMap):
+            return built                  # no warm-start history: each product is exact
+        return own_history(self._history, "energy_distortion", built)
 
     def growth(self, T_film: np.ndarray, T_mix: np.ndarray, T_shaft: float,
                outputs: bool = True) -> ThermalGrowth:

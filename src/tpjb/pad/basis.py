@@ -80,6 +80,9 @@ class PadBasis:
         basis, n_modes = 1, no eigensolve is done: the Rayleigh quotient of the tilt and NaN).
     angles : film-face node placement of the pad mesh ("pad" or "bearing").
     pivot_width : width of the pivot contact strip [m] (0: line pivot).
+    pad_axial_lines : node lines across the width of the pad mesh the basis was computed on (0:
+        the film mesh's own, ``len(z_lines)``); fewer where the pad was meshed on an axially
+        coarser film mesh and ``phi_r`` interpolated to the film mesh (:func:`build_pad_basis`).
     """
 
     radius: float
@@ -107,6 +110,7 @@ class PadBasis:
     tilt_shape_error: float
     angles: str = "pad"
     pivot_width: float = 0.0
+    pad_axial_lines: int = 0
 
     @property
     def n_modes(self) -> int:
@@ -177,6 +181,7 @@ class PadBasis:
             "half": int(self.half),
             "angles": self.angles,
             "pivot_width_m": float(self.pivot_width),
+            "pad_axial_lines": int(self.pad_axial_lines),
             "note": "modal masses and stiffnesses are full-pad values (x2 for a half model); "
                     "phi_r is given on the film mesh's nodes",
         })
@@ -194,6 +199,7 @@ class PadBasis:
         return cls(**kw, n_radial=int(ds.attrs["n_radial"]), half=bool(int(ds.attrs["half"])),
                    angles=str(ds.attrs.get("angles", "pad")),
                    pivot_width=float(ds.attrs.get("pivot_width_m", 0.0)),
+                   pad_axial_lines=int(ds.attrs.get("pad_axial_lines", 0)),
                    y_lines=ds["y_lines"].values.copy(), z_lines=ds["z_lines"].values.copy(),
                    mode_names=tuple(str(m) for m in ds["mode"].values),
                    frequencies_hz=ds["frequency"].values.copy(),
@@ -207,6 +213,30 @@ class PadBasis:
         from tpjb.io.netcdf import read_netcdf
 
         return cls.from_dataset(read_netcdf(path))
+
+    # ------------------------------------------------------------------------------ NumPy file
+    def to_npz(self, path: str | Path) -> None:
+        """Write every field to an uncompressed ``.npz`` file (the user cache's format,
+        :mod:`tpjb.cache`: read back by :meth:`from_npz` in milliseconds, without xarray)."""
+        arrays = {f.name: np.asarray(getattr(self, f.name)) for f in fields(self)}
+        arrays["mode_names"] = np.array(self.mode_names, dtype=str)
+        with open(path, "wb") as f:           # a file object: np.savez appends ".npz" to names
+            np.savez(f, **arrays)
+
+    @classmethod
+    def from_npz(cls, path: str | Path) -> PadBasis:
+        """Read a basis written by :meth:`to_npz` (no pickled objects are read)."""
+        with np.load(path, allow_pickle=False) as z:
+            kw = {}
+            for f in fields(cls):
+                value = z[f.name]
+                if f.name == "mode_names":
+                    kw[f.name] = tuple(str(m) for m in value)
+                elif value.ndim:
+                    kw[f.name] = value.copy()
+                else:
+                    kw[f.name] = value.item()
+        return cls(**kw)
 
     def equals(self, other: PadBasis, rtol: float = 0.0) -> bool:
         """Field-by-field comparison (arrays with ``np.allclose(rtol)``)."""
@@ -247,7 +277,7 @@ def build_pad_basis(*, radius: float, pad_clearance: float, assembled_clearance:
                     poisson_ratio: float, density: float, film_mesh: FilmMesh, n_radial: int = 4,
                     n_modes: int = 2, shift: float = DEFAULT_SHIFT, angles: str = "pad",
                     static_correction: bool = False, axial_modes: str = "symmetric",
-                    pivot_width: float = 0.0,
+                    pivot_width: float = 0.0, pad_film_mesh: FilmMesh | None = None,
                     return_mesh: bool = False) -> PadBasis | tuple[PadBasis, PadMesh]:
     """Pseudo-modal basis of a tilting pad (tilt + n_modes − 1 bending modes).
 
@@ -273,15 +303,25 @@ def build_pad_basis(*, radius: float, pad_clearance: float, assembled_clearance:
         :func:`~tpjb.pad.modes.pseudo_modal_basis`.
     pivot_width : 0 (default, the line pivot of docs/pads.md) or the width [m] of a frictionless
         rigid contact strip on the back (makes the bending modes mesh-convergent; docs/pads.md).
-    return_mesh : also return the :class:`PadMesh` (for conduction/thermal models on the same mesh).
+    pad_film_mesh : the film mesh of the same pad to mesh the pad on instead of ``film_mesh`` (same
+        circumferential node lines, fewer axial ones: the bending modes do not change with the axial
+        mesh, docs/pads.md "Axially coarser pad mesh"); ``phi_r`` is interpolated from its nodes to
+        ``film_mesh``'s by the Q8 shape functions (:func:`tpjb.mesh.transfer.film_transfer`).
+    return_mesh : also return the :class:`PadMesh` (for conduction/thermal models on the same mesh;
+        with ``pad_film_mesh``, the mesh on that one).
 
     Returns
     -------
     PadBasis (and the PadMesh if ``return_mesh``).
     """
     _check_film_mesh(film_mesh, radius, arc, offset, width)
+    pad_film = film_mesh if pad_film_mesh is None else pad_film_mesh
+    if pad_film is not film_mesh:
+        _check_film_mesh(pad_film, radius, arc, offset, width)
+        if pad_film.half != film_mesh.half or not np.array_equal(pad_film.y_lines, film_mesh.y_lines):
+            raise ValueError("pad_film_mesh: needs the film mesh's symmetry and circumferential node lines")
     t0 = time.perf_counter()
-    mesh = build_pad_mesh(film_mesh, pad_clearance=pad_clearance,
+    mesh = build_pad_mesh(pad_film, pad_clearance=pad_clearance,
                           assembled_clearance=assembled_clearance, thickness=thickness,
                           n_radial=n_radial, angles=angles, pivot_width=pivot_width)
     t1 = time.perf_counter()
@@ -296,6 +336,11 @@ def build_pad_basis(*, radius: float, pad_clearance: float, assembled_clearance:
              n_modes, t3 - t2)
     f = mesh.volume_factor
     pad_mass = f * density * float(hex20.volumes(mesh.coords, mesh.conn).sum())
+    phi_r = modes.phi_r
+    if pad_film is not film_mesh:
+        from tpjb.mesh.transfer import film_transfer
+
+        phi_r = np.ascontiguousarray((film_transfer(pad_film, film_mesh) @ phi_r.T).T)
     names = (("tilt",) + tuple(f"bending{k}" for k in range(1, n_modes))
              + (("static1",) if static_correction else ()))
     basis = PadBasis(
@@ -306,7 +351,8 @@ def build_pad_basis(*, radius: float, pad_clearance: float, assembled_clearance:
         half=bool(film_mesh.half), y_lines=np.array(film_mesh.y_lines),
         z_lines=np.array(film_mesh.z_lines), mode_names=names,
         frequencies_hz=modes.frequencies_hz, modal_mass=f * modes.modal_mass,
-        modal_stiffness=f * modes.modal_stiffness, phi_r=modes.phi_r, r_pivot=mesh.r_pivot,
+        modal_stiffness=f * modes.modal_stiffness, phi_r=phi_r, r_pivot=mesh.r_pivot,
         pad_mass=pad_mass, tilt_eigenvalue=float(modes.eigenvalues[0]),
-        tilt_shape_error=modes.tilt_shape_error, angles=angles, pivot_width=float(pivot_width))
+        tilt_shape_error=modes.tilt_shape_error, angles=angles, pivot_width=float(pivot_width),
+        pad_axial_lines=0 if pad_film is film_mesh else len(pad_film.z_lines))
     return (basis, mesh) if return_mesh else basis

@@ -213,6 +213,58 @@ class PadThermalModel:
         u -= self._t[:, None] * c[None, :]
         return film_radial(self.mesh, u).T
 
+    def distortion_map(self) -> DistortionMap:
+        """The film-face radial distortion as an explicit (n_film, n_nodes) matrix of the nodal
+        temperature rise, u_r = D (T − T_ref), by the adjoint: with F the film-face radial component
+        and Π = I − t wᵀ the tilt removal, D = F Π T K_r⁻¹ Tᵀ C, so Dᵀ = Cᵀ T K_r⁻¹ (F Π T)ᵀ — one
+        back-substitution of n_film right-hand sides (K_r is symmetric), exact to round-off."""
+        m = self.mesh
+        e = m.film_radial_directions()                                # (n_film, 3)
+        n_film = len(m.film_to_pad)
+        rows = (3 * np.asarray(m.film_to_pad)[:, None] + np.arange(3)).ravel()
+        F = sp.csr_matrix((e.ravel(), (np.repeat(np.arange(n_film), 3), rows)),
+                          shape=(n_film, 3 * m.n_nodes))
+        w = self._Mt / self._tMt
+        Ft = F @ self._t                                              # (n_film,) F t
+        rhs = (self._T.T @ F.T).toarray() - np.outer(self._T.T @ w, Ft)   # (F Π T)ᵀ, (n_r, n_film)
+        Y = self._factor.solve(rhs)
+        D = np.asarray((self._C.T @ (self._T @ Y)).T)                 # (n_film, n_nodes) [m/K]
+        return DistortionMap(np.ascontiguousarray(D), self.T_ref)
+
+
+@dataclass(frozen=True)
+class DistortionMap:
+    """A pad's film-face thermal distortion (tilt removed) as an explicit linear map of its nodal
+    temperatures (:meth:`PadThermalModel.distortion_map`): applying it is one dense product and needs
+    no elastic factorisation, so it can be kept in the user cache (:mod:`tpjb.cache`).
+
+    Attributes
+    ----------
+    matrix : (n_film, n_nodes) D [m/K], u_r = D (T − T_ref). reference_temperature : T_ref.
+    """
+
+    matrix: np.ndarray
+    reference_temperature: float
+
+    def radial_film_many(self, temperatures: np.ndarray) -> np.ndarray:
+        """Film-face radial distortion (k, n_film) [m] for k nodal temperature fields (k, n_nodes)
+        (as :meth:`PadThermalModel.radial_film_many`)."""
+        dT = np.atleast_2d(np.asarray(temperatures, dtype=float)) - self.reference_temperature
+        return dT @ self.matrix.T
+
+    def to_npy(self, path) -> None:
+        """Write the matrix to an uncompressed ``.npy`` file (T_ref is applied by the reader)."""
+        with open(path, "wb") as f:
+            np.save(f, self.matrix)
+
+    @classmethod
+    def from_npy(cls, path, reference_temperature: float, shape: tuple[int, int]) -> DistortionMap:
+        """Read a matrix written by :meth:`to_npy`, memory-mapped; raises unless it has ``shape``."""
+        D = np.load(path, mmap_mode="r", allow_pickle=False)
+        if D.shape != tuple(shape) or D.dtype != np.float64:
+            raise ValueError(f"distortion map of shape {D.shape} ({D.dtype}), expected {tuple(shape)}")
+        return cls(D, float(reference_temperature))
+
 
 @dataclass(frozen=True)
 class PadThermalState:
