@@ -73,8 +73,9 @@ def add_solver_options(p: argparse.ArgumentParser) -> None:
                    help="pad thermal influence map NetCDF (the pipeline's results/thermal/{bearing}.nc), "
                         "ethd only: spares the pad's elastic factorisation")
     p.add_argument("--no-cache", action="store_true",
-                   help="neither read nor write the user cache of pad data (the pad modal basis), "
-                        "kept in $XDG_CACHE_HOME/tpjb (default ~/.cache/tpjb)")
+                   help="neither read nor write the user cache of pad data (the pad modal basis and "
+                        "the energy mesh's pad distortion map), kept in $XDG_CACHE_HOME/tpjb "
+                        "(default ~/.cache/tpjb)")
 
 
 def solver_setup(args: argparse.Namespace) -> tuple[Any, dict[str, Any], dict[str, Any]]:

@@ -6,9 +6,10 @@ module                 owns
 =====================  =========================================================================
 ``elasticity``         K_s, M_s; line-pivot / symmetry constraints; consistent film-pressure loads
 ``modes``              shift-invert eigenmodes; tilt + bending pseudo-modal basis (modelled part)
-``basis``              ``PadBasis`` (full-pad values, NetCDF cache) and ``build_pad_basis``
+``basis``              ``PadBasis`` (full-pad values, NetCDF and .npz files) and ``build_pad_basis``
 ``conduction``         steady 3D conduction with Dirichlet/Robin faces, face heat flows
-``thermal``            thermal distortion with the tilt removed; shaft thermal growth
+``thermal``            thermal distortion with the tilt removed (factorised, or an explicit map);
+                       shaft thermal growth
 ``linalg``             nested-dissection sparse LU reused across solves
 =====================  =========================================================================
 
@@ -19,6 +20,7 @@ from tpjb.pad.basis import PadBasis, build_pad_basis
 from tpjb.pad.conduction import PadConduction, PadTemperature
 from tpjb.pad.modes import PadModes, pseudo_modal_basis
 from tpjb.pad.thermal import (
+    DistortionMap,
     PadThermalModel,
     PadThermalState,
     PadThermoElastic,
@@ -26,6 +28,6 @@ from tpjb.pad.thermal import (
     shaft_thermal_growth,
 )
 
-__all__ = ["PadBasis", "PadConduction", "PadModes", "PadTemperature", "PadThermalModel",
+__all__ = ["DistortionMap", "PadBasis", "PadConduction", "PadModes", "PadTemperature", "PadThermalModel",
            "PadThermalState", "PadThermoElastic", "ThermalDistortion", "build_pad_basis",
            "pseudo_modal_basis", "shaft_thermal_growth"]
