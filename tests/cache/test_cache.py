@@ -216,3 +216,38 @@ def test_solve_help_names_the_cache_and_its_switch(capsys):
     assert rc in (0, None)
     out = " ".join(capsys.readouterr().out.split())
     assert "--no-cache" in out and "~/.cache/tpjb" in out and "XDG_CACHE_HOME" in out
+
+
+def test_solve_fills_reads_and_skips_the_cache(tmp_path):
+    """``tpjb solve --physics ethd``: the first call writes both pad entries, a repeated call reads
+    them and gives the same point (the same arithmetic: equal to round-off), ``--no-cache`` writes
+    nothing and agrees within the loop's tolerances (1e-4 of C_b, 0.05 K: its pad distortion comes
+    from the factorised model's warm-started solves instead of the explicit map)."""
+    import json
+    import os
+    import subprocess
+    import sys
+
+    bearing = tmp_path / "b.yaml"                   # an energy mesh coarser than the film mesh
+    energy_mesh = "  energy_mesh: {circumferential: 6, axial: 2, radial: 1}\n"
+    bearing.write_text(BEARING.read_text().replace("  mixing: supply\n", "  mixing: supply\n" + energy_mesh))
+
+    def run(root, *extra):
+        env = {**os.environ, "XDG_CACHE_HOME": str(root)}
+        p = subprocess.run([sys.executable, "-m", "tpjb.cli", "solve", str(bearing), "--speed-rpm", "6000",
+                            "--load-n", "1918", "--p-inj-bar", "20", "--physics", "ethd",
+                            "--mesh-circumferential", "12", "--mesh-axial", "4", "--mesh-radial", "2",
+                            *extra], capture_output=True, text=True, env=env)
+        assert p.returncode == 0, p.stderr
+        return json.loads(p.stdout)
+
+    first = run(tmp_path / "a")
+    names = sorted(f.name.split("-")[0] for f in (tmp_path / "a/tpjb").iterdir())
+    assert names == ["energy", "pad"]
+    again = run(tmp_path / "a")
+    assert abs(again["h_min_m"] - first["h_min_m"]) <= 1e-9 * first["h_min_m"]
+    assert abs(again["T_max_c"] - first["T_max_c"]) <= 1e-9 * first["T_max_c"]
+    off = run(tmp_path / "b", "--no-cache")
+    assert not (tmp_path / "b").exists()
+    assert abs(off["h_min_m"] - first["h_min_m"]) <= 1e-4 * 102e-6
+    assert abs(off["T_max_c"] - first["T_max_c"]) < 0.05
