@@ -162,6 +162,18 @@ def _writer(args):
                     lambda p: Path(p).read_text(), suffix=".txt")
 
 
+def test_large_distortion_map_is_not_cached(user_cache, monkeypatch):
+    """Above ``DISTORTION_MAP_MAX_ENTRIES`` the factorised model is used and nothing is written."""
+    from tpjb.bearing import thermoelastic
+    from tpjb.pad.thermal import PadThermalModel
+
+    monkeypatch.setattr(thermoelastic, "DISTORTION_MAP_MAX_ENTRIES", 10)
+    b = load_bearing(BEARING, mesh={"circumferential": 12, "axial": 4, "radial": 2})
+    b = replace(b, thermal=replace(b.thermal, energy_mesh=(6, 2, 1)))
+    assert isinstance(_distortion(b), PadThermalModel)
+    assert not list(user_cache.glob("energy-pad-distortion-*"))
+
+
 def _basis_writer(args):
     root, mesh = args
     import os

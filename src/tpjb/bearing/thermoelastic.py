@@ -36,6 +36,12 @@ from tpjb.pad.thermal import (
     shaft_thermal_growth,
 )
 
+#: largest (film nodes × pad nodes) of the energy mesh's pad for which the user cache keeps its
+#: explicit distortion map (8 bytes an entry; the paper bearing's 25 × 8 × 2 energy mesh: 1.6·10⁶,
+#: 13 MB, built in 1.3 s): a finer energy mesh costs more to build (one back-substitution per film
+#: node) and to read than its factorised model
+DISTORTION_MAP_MAX_ENTRIES = 6_000_000
+
 
 @dataclass(frozen=True)
 class ThermalGrowth:
@@ -115,7 +121,8 @@ class BearingThermalGrowth:
         temperatures live there, and its elastic factorisation costs a fraction of the film mesh's
         pad (0.3 s against 7–11 s on the paper bearing). With the user cache on (:mod:`tpjb.cache`,
         ``tpjb solve``) its explicit :class:`~tpjb.pad.thermal.DistortionMap`, read from the cache
-        (or computed and written there); otherwise the factorised model."""
+        (or computed and written there) where it has at most :data:`DISTORTION_MAP_MAX_ENTRIES`
+        entries; otherwise the factorised model."""
         if "energy_distortion" not in self._built:
             from tpjb import cache
 
@@ -125,8 +132,8 @@ class BearingThermalGrowth:
             def model() -> PadThermalModel:
                 return PadThermalModel(pad, mat.youngs_modulus, mat.poisson_ratio, mat.expansion, self.T_ref)
 
-            if cache.enabled():
-                shape = (len(pad.film_to_pad), pad.n_nodes)
+            shape = (len(pad.film_to_pad), pad.n_nodes)
+            if cache.enabled() and shape[0] * shape[1] <= DISTORTION_MAP_MAX_ENTRIES:
                 self._built["energy_distortion"] = cache.cached(
                     "energy-pad-distortion", cache.energy_pad_inputs(self.bearing, pad),
                     lambda: model().distortion_map(), lambda d, path: d.to_npy(path),
