@@ -57,9 +57,11 @@ class EnergyMesh:
 
 
 #: the default energy mesh: the film mesh's element counts capped at these (circumferential,
-#: axial, radial). On the paper bearing (film mesh 50 × 16 × 4) this energy mesh changes the pad
-#: metal peak by −0.07 K, the film peak by +0.2 K, h_min by +0.04 µm and K_yy by −0.03 % against
-#: the energy equation on the film mesh (9000 rpm, 20 bar; docs/theory/energy.md §11).
+#: axial, radial). On the paper bearing (film mesh 50 × 16 × 4), at 4500 and 9000 rpm × 0, 20 and
+#: 40 bar, this energy mesh changes the pad metal peak by at most 0.2 K, T_mean by 0.02 K, h_min by
+#: 0.05 µm and K_yy, C_yy by 0.16 % against the energy equation on the film mesh, and the film's
+#: peak by 0.21 K except at 9000 rpm / 40 bar (−1.6 K: a stagnation spike whose value is that of the
+#: nearest node and grows under refinement; docs/theory/energy.md §11.1).
 ENERGY_MESH_CAP = (25, 8, 2)
 
 
