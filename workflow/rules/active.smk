@@ -27,6 +27,7 @@ rule active_schedule:
         pressures_bar=[k / 100.0 for k in PRESSURES_KPA],
         probe_node=config["rotor"]["probe_node"],
         settings=lambda wc: bearing_params(next(b for b in BEARINGS if config["bearings"][b]["rotor_nodes"])),
+    priority: PRIORITY_DATABASE
     log:
         f"{LOGS}/active/schedule.log",
     benchmark:

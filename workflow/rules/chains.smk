@@ -58,6 +58,18 @@ def chain_params(variant, chain):
             "settings": lambda wc: settings(wc.bearing)}
 
 
+def chain_priority(variant, chain):
+    """Longest first (common.smk, PRIORITY_*): the comparison film model's chain at the highest
+    injection pressure before all (the averaged adiabatic film's stagnation points take tens of
+    iterations there: the run's longest job, which then runs beside the rest), then the configured
+    bearing's chains by their number of points (its database, surrogate and rotor studies wait for
+    them), then the other comparison and passive chains."""
+    n = len(chain_point_rows(variant, chain))
+    if variant == "compare" and COMPARE_WALLS == "adiabatic" and chain == max(PRESSURES_KPA) and chain > 0:
+        return PRIORITY_SETUP - 100 + n
+    return (100 if variant == "ethd" else 0) + n
+
+
 if GRID_JOBS == "chain":
     from tpjb.database.chain import plan_chains
 
@@ -86,10 +98,7 @@ if GRID_JOBS == "chain":
                 benchmark:
                     f"{BENCH}/chains/{_variant}/{{bearing}}/pinj~{_kpa}.tsv"
                 threads: 1
-                # the longest chains first, the configured bearing's before the passive and comparison
-                # ones (the database, surrogate and rotor studies wait for it): on 2 cores the others
-                # then fill the second core
-                priority: (100 if _variant == "ethd" else 0) + len(chain_point_rows(_variant, _kpa))
+                priority: chain_priority(_variant, _kpa)
                 resources:
                     mem_mb=config["resources"]["ethd_point_mem_mb"],
                     runtime=config["resources"]["ethd_point_runtime_min"] * len(chain_point_rows(_variant, _kpa)),

@@ -165,6 +165,16 @@ def paper_figure_inputs(wildcards):
             "fields": fields, "rotor": rotor, **({"compared": compared} if compared else {})}
 
 
+# Scheduling on few cores (docs/pipeline.md, "Scheduling"): of the jobs that are ready, Snakemake
+# starts those of highest priority first. The jobs the grid's chains wait for come first (meshes,
+# pad bases, influence maps, static loads, start states), then the chains, longest first (see
+# chains.smk), then the configured bearing's database, surrogate and schedule, which the rotor
+# studies, figures and report wait for; everything else (default 0) fills the free cores.
+PRIORITY_SETUP = 300            # what the chains wait for
+PRIORITY_DATABASE = 150         # the configured bearing's database -> surrogate -> active schedule
+PRIORITY_PASSIVE_SETUP = 50     # the passive baseline's mesh, basis and start states (a short chain)
+
+
 # Cheap bookkeeping rules run in the main Snakemake process on a cluster, not as SLURM jobs.
 localrules:
     all,

@@ -92,6 +92,7 @@ if COMPARE_WALLS:
             roles={f"{s}/{p}": "grid" for s in grid_speeds() for p in PRESSURES_KPA},
             settings=lambda wc: compare_params(wc.bearing),
             extra_attrs={"bearing_case": f"film_walls {COMPARE_WALLS}", "film_walls": COMPARE_WALLS},
+        priority: 0
         log:
             f"{LOGS}/database/{{bearing}}_{COMPARE_WALLS}.log",
         benchmark:

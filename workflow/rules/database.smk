@@ -54,6 +54,7 @@ rule database:
         roles=point_roles(),
         settings=lambda wc: bearing_params(wc.bearing),
         extra_attrs=lambda wc: {"film_walls": bearing_film_walls(wc.bearing)},
+    priority: PRIORITY_DATABASE
     log:
         f"{LOGS}/database/{{bearing}}.log",
     benchmark:
@@ -126,6 +127,7 @@ use rule mesh as passive_mesh with:
         bearing=f"{RESULTS}/passive/{{bearing}}.yaml",
     output:
         f"{RESULTS}/passive/mesh/{{bearing}}.nc",
+    priority: PRIORITY_PASSIVE_SETUP
     log:
         f"{LOGS}/passive/mesh/{{bearing}}.log",
     benchmark:
@@ -138,6 +140,7 @@ use rule modal_basis as passive_modal_basis with:
         mesh=f"{RESULTS}/passive/mesh/{{bearing}}.nc",
     output:
         f"{RESULTS}/passive/modal/{{bearing}}.nc",
+    priority: PRIORITY_PASSIVE_SETUP
     log:
         f"{LOGS}/passive/modal/{{bearing}}.log",
     benchmark:
@@ -149,6 +152,7 @@ use rule thermal_influence as passive_thermal_influence with:
         bearing=f"{RESULTS}/passive/{{bearing}}.yaml",
     output:
         f"{RESULTS}/passive/thermal/{{bearing}}.nc",
+    priority: PRIORITY_PASSIVE_SETUP
     log:
         f"{LOGS}/passive/thermal/{{bearing}}.log",
     benchmark:
@@ -164,6 +168,7 @@ use rule start_states as passive_start_states with:
     params:
         settings=lambda wc: passive_params(wc.bearing),
         points=[(s, 0) for s in grid_speeds()],
+    priority: PRIORITY_PASSIVE_SETUP
     log:
         f"{LOGS}/passive/start/{{bearing}}.log",
     benchmark:
@@ -206,6 +211,7 @@ use rule database as database_passive with:
         roles={f"{s}/0": "grid" for s in grid_speeds()},
         settings=lambda wc: passive_params(wc.bearing),
         extra_attrs={"bearing_case": "passive", "injection": "none (the bearing without holes)"},
+    priority: 0
     log:
         f"{LOGS}/database/{{bearing}}_passive.log",
     benchmark:

@@ -22,6 +22,7 @@ rule start_states:
     params:
         settings=lambda wc: bearing_params(wc.bearing),
         points=lambda wc: sorted(POINTS),
+    priority: PRIORITY_SETUP
     log:
         f"{LOGS}/start/{{bearing}}.log",
     benchmark:

@@ -6,6 +6,7 @@ rule mesh:
         f"{RESULTS}/mesh/{{bearing}}.nc",
     params:
         mesh=config["solver"]["mesh"],
+    priority: PRIORITY_SETUP
     log:
         f"{LOGS}/mesh/{{bearing}}.log",
     benchmark:
@@ -26,6 +27,7 @@ rule modal_basis:
     params:
         mesh=config["solver"]["mesh"],
         modes_per_pad=config["solver"]["modes_per_pad"],
+    priority: PRIORITY_SETUP
     log:
         f"{LOGS}/modal/{{bearing}}.log",
     benchmark:
@@ -46,6 +48,7 @@ rule thermal_influence:
         f"{RESULTS}/thermal/{{bearing}}.nc",
     params:
         mesh=config["solver"]["mesh"],
+    priority: PRIORITY_SETUP
     log:
         f"{LOGS}/thermal/{{bearing}}.log",
     benchmark:

@@ -7,6 +7,7 @@ rule rotor_static:
     params:
         bearings={b: {"load_n": v["load_n"], "load_angle_deg": v["load_angle_deg"],
                       "rotor_nodes": v["rotor_nodes"]} for b, v in config["bearings"].items()},
+    priority: PRIORITY_SETUP
     log:
         f"{LOGS}/rotor_static.log",
     benchmark:

@@ -11,6 +11,7 @@ rule surrogate:
         outputs=config["surrogate"]["outputs"],
         n_restarts=config["surrogate"]["n_restarts"],
         seed=config["surrogate"]["seed"],
+    priority: PRIORITY_DATABASE
     log:
         f"{LOGS}/surrogate/{{bearing}}.log",
     benchmark:
