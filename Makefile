@@ -19,7 +19,7 @@ CORES  ?= 2
 # test suites on all cores (-j 0). Bytecode matters: with PYTHONDONTWRITEBYTECODE set, nothing is
 # cached later and every pipeline job would recompile its imports.
 PIP_INSTALL := $(BIN)/python -m pip install --quiet --no-compile -c $(LOCK)
-COMPILE = $(BIN)/python -m compileall -q -j 0 -x '[/\\]tests?[/\\]' \
+COMPILE = $(BIN)/python -m compileall -q -j 0 -x '[/\\]site-packages[/\\].*[/\\]tests?[/\\]' \
 	  "$$($(BIN)/python -c 'import sysconfig; print(sysconfig.get_path("purelib"))')" src >/dev/null
 
 .PHONY: run test test-slow test-latest test-cluster lock bench lint clean-env

@@ -37,6 +37,7 @@ rule compare_bearing:
         f"{RESULTS}/compare/{{bearing}}.yaml",
     params:
         film_walls=COMPARE_WALLS,
+    priority: PRIORITY_SETUP + 10      # the head of the longest path (its map, then its 40 bar chain)
     log:
         f"{LOGS}/compare/{{bearing}}.log",
     localrule: True
@@ -49,6 +50,7 @@ rule compare_bearing:
 use rule thermal_influence as compare_thermal_influence with:
     input:
         bearing=f"{RESULTS}/compare/{{bearing}}.yaml",
+    priority: PRIORITY_SETUP + 10
     output:
         f"{RESULTS}/compare/thermal/{{bearing}}.nc",
     log:

@@ -113,6 +113,7 @@ rule passive_bearing:
         bearing=lambda wc: repo_file(config["bearings"][wc.bearing]["file"]),
     output:
         f"{RESULTS}/passive/{{bearing}}.yaml",
+    priority: PRIORITY_PASSIVE_SETUP
     log:
         f"{LOGS}/passive/{{bearing}}.log",
     localrule: True
