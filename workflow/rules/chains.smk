@@ -63,11 +63,12 @@ def chain_priority(variant, chain):
     injection pressure before all (the averaged adiabatic film's stagnation points take tens of
     iterations there: the run's longest job, which then runs beside the rest), then the configured
     bearing's chains by their number of points (its database, surrogate and rotor studies wait for
-    them), then the other comparison and passive chains."""
+    them), then the passive chain (the passive rotor studies, onset map, modes compared and
+    sensitivity wait for it), then the other comparison chains (only Fig. 8 waits for them)."""
     n = len(chain_point_rows(variant, chain))
     if variant == "compare" and COMPARE_WALLS == "adiabatic" and chain == max(PRESSURES_KPA) and chain > 0:
         return PRIORITY_SETUP - 100 + n
-    return (100 if variant == "ethd" else 0) + n
+    return {"ethd": 100, "passive": PRIORITY_PASSIVE_SETUP}.get(variant, 0) + n
 
 
 if GRID_JOBS == "chain":
