@@ -10,7 +10,15 @@ def active_schedule_inputs(wildcards):
            "influence": [f"{RESULTS}/thermal/{name}.nc"] if needs_thermal_influence(name) else []}
     out.update({f"surrogate_{b}": f"{RESULTS}/surrogate/{b}.nc" for b in BEARINGS
                 if config["bearings"][b]["rotor_nodes"]})
+    out["grid_points"] = list(schedule_grid_points().values())
     return out
+
+
+def schedule_grid_points():
+    """{"rpm/kPa": point file} of the schedule's bearing: where the optimum lies on one of these
+    points, the direct check reads its file instead of solving it again (tpjb.stages.active)."""
+    name = next(b for b in BEARINGS if config["bearings"][b]["rotor_nodes"])
+    return {f"{s}/{p}": point_file(name, s, p) for (s, p) in sorted(POINTS)}
 
 
 rule active_schedule:
@@ -27,6 +35,7 @@ rule active_schedule:
         pressures_bar=[k / 100.0 for k in PRESSURES_KPA],
         probe_node=config["rotor"]["probe_node"],
         settings=lambda wc: bearing_params(next(b for b in BEARINGS if config["bearings"][b]["rotor_nodes"])),
+        grid_points=lambda wc: schedule_grid_points(),
     priority: PRIORITY_DATABASE
     log:
         f"{LOGS}/active/schedule.log",

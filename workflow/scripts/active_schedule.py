@@ -15,6 +15,6 @@ p, inp = snakemake.params, snakemake.input
 out, rf = schedule_stage(inp.rotor, {b: inp[f"surrogate_{b}"] for b in p.bearing_nodes}, p.bearing_nodes,
                          p.pressures_bar, p.schedule, probe_node=p.probe_node, bearing_file=inp.bearing,
                          loads_file=inp.loads, settings=p.settings, modal=inp.modal[0] if inp.modal else None,
-                         influence=inp.influence[0] if inp.influence else None)
+                         influence=inp.influence[0] if inp.influence else None, grid_points=p.grid_points)
 export.write_dataset(out, snakemake.output.nc)
 save_figure(schedule_figure(out, rf.speed_range_rpm), snakemake.output.fig)

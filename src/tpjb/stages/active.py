@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import json
 import logging
+import os
 from collections.abc import Mapping, Sequence
 from typing import Any
 
@@ -39,9 +40,14 @@ def schedule_constraints(schedule: Mapping[str, Any], predicts_temperature: bool
 def confirm_schedule(sch: Any, speeds: np.ndarray, predict: Any, system: Any, unbalances: Any, *,
                      schedule: Mapping[str, Any], bearing_file: str, load: Mapping[str, float],
                      settings: Mapping[str, Any], bearing_nodes: Mapping[str, Sequence[int]], probe_node: int,
-                     modal: str | None, influence: str | None) -> dict[str, list[Any]]:
+                     modal: str | None, influence: str | None,
+                     grid_points: Mapping[str, str] | None = None) -> dict[str, list[Any]]:
     """The scheduled optimum checked by direct bearing solves (the pipeline's solver settings) at
-    ``schedule["confirm_speeds_rpm"]``: amplitude and h_min, direct and from the surrogate."""
+    ``schedule["confirm_speeds_rpm"]``: amplitude and h_min, direct and from the surrogate.
+
+    ``grid_points``: {"rpm/kPa": point file} of the pipeline's own solves of ``bearing_file`` with the
+    same settings; where the optimum lies on one of them (often p_max), that file is the direct solve
+    (``from_grid_point`` 1) instead of solving the point again."""
     from tpjb import database
     from tpjb.rotor.studies import AMPLITUDE, amplitude_with_coefficients
 
@@ -49,14 +55,20 @@ def confirm_schedule(sch: Any, speeds: np.ndarray, predict: Any, system: Any, un
     nodes = [n for b in bearing_nodes for n in bearing_nodes[b]]
     confirm: dict[str, list[Any]] = {k: [] for k in (
         "speed_rpm", "p_inj_direct_bar", "amplitude_direct_um", "amplitude_surrogate_um", "h_min_direct_m",
-        "h_min_surrogate_m", "converged")}
+        "h_min_surrogate_m", "converged", "from_grid_point")}
     for speed in schedule["confirm_speeds_rpm"]:
         po = float(np.interp(speed, speeds, sch.p_inj_opt_bar))
         if not np.isfinite(po):
             continue
-        ds = database.solve_point_dataset(bearing_file, speed_rpm=float(speed), p_inj_bar=po,
-                                          load_n=load["load_n"], load_angle_deg=load["load_angle_deg"],
-                                          basis_file=modal, influence_file=influence, **s)
+        known = _grid_point_file(grid_points, float(speed), po)
+        if known is not None:
+            with xr.open_dataset(known) as f:
+                ds = f.load()
+            log.info("direct solve %g rpm / %.2f bar: the grid's point file %s", speed, po, known)
+        else:
+            ds = database.solve_point_dataset(bearing_file, speed_rpm=float(speed), p_inj_bar=po,
+                                              load_n=load["load_n"], load_angle_deg=load["load_angle_deg"],
+                                              basis_file=modal, influence_file=influence, **s)
         ok = bool(ds.attrs.get("converged", 0))
         K = ds["K_reduced"].transpose("row", "col").values
         C = ds["C_reduced"].transpose("row", "col").values
@@ -65,7 +77,8 @@ def confirm_schedule(sch: Any, speeds: np.ndarray, predict: Any, system: Any, un
         pred = predict(float(speed), po)
         for k, v in (("speed_rpm", speed), ("p_inj_direct_bar", po), ("amplitude_direct_um", a_dir),
                      ("amplitude_surrogate_um", pred[AMPLITUDE][0]), ("h_min_direct_m", float(ds["h_min"])),
-                     ("h_min_surrogate_m", pred["h_min"][0]), ("converged", int(ok))):
+                     ("h_min_surrogate_m", pred["h_min"][0]), ("converged", int(ok)),
+                     ("from_grid_point", int(known is not None))):
             confirm[k].append(v)
         log.info("direct solve %g rpm / %.2f bar: amplitude %.3f um (surrogate %.3f), "
                  "h_min %.2f um (surrogate %.2f)",
@@ -73,13 +86,25 @@ def confirm_schedule(sch: Any, speeds: np.ndarray, predict: Any, system: Any, un
     return confirm
 
 
+def _grid_point_file(grid_points: Mapping[str, str] | None, speed_rpm: float, p_inj_bar: float) -> str | None:
+    """The point file of ``grid_points`` ({"rpm/kPa": path}) at exactly this speed [rpm] and pressure
+    [bar] (to 1e-6 rpm and 1e-6 kPa), if it exists."""
+    rpm, kpa = round(speed_rpm), round(p_inj_bar * 100.0)
+    if not grid_points or abs(speed_rpm - rpm) > 1e-6 or abs(p_inj_bar * 100.0 - kpa) > 1e-6:
+        return None
+    path = grid_points.get(f"{rpm}/{kpa}")
+    return path if path is not None and os.path.exists(path) else None
+
+
 def schedule_stage(rotor: str, surrogates: Mapping[str, str], bearing_nodes: Mapping[str, Sequence[int]],
                    pressures_bar: Sequence[float], schedule: Mapping[str, Any], *, probe_node: int,
                    bearing_file: str, loads_file: str, settings: Mapping[str, Any], modal: str | None = None,
-                   influence: str | None = None) -> tuple[xr.Dataset, Any]:
+                   influence: str | None = None,
+                   grid_points: Mapping[str, str] | None = None) -> tuple[xr.Dataset, Any]:
     """(schedule dataset, rotor file): the optimal injection pressure per speed from the surrogates
     (bearing → surrogate file; the first bearing's surrogate gives the film limits), checked by
-    direct solves of ``bearing_file`` (:func:`confirm_schedule`)."""
+    direct solves of ``bearing_file`` (:func:`confirm_schedule`; ``grid_points`` the pipeline's own
+    point files of it, reused where the optimum lies on one)."""
     from tpjb.rotor.schedule import optimal_schedule
     from tpjb.rotor.studies import AMPLITUDE, CachedSurrogate, schedule_dataset, schedule_predictor
 
@@ -103,7 +128,7 @@ def schedule_stage(rotor: str, surrogates: Mapping[str, str], bearing_nodes: Map
     confirm = confirm_schedule(sch, speeds, predict, system, unb, schedule=schedule,
                                bearing_file=bearing_file, load=load, settings=settings,
                                bearing_nodes=bearing_nodes, probe_node=probe_node, modal=modal,
-                               influence=influence)
+                               influence=influence, grid_points=grid_points)
     out = schedule_dataset(sch, {"unbalance_case": case, "probe_node": int(probe_node), "rotor_file": rotor,
                                  "coefficients": "surrogate",
                                  "amplitude": "major-axis peak-to-peak at the probe, surrogate mean"},
