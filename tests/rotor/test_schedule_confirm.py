@@ -39,13 +39,15 @@ def test_confirm_reads_grid_points_and_solves_the_rest(tmp_path, monkeypatch):
         return _point(2e-5)
 
     monkeypatch.setattr(database, "solve_point_dataset", solve)
-    monkeypatch.setattr(studies, "amplitude_with_coefficients", lambda system, nodes, K, C, *a: K[0, 0] * 1e-7)
+    monkeypatch.setattr(studies, "amplitude_with_coefficients",
+                        lambda system, nodes, K, C, *a: K[0, 0] * 1e-7)
     speeds = np.array([3000.0, 6000.0, 12000.0])
     sch = SimpleNamespace(p_inj_opt_bar=np.array([40.0, 40.0, 12.5]))
     predict = lambda N, p: {studies.AMPLITUDE: (1.0, 0.1), "h_min": (2.5e-5, 1e-6)}  # noqa: E731
-    out = active.confirm_schedule(sch, speeds, predict, None, None, schedule={"confirm_speeds_rpm": [4500, 12000]},
-                                  bearing_file="b.yaml", load={"load_n": 1918.0, "load_angle_deg": 270.0},
-                                  settings={}, bearing_nodes={"b": [8]}, probe_node=28, modal=None, influence=None,
+    out = active.confirm_schedule(sch, speeds, predict, None, None,
+                                  schedule={"confirm_speeds_rpm": [4500, 12000]}, bearing_file="b.yaml",
+                                  load={"load_n": 1918.0, "load_angle_deg": 270.0}, settings={},
+                                  bearing_nodes={"b": [8]}, probe_node=28, modal=None, influence=None,
                                   grid_points={"4500/4000": str(f)})
     assert solved == [(12000.0, 12.5)]                  # 4500 rpm lies on the grid point at 40 bar
     assert out["from_grid_point"] == [1, 0]
