@@ -63,11 +63,12 @@ def chain_priority(variant, chain):
     injection pressure before all (the averaged adiabatic film's stagnation points take tens of
     iterations there: the run's longest job, which then runs beside the rest), then the configured
     bearing's chains by their number of points (its database, surrogate and rotor studies wait for
-    them), then the passive chain (the passive rotor studies, onset map, modes compared and
-    sensitivity wait for it), then the other comparison chains (only Fig. 8 waits for them)."""
+    them), the comparison's other injected chains (its stagnation points cycle there too), the
+    passive chain (the passive rotor studies, onset map, modes compared and sensitivity wait for
+    it) and last the comparison's 0 bar chain (a few iterations a point, only Fig. 8 waits for it)."""
     n = len(chain_point_rows(variant, chain))
-    if variant == "compare" and COMPARE_WALLS == "adiabatic" and chain == max(PRESSURES_KPA) and chain > 0:
-        return PRIORITY_SETUP - 100 + n
+    if variant == "compare" and COMPARE_WALLS == "adiabatic" and chain > 0:
+        return (PRIORITY_SETUP - 100 if chain == max(PRESSURES_KPA) else PRIORITY_PASSIVE_SETUP + 20) + n
     return {"ethd": 100, "passive": PRIORITY_PASSIVE_SETUP}.get(variant, 0) + n
 
 
