@@ -37,6 +37,7 @@ rule compare_bearing:
         f"{RESULTS}/compare/{{bearing}}.yaml",
     params:
         film_walls=COMPARE_WALLS,
+    priority: PRIORITY_SETUP + 10      # the head of the longest path (its map, then its 40 bar chain)
     log:
         f"{LOGS}/compare/{{bearing}}.log",
     localrule: True
@@ -49,6 +50,7 @@ rule compare_bearing:
 use rule thermal_influence as compare_thermal_influence with:
     input:
         bearing=f"{RESULTS}/compare/{{bearing}}.yaml",
+    priority: PRIORITY_SETUP + 10
     output:
         f"{RESULTS}/compare/thermal/{{bearing}}.nc",
     log:
@@ -92,6 +94,7 @@ if COMPARE_WALLS:
             roles={f"{s}/{p}": "grid" for s in grid_speeds() for p in PRESSURES_KPA},
             settings=lambda wc: compare_params(wc.bearing),
             extra_attrs={"bearing_case": f"film_walls {COMPARE_WALLS}", "film_walls": COMPARE_WALLS},
+        priority: 0
         log:
             f"{LOGS}/database/{{bearing}}_{COMPARE_WALLS}.log",
         benchmark:
