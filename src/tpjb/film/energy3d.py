@@ -46,6 +46,7 @@ from dataclasses import dataclass, field
 import numpy as np
 import scipy.sparse as sp
 
+from tpjb.film.cross_film_elements import layer_system
 from tpjb.film.cross_film_system import CrossFilmPattern, cross_film_pattern, unit_responses
 from tpjb.film.energy import BoundaryFlow, EnergySolution, Injection, OilThermal, _as_nodal, _mesh_geometry
 from tpjb.film.energy.geometry import field_samplers
@@ -332,66 +333,41 @@ class CrossFilmEnergy:
     def _group_system(self, g: dict, pr: dict):
         """Element matrices (ne, layers, nd, nd) and loads (ne, layers, nd) of one quadrature group,
         nd = 8 (q + 1): Galerkin advection, cross-film conduction and SUPG, all layers and
-        cross-film points at once (batched products: the trial/test functions N_a ℓ_i are the
-        same in every layer, only the velocity profile changes with ξ).
+        cross-film points at once (:func:`tpjb.film.cross_film_elements.layer_system`: point
+        coefficients times the fixed reference products of the shape functions).
 
-        With the operator L_b = ρc_p (h a·∇ + hω ∂_ξ) applied to N_a ℓ_i, the SUPG weight
-        τ (a·∇ + ω ∂_ξ)(N_a ℓ_i) is τ/(ρc_p h) L_b, so the test functions are N_a ℓ_i w_q +
-        s L_b with s = τ w_q/(ρc_p h); the cross-film conduction Σ (k/h) w_q ∂_ξ(N_a ℓ_i)
-        ∂_ξ(N_b ℓ_j) is one matrix product of the point weights with the fixed products
-        ∂_ξ(N_a ℓ_i) ∂_ξ(N_b ℓ_j)."""
+        The operator L_b = ρc_p (h a·∇ + hω ∂_ξ) applied to N_a ℓ_i gives the SUPG weight
+        τ (a·∇ + ω ∂_ξ)(N_a ℓ_i) = τ/(ρc_p h) L_b, so the test functions are N_a ℓ_i w_q + S L_b
+        with S = τ w_q/(ρc_p h)."""
         oil, U = self.oil, self.U
         rc, k = oil.rho_cp, oil.conductivity
-        N, dN, wdet, Jinv = g["N"], g["dN"], g["wdet"], g["Jinv"]
-        ne, nq = wdet.shape
+        wdet, Jinv = g["wdet"], g["Jinv"]
         rule = self.rule
-        nl = rule.order + 1
-        nd = 8 * nl
-        xi = np.array([p[0] for p in rule.points])                         # (L, ns)
-        wx = np.array([p[1] for p in rule.points])
-        Ls, dLs = rule.points[0][2], rule.points[0][3]                     # (ns, nl): every layer
-        ns = xi.shape[1]
-        L = rule.layers
-        Q = nq * ns
-        X = xi[None, :, None, :]                                           # (1, L, 1, ns)
-        # in-plane fields (ne, nq) → (ne, 1, nq, 1)
-        h, G, Gz, mu, hy, w = (pr[key][:, None, :, None] for key in ("h", "G", "Gz", "mu", "hy", "w"))
-        u = U * (1.0 - X) + G * X * (1.0 - X)                              # (ne, L, nq, ns)
-        wv = Gz * X * (1.0 - X)
-        uxi = -U + G * (1.0 - 2.0 * X)
-        wxi = Gz * (1.0 - 2.0 * X)
-        hom = -(U * hy * X * (1.0 - X) ** 2 + w * X**2 * (3.0 - 2.0 * X))
+        # point fields (ns, L, ne, nq): cross-film point s of layer l, in-plane point q of element e
+        xi = np.array([p[0] for p in rule.points]).T[:, :, None, None]    # (ns, L, 1, 1)
+        wx = np.array([p[1] for p in rule.points]).T[:, :, None, None]
+        h, G, Gz, mu, hy, w = (pr[key][None, None] for key in ("h", "G", "Gz", "mu", "hy", "w"))
+        u = U * (1.0 - xi) + G * xi * (1.0 - xi)
+        wv = Gz * xi * (1.0 - xi)
+        uxi = -U + G * (1.0 - 2.0 * xi)
+        wxi = Gz * (1.0 - 2.0 * xi)
+        hom = -(U * hy * xi * (1.0 - xi) ** 2 + w * xi**2 * (3.0 - 2.0 * xi))
         phi = mu / h * (uxi**2 + wxi**2)                                   # h Φ per unit area and ξ
-        wq = wdet[:, None, :, None] * wx[None, :, None, :]
-        # test/trial functions, index a + 8 i: value N_a ℓ_i, ξ-derivative N_a ℓ_i'
-        Nl = np.einsum("qa,si->qsia", N, Ls).reshape(nq, ns, nd)
-        Dxi = np.einsum("qa,si->qsia", N, dLs).reshape(nq, ns, nd)
-        # ρc_p h a·∇(N_a) per point (ne, L, nq, ns, 8), then L_b = ρc_p (h a·∇ + hω ∂_ξ)(N_a ℓ_i)
-        hadv = (rc * h[..., None]) * (dN[:, None, :, None, :, 0] * u[..., None]
-                                      + dN[:, None, :, None, :, 1] * wv[..., None])
-        Lb = (Ls[:, :, None] * hadv[..., None, :]
-              + (rc * hom)[..., None, None] * Dxi.reshape(nq, ns, nl, 8)).reshape(*u.shape, nd)
-        # SUPG τ with the full (ȳ, z̄, ξ) velocity: 2|a|/h̃ = 2 max_D |a·∇ξ_D| (h̃ half the streamline
-        # length across the element), 2|ω|/Δξ across the layer and the cross-film conduction
-        J = Jinv[:, None, :, None]                                         # (ne, 1, nq, 1, D, d)
-        stream = 2.0 * np.maximum(np.abs(u * J[..., 0, 0] + wv * J[..., 0, 1]),
-                                  np.abs(u * J[..., 1, 0] + wv * J[..., 1, 1]))
+        wq = wdet[None, None] * wx
+        # contravariant velocity a·∇ξ̂_D (ξ̂ the element's reference coordinates)
+        J = Jinv[None, None]                                               # (1, 1, ne, nq, D, d)
+        v0 = u * J[..., 0, 0] + wv * J[..., 0, 1]
+        v1 = u * J[..., 1, 0] + wv * J[..., 1, 1]
+        # SUPG τ with the full (ȳ, z̄, ξ) velocity: 2|a|/h̃ = 2 max_D |a·∇ξ̂_D| (h̃ half the
+        # streamline length across the element), 2|ω|/Δξ across the layer and the cross-film conduction
+        stream = 2.0 * np.maximum(np.abs(v0), np.abs(v1))
         om = hom / h                                                       # dξ/dt [1/s]
         dxi = rule.spacing
         tau = 1.0 / np.sqrt(stream**2 + (2.0 * om / dxi) ** 2 + (4.0 * (k / rc) / (h * dxi) ** 2) ** 2)
-        supg = tau / (rc * h)                                              # W_t = supg · L_b
-        sh = (ne, L, Q, nd)
-        test = (Nl * wq[..., None] + (supg * wq)[..., None] * Lb).reshape(sh)
-        Ke = np.matmul(np.swapaxes(test, -1, -2), Lb.reshape(sh))
-        if rule.order > 1:       # the SUPG residual's cross-film conduction −(k/h) ∂²T/∂ξ²
-            D2 = np.einsum("qa,si->qsia", N, rule.second).reshape(nq, ns, nd)
-            Wt = (supg * wq)[..., None] * Lb
-            cond2 = np.broadcast_to((k / h)[..., None] * D2, (*u.shape, nd))
-            Ke -= np.matmul(np.swapaxes(Wt.reshape(sh), -1, -2), cond2.reshape(sh))
-        # cross-film conduction: point weights (k/h) w_q times the fixed products ∂_ξ(N_a ℓ_i) ∂_ξ(N_b ℓ_j)
-        DD = (Dxi.reshape(Q, nd, 1) * Dxi.reshape(Q, 1, nd)).reshape(Q, nd * nd)
-        Ke += (((k / h) * wq).reshape(ne * L, Q) @ DD).reshape(ne, L, nd, nd)
-        fe = np.matmul(np.swapaxes(test, -1, -2), phi.reshape(ne, L, Q, 1))[..., 0]
+        rch = rc * h
+        Ke, fe = layer_system(g["N"], g["dNr"], rule.points[0][2], rule.points[0][3],
+                              rule.second if rule.order > 1 else None, wq=wq,
+                              A=(rch * v0, rch * v1), B=rc * hom, S=tau / rch * wq, kh=k / h, phi=phi)
         tau_j = pr["mu"] * (U - pr["G"]) / pr["h"]                         # journal shear stress at ξ = 0
         acc = dict(diss=float(np.sum(phi * wq)), shaft=float(np.sum(tau_j * U * wdet)))
         return Ke, fe, acc

@@ -51,10 +51,10 @@ def mesh_geometry(mesh: FilmMesh, injection: Any | None, hole_subcells: int) -> 
     """Mesh-only quadrature data of ``mesh`` with the holes of ``injection`` (anything with
     ``centres`` [m] and ``diameter`` [m], or None), ``hole_subcells``² cells in hole elements.
 
-    Returns a dict: ``groups`` (list of per-group dicts: ``elems, conn, N, dN, wdet, lap, Jinv, xq,
-    F, chi``), ``asm`` (the mesh's assembler), ``node_dN``, ``node_count`` and ``edges``
-    (:func:`edge_geometry`). Cached on the mesh's content and the hole layout (the last
-    16 layouts); treat it as read-only.
+    Returns a dict: ``groups`` (list of per-group dicts: ``elems, conn, N, dN, dNr`` (the
+    reference derivatives, (nq, 8, 2)), ``wdet, lap, Jinv, xq, F, chi``), ``asm`` (the mesh's
+    assembler), ``node_dN``, ``node_count`` and ``edges`` (:func:`edge_geometry`). Cached on the
+    mesh's content and the hole layout (the last 16 layouts); treat it as read-only.
     """
     holes = () if injection is None else tuple(map(tuple, np.atleast_2d(injection.centres)))
     d0 = 0.0 if injection is None else float(injection.diameter)
@@ -91,7 +91,7 @@ def mesh_geometry(mesh: FilmMesh, injection: Any | None, hole_subcells: int) -> 
             F = hole_function(xq[..., 0], xq[..., 1], np.array(holes), d0)
         else:
             F = np.zeros(detJ.shape)
-        groups.append(dict(elems=elems, conn=conn, N=N, dN=dN, wdet=detJ * wts, lap=lap,
+        groups.append(dict(elems=elems, conn=conn, N=N, dN=dN, dNr=dNr, wdet=detJ * wts, lap=lap,
                            Jinv=Jinv, xq=xq, F=F, chi=(F > 0.0).astype(float)))
     dNn, _ = element_gradients(mesh.nodes, mesh.conn, q8.shape_derivatives(q8.NODES))
     geo = {"groups": groups, "asm": Assembler(mesh.conn, mesh.n_nodes),
