@@ -5,7 +5,7 @@ and a closed-form inverse for the fallback.
 
 * On the loaded, injected test pad (40 bar: the pressure gradient drives the oil at the pad face
   upstream before the hole, ∂p/∂ȳ > 2μU/h², a recirculating profile) coupled to its Hex20 pad,
-  the single-precision factorisation, refined, and the double-precision one (the default) give the same
+  the single-precision factorisation (the default), refined, and the double-precision one give the same
   film and pad temperatures to 1e-6 K (far below the discretisation error) and the same journal
   heat.
 * On a matrix of nearly singular 2 × 2 blocks (condition ~10⁷ ≈ 1/ε₃₂) the single-precision
@@ -25,14 +25,14 @@ from tpjb.film.energy3d import CrossFilmEnergy
 from tpjb.pad.linalg import SparseFactor
 
 
-class _SinglePrecision(CrossFilmEnergy):
-    SINGLE_PRECISION_LU = True
+class _DoublePrecision(CrossFilmEnergy):
+    SINGLE_PRECISION_LU = False
 
 
 def test_single_precision_lu_gives_the_double_precision_solution_on_an_injected_pad():
     m, h, p, inj, _, kw = coupled_case()
-    single = _SinglePrecision(m, h, p, MU, U, OIL, inj, **kw)
-    double = CrossFilmEnergy(m, h, p, MU, U, OIL, inj, **kw)          # the default
+    single = CrossFilmEnergy(m, h, p, MU, U, OIL, inj, **kw)          # the default
+    double = _DoublePrecision(m, h, p, MU, U, OIL, inj, **kw)
     assert single._lu.fallbacks == 0 and single._lu._A is not None     # refined, not replaced
     assert double._lu._A is None
     # recirculation at the pad face: u = (1 − ξ)(U + Gξ) < 0 near ξ = 1 where G < −U

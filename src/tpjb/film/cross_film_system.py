@@ -219,12 +219,19 @@ def recycled_guess(A, B: np.ndarray, history: list[np.ndarray]) -> np.ndarray:
 #: ~n b to apply): measured 14–20 at fill 359 (the paper mesh's film–pad systems, 61–77 ms against
 #: 3.8–5.4 ms) and 12–14 at fill 230 (a 12 × 4 × 2 mesh), so ~1/20 of the fill.
 FACTOR_TO_SOLVE_PER_FILL = 1.0 / 20.0
+#: the same for single-precision factors (:class:`tpjb.pad.linalg.SparseFactor` ``single``), with the
+#: 2–3 GMRES iterations that correct their rounding: measured 41 ms to factorise against 4.0 ms per
+#: block back-substitution at fill 359 (energy mesh 25 × 8, 8 layers), ~12.5 with the corrections,
+#: so ~1/30 of the fill
+SINGLE_FACTOR_TO_SOLVE_PER_FILL = 1.0 / 30.0
 
 
 def factor_to_solve_cost(lu: SparseFactor) -> float:
     """Estimated cost of factorising again over one block back-substitution with ``lu``, from its
-    structure (deterministic: a solve does not depend on the machine's load or on what ran before)."""
-    return FACTOR_TO_SOLVE_PER_FILL * lu.nnz / max(lu.n, 1)
+    structure and precision (deterministic: a solve does not depend on the machine's load or on what
+    ran before)."""
+    per_fill = SINGLE_FACTOR_TO_SOLVE_PER_FILL if lu.single else FACTOR_TO_SOLVE_PER_FILL
+    return per_fill * lu.nnz / max(lu.n, 1)
 
 
 def unit_responses(Kff: sp.spmatrix, rhs: dict[str, np.ndarray], pattern: CrossFilmPattern,
@@ -257,7 +264,8 @@ def unit_responses(Kff: sp.spmatrix, rhs: dict[str, np.ndarray], pattern: CrossF
     lu = factorise()
     ok = False
     if lu.single:       # single-precision factors: GMRES corrects their rounding (2–3 iterations)
-        X, _, ok = block_gmres(Kff, B, np.zeros_like(B), lu.precondition, rtol, 8)
+        X, _, ok = block_gmres(Kff, B, np.zeros_like(B), lu.precondition,
+                               min(rtol, SparseFactor.REFINE_RTOL), 8)   # as its refined solve
     if not ok:
         X = np.asarray(lu.solve(B)).reshape(B.shape)
     history = previous.history if usable else []

@@ -191,11 +191,12 @@ class CrossFilmEnergy:
     #: ``KRYLOV_RTOL`` (an early outer iteration, whose update is large: its error is then ~1e-4 of
     #: the update, which the outer iteration removes; the late iterations are solved to ``KRYLOV_RTOL``)
     KRYLOV_FORCING = 1e-4
-    #: with a coupled pad, factorise in single precision and refine in double
-    #: (:class:`tpjb.pad.linalg.SparseFactor` ``single``; 0.6–0.7× the factorisation time on the
-    #: paper mesh, the double-precision solution to 1e-9 K, but each solve costs 3 back-substitutions,
-    #: which makes the reuse above unprofitable: a whole ETHD point took 69 s against 65 s, so off)
-    SINGLE_PRECISION_LU = False
+    #: with a coupled pad, factorise in single precision (:class:`tpjb.pad.linalg.SparseFactor`
+    #: ``single``; 0.56× the factorisation time on the paper's energy mesh, 41 against 73 ms) and let
+    #: GMRES correct the rounding (2–3 iterations from a fresh factorisation; with a reused one the
+    #: iterations are set by the change of the matrix, the same as with double-precision factors);
+    #: its cheaper factorisation also shortens the GMRES budget (:func:`factor_to_solve_cost`)
+    SINGLE_PRECISION_LU = True
 
     def __init__(self, mesh: FilmMesh, h: np.ndarray, p: np.ndarray, mu: np.ndarray | float,
                  U: float, oil: OilThermal, injection: Injection | None = None, *, layers: int = 8,
