@@ -46,19 +46,26 @@ def gauss_fields(base: Fields, film: FrozenFilm, oil: OilThermal, injection: Pad
                  walls: FilmWalls, step: TimeStep | None,
                  source: Callable[[np.ndarray, np.ndarray], np.ndarray] | None) -> Fields:
     """Coefficients and sources at the quadrature points of one element group (``base`` from
-    :func:`tpjb.film.energy.geometry.mesh_geometry`); ``walls`` and ``step`` hold nodal values."""
-    conn, N, dN, xq = base["conn"], base["N"], base["dN"], base["xq"]
+    :func:`tpjb.film.energy.geometry.mesh_geometry`); ``walls`` and ``step`` hold nodal values.
+
+    The nodal fields reach the points in one gather and one matrix product, their gradients in one
+    batched product with the group's stacked shape-function gradients."""
+    conn, N, xq = base["conn"], base["N"], base["xq"]
+    ne, nq = base["wdet"].shape
     U = film.U
-    he, pe = film.h[conn], film.p[conn]
-    hq = he @ N.T                                           # (ne, nq)
-    gh = np.einsum("eqad,ea->eqd", dN, he)
-    pq = pe @ N.T
-    gp = np.einsum("eqad,ea->eqd", dN, pe)
-    muq = np.exp(film.log_mu[conn] @ N.T)
+    nodal = [film.h, film.p, film.log_mu, walls.wall_htc, walls.T_wall_c, walls.T_pad_c,
+             film.p_inj if injection is not None else None,
+             step.T_previous_c if step is not None else None]
+    used = [v for v in nodal if v is not None]
+    at = iter(np.stack(used)[:, conn] @ N.T)                # (k, ne, nq)
+    hq, pq, log_muq, alpha_w, T_wall, Tp = (next(at) for _ in range(6))
+    grads = (base["dNt"] @ np.stack([film.h[conn], film.p[conn]], axis=-1)).reshape(ne, nq, 2, 2)
+    gh, gp = grads[..., 0], grads[..., 1]
+    muq = np.exp(log_muq)
     c = hq**3 / (12.0 * muq)
     q = np.stack([0.5 * U * hq - c * gp[..., 0], -c * gp[..., 1]], axis=-1)
     if injection is not None:
-        w = injection.state.velocity(film.p_inj[conn] @ N.T, base["F"])
+        w = injection.state.velocity(next(at), base["F"])
         chi = base["chi"]
         T_inj = injection.temperature_c
     else:
@@ -68,26 +75,23 @@ def gauss_fields(base: Fields, film: FrozenFilm, oil: OilThermal, injection: Pad
     wplus = np.maximum(w, 0.0)
     k = oil.conductivity
     sigma_inj = chi * (oil.rho_cp * wplus + 2.0 * k / hq)
-    alpha_w = walls.wall_htc[conn] @ N.T
     alpha_p = walls.pad_nusselt * k / hq
     alpha_j = walls.journal_nusselt * k / hq
     if step is not None:
         alpha_t = oil.rho_cp * hq / step.dt
-        T_prev = step.T_previous_c[conn] @ N.T
+        T_prev = next(at)
     else:
         alpha_t = np.zeros_like(hq)
         T_prev = np.zeros_like(hq)
     alpha = alpha_w + alpha_p + alpha_j + alpha_t
-    Tp = walls.T_pad_c[conn] @ N.T
-    alphaT = (alpha_w * (walls.T_wall_c[conn] @ N.T) + alpha_p * Tp + alpha_j * walls.T_journal_c
-              + alpha_t * T_prev)
+    alphaT = alpha_w * T_wall + alpha_p * Tp + alpha_j * walls.T_journal_c + alpha_t * T_prev
     Tw = alphaT / np.where(alpha > 0.0, alpha, 1.0)        # effective wall temperature
     phi_shear = muq * U**2 / hq
-    phi_pois = c * np.einsum("eqd,eqd->eq", gp, gp)
+    phi_pois = c * (gp[..., 0] ** 2 + gp[..., 1] ** 2)
     phi_jet = (4.0 / 3.0) * muq / hq * w**2
     s = source(xq[..., 0], xq[..., 1]) if source is not None else np.zeros_like(hq)
-    return dict(elems=base["elems"], N=N, dN=dN, wdet=base["wdet"], lap=base["lap"],
-                Jinv=base["Jinv"], xq=xq, h=hq, gh=gh,
+    return dict(elems=base["elems"], N=N, dN=base["dN"], dNx=base["dNx"], dNz=base["dNz"],
+                wdet=base["wdet"], lap=base["lap"], Jinv=base["Jinv"], xq=xq, h=hq, gh=gh,
                 p=pq, gp=gp, mu=muq, q=q, w=w, chi=chi, T_inj=np.asarray(T_inj),
                 sigma_inj=sigma_inj, alpha=alpha, Tw=Tw, alpha_j=alpha_j, alpha_p=alpha_p,
                 alpha_t=alpha_t, T_prev=T_prev,
@@ -106,17 +110,16 @@ def element_system(g: Fields, oil: OilThermal, pressure_work: float,
     """Element matrices (e, 8, 8) and load vectors (e, 8) of one group: Galerkin convection,
     conduction and reaction, plus the SUPG terms when ``stabilisation == "supg"``."""
     rc, k = oil.rho_cp, oil.conductivity
-    N, dN, wdet, hq, q = g["N"], g["dN"], g["wdet"], g["h"], g["q"]
+    N, wdet, hq, q = g["N"], g["wdet"], g["h"], g["q"]
+    dNx, dNz = g["dNx"], g["dNz"]
     sigma = g["sigma_inj"] + g["alpha"]
     src = source_density(g, pressure_work)
-    adv = rc * (q[..., 0:1] * dN[..., 0] + q[..., 1:2] * dN[..., 1])   # ρc_p q·∇N_b (e, q, b)
-    NT = N.T[None]                                                    # (1, 8, q)
-    # Galerkin: convection, conduction, reaction (batched matrix products over elements)
-    Ke = (NT * wdet[:, None, :]) @ adv
+    adv = rc * (q[..., 0:1] * dNx + q[..., 1:2] * dNz)   # ρc_p q·∇N_b (e, q, b)
+    reaction = sigma[..., None] * N[None]                              # σ N_b (e, q, b)
+    # Galerkin: convection and reaction, conduction (batched matrix products over elements)
+    Ke = (N.T[None] * wdet[:, None, :]) @ (adv + reaction)
     kw = (k * hq * wdet)[:, None, :]
-    dNx, dNz = dN[..., 0], dN[..., 1]
     Ke += (np.swapaxes(dNx, 1, 2) * kw) @ dNx + (np.swapaxes(dNz, 1, 2) * kw) @ dNz
-    Ke += (NT * (sigma * wdet)[:, None, :]) @ N[None]
     fe = (src * wdet) @ N
     if stabilisation == "supg":
         tau = supg_tau(g, sigma, oil)
@@ -124,11 +127,10 @@ def element_system(g: Fields, oil: OilThermal, pressure_work: float,
         wa = a[..., 0:1] * dNx + a[..., 1:2] * dNz                     # a·∇N_a (e, q, a)
         # strong operator on N_b: ρc q·∇N_b − k h ∇²N_b − k ∇h·∇N_b + σ N_b
         Lb = (adv - k * hq[..., None] * g["lap"]
-              - k * (g["gh"][..., 0:1] * dNx + g["gh"][..., 1:2] * dNz)
-              + sigma[..., None] * N[None])
+              - k * (g["gh"][..., 0:1] * dNx + g["gh"][..., 1:2] * dNz) + reaction)
         tw = (tau * wdet)[..., None]
         Ke += np.swapaxes(wa * tw, 1, 2) @ Lb
-        fe += np.einsum("eq,eqa->ea", tau * src * wdet, wa)
+        fe += ((tau * src * wdet)[:, None, :] @ wa)[:, 0]
     return Ke, fe
 
 
@@ -136,11 +138,14 @@ def supg_tau(g: Fields, sigma: np.ndarray, oil: OilThermal) -> np.ndarray:
     """Brooks–Hughes τ [s m²/m² per (ρc_p h)] at the quadrature points, limited by the reaction σ."""
     rc, k = oil.rho_cp, oil.conductivity
     a = g["q"] / g["h"][..., None]
-    amag = np.linalg.norm(a, axis=-1)
-    s = a / np.maximum(amag, 1e-300)[..., None]
+    amag = np.sqrt(a[..., 0] ** 2 + a[..., 1] ** 2)
+    inv = 1.0 / np.maximum(amag, 1e-300)
+    sx, sz = a[..., 0] * inv, a[..., 1] * inv
     # element length along the streamline, 2/max(|s·∇ξ|, |s·∇η|), halved for the quadratic element
-    sgrad = np.abs(np.einsum("eqd,eqDd->eqD", s, g["Jinv"]))
-    length = 2.0 / np.maximum(sgrad.max(axis=-1), 1e-300)
+    Jinv = g["Jinv"]
+    sgrad = np.maximum(np.abs(sx * Jinv[..., 0, 0] + sz * Jinv[..., 0, 1]),
+                       np.abs(sx * Jinv[..., 1, 0] + sz * Jinv[..., 1, 1]))
+    length = 2.0 / np.maximum(sgrad, 1e-300)
     ht = 0.5 * length
     kappa = k / rc
     pe = amag * ht / (2.0 * kappa)

@@ -13,7 +13,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-import scipy.sparse as sp
 
 from tpjb.mesh.film import FilmMesh
 
@@ -94,7 +93,7 @@ def edge_streams(edges: dict, h: np.ndarray, p: np.ndarray, log_mu: np.ndarray, 
         for e in lst:
             conn, N, ax = e["conn"], e["N"], e["ax"]
             hq = h[conn] @ N.T
-            gpn = np.einsum("eqa,ea->eq", e["dN"][..., ax], p[conn])
+            gpn = (e["dNa"] @ p[conn][..., None])[..., 0]
             c = hq**3 / (12.0 * np.exp(log_mu[conn] @ N.T))
             qa = (0.5 * U * hq if ax == 0 else 0.0) - c * gpn
             qn = e["sign"] * qa
@@ -116,10 +115,11 @@ def edge_streams(edges: dict, h: np.ndarray, p: np.ndarray, log_mu: np.ndarray, 
     return out
 
 
-def nodal_flux(mesh: FilmMesh, node_dN: np.ndarray, node_count: np.ndarray, h: np.ndarray, p: np.ndarray,
+def nodal_flux(mesh: FilmMesh, node_dNt: np.ndarray, node_count: np.ndarray, h: np.ndarray, p: np.ndarray,
                log_mu: np.ndarray, U: float) -> np.ndarray:
-    """Nodal q (n, 2) [m²/s] from element gradients at the element's own nodes (averaged)."""
-    gp = np.einsum("eqad,ea->eqd", node_dN, p[mesh.conn])
+    """Nodal q (n, 2) [m²/s] from element gradients at the element's own nodes (averaged);
+    ``node_dNt`` the stacked gradients (:func:`tpjb.film.energy.geometry.stacked_gradients`)."""
+    gp = (node_dNt @ p[mesh.conn][..., None]).reshape(mesh.n_elements, -1, 2)
     gpn = np.stack([np.bincount(mesh.conn.ravel(), weights=gp[..., d].ravel(),
                                 minlength=mesh.n_nodes) / node_count for d in range(2)], -1)
     c = h**3 / (12.0 * np.exp(log_mu))
@@ -152,23 +152,20 @@ def inflow_nodes(mesh: FilmMesh, q_nodal: np.ndarray, h: np.ndarray, U: float, b
     return leading, other
 
 
-def weak_inflow(streams: EdgeStreams, rho_cp: float, n: int) -> tuple[sp.csr_matrix, dict[str, np.ndarray]]:
-    """Boundary matrix ∫ ρc_p q⁻ N_a N_b ds (q⁻ = max(−q·n, 0)) of all edges, and the inflow load
-    vectors ∫ ρc_p q⁻ N_a ds of the leading edge (``"leading"``) and of the other edges (``"other"``)."""
+def weak_inflow(streams: EdgeStreams, edges: dict, rho_cp: float,
+                n: int) -> tuple[list[tuple[np.ndarray, np.ndarray]], dict[str, np.ndarray]]:
+    """Element matrices of the boundary term ∫ ρc_p q⁻ N_a N_b ds (q⁻ = max(−q·n, 0)) on all edges,
+    as (element indices, (e, 8, 8)) pairs to add to the elements' own matrices (``edges`` the edge
+    rules the ``streams`` were evaluated on), and the inflow load vectors ∫ ρc_p q⁻ N_a ds of the
+    leading edge (``"leading"``) and of the other edges (``"other"``)."""
     loads = {"leading": np.zeros(n), "other": np.zeros(n)}
-    rows, cols, vals = [], [], []
+    blocks = []
     for name, lst in streams.items():
         key = "leading" if name == "leading" else "other"
-        for conn, N, _qp, qm in lst:
-            Be = rho_cp * np.einsum("eq,qa,qb->eab", qm, N, N)
-            rows.append(np.repeat(conn, 8, axis=1).ravel())
-            cols.append(np.tile(conn, (1, 8)).ravel())
-            vals.append(Be.ravel())
+        for (conn, N, _qp, qm), edge in zip(lst, edges[name], strict=True):
+            blocks.append((edge["elems"], (rho_cp * qm @ edge["NN"]).reshape(-1, 8, 8)))
             loads[key] += np.bincount(conn.ravel(), weights=(rho_cp * qm @ N).ravel(), minlength=n)
-    if not rows:
-        return sp.csr_matrix((n, n)), loads
-    B = sp.csr_matrix((np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))), shape=(n, n))
-    return B, loads
+    return blocks, loads
 
 
 def edge_flow(streams: list, T: np.ndarray, area_factor: float, T_in: float | None = None) -> BoundaryFlow:

@@ -52,9 +52,11 @@ def mesh_geometry(mesh: FilmMesh, injection: Any | None, hole_subcells: int) -> 
     ``centres`` [m] and ``diameter`` [m], or None), ``hole_subcells``² cells in hole elements.
 
     Returns a dict: ``groups`` (list of per-group dicts: ``elems, conn, N, dN, dNr`` (the
-    reference derivatives, (nq, 8, 2)), ``wdet, lap, Jinv, xq, F, chi``), ``asm`` (the mesh's
-    assembler), ``node_dN``, ``node_count`` and ``edges`` (:func:`edge_geometry`). Cached on the
-    mesh's content and the hole layout (the last 16 layouts); treat it as read-only.
+    reference derivatives, (nq, 8, 2)), ``dNt`` (:func:`stacked_gradients` of ``dN``), ``dNx, dNz``
+    (contiguous copies of the two components), ``wdet, lap, Jinv, xq, F, chi``), ``asm`` (the
+    mesh's assembler), ``node_dN``, ``node_dNt``, ``node_count`` and ``edges``
+    (:func:`edge_geometry`). Cached on the mesh's content and the hole layout (the last 16
+    layouts); treat it as read-only.
     """
     holes = () if injection is None else tuple(map(tuple, np.atleast_2d(injection.centres)))
     d0 = 0.0 if injection is None else float(injection.diameter)
@@ -91,16 +93,26 @@ def mesh_geometry(mesh: FilmMesh, injection: Any | None, hole_subcells: int) -> 
             F = hole_function(xq[..., 0], xq[..., 1], np.array(holes), d0)
         else:
             F = np.zeros(detJ.shape)
-        groups.append(dict(elems=elems, conn=conn, N=N, dN=dN, dNr=dNr, wdet=detJ * wts, lap=lap,
-                           Jinv=Jinv, xq=xq, F=F, chi=(F > 0.0).astype(float)))
+        groups.append(dict(elems=elems, conn=conn, N=N, dN=dN, dNr=dNr, dNt=stacked_gradients(dN),
+                           dNx=np.ascontiguousarray(dN[..., 0]), dNz=np.ascontiguousarray(dN[..., 1]),
+                           wdet=detJ * wts, lap=lap, Jinv=Jinv, xq=xq, F=F, chi=(F > 0.0).astype(float)))
     dNn, _ = element_gradients(mesh.nodes, mesh.conn, q8.shape_derivatives(q8.NODES))
     geo = {"groups": groups, "asm": Assembler(mesh.conn, mesh.n_nodes),
-           "node_dN": dNn, "node_count": np.bincount(mesh.conn.ravel(), minlength=mesh.n_nodes),
+           "node_dN": dNn, "node_dNt": stacked_gradients(dNn),
+           "node_count": np.bincount(mesh.conn.ravel(), minlength=mesh.n_nodes),
            "edges": edge_geometry(mesh)}
     if len(_GEOMETRY) >= _CACHE_SIZE:
         _GEOMETRY.pop(next(iter(_GEOMETRY)))
     _GEOMETRY[key] = geo
     return geo
+
+
+def stacked_gradients(dN: np.ndarray) -> np.ndarray:
+    """Element gradients (e, nq, 8, 2) re-stacked as (e, 2 nq, 8), row 2q + d = ∂N/∂x_d at point q,
+    so the gradients of element values ve (e, 8, k) at all points are one batched product,
+    ``(dNt @ ve).reshape(e, nq, 2, k)`` (an ``einsum`` over the same indices is ~5 × slower)."""
+    e, nq, n_en, d = dN.shape
+    return np.ascontiguousarray(dN.transpose(0, 1, 3, 2)).reshape(e, nq * d, n_en)
 
 
 def field_samplers(source: FilmMesh, points: np.ndarray) -> tuple:
@@ -120,7 +132,9 @@ def field_samplers(source: FilmMesh, points: np.ndarray) -> tuple:
 
 
 def edge_geometry(mesh: FilmMesh) -> dict[str, list[dict[str, np.ndarray]]]:
-    """Boundary edges of the rectangular film mesh with a 5-point Gauss rule on each."""
+    """Boundary edges of the rectangular film mesh with a 5-point Gauss rule on each: per part a
+    list of dicts ``elems, conn, N, dN, dl, ax, sign``, ``dNa`` (the gradient along axis ``ax``,
+    (e, nq, 8)) and ``NN`` (nq, 64), the products N_a N_b of the edge mass matrix."""
     xe = mesh.nodes[mesh.conn]
     y0, y1 = mesh.y_lines[0], mesh.y_lines[-1]
     z0, z1 = mesh.z_lines[0], mesh.z_lines[-1]
@@ -149,6 +163,9 @@ def edge_geometry(mesh: FilmMesh) -> dict[str, list[dict[str, np.ndarray]]]:
             dN, _ = element_gradients(mesh.nodes, conn, dNr)
             J = np.einsum("ead,qaD->eqdD", mesh.nodes[conn], dNr)
             dl = np.linalg.norm(J[..., 1 - ax], axis=-1) * wg     # edge length weights
-            out[name].append(dict(conn=conn, N=q8.shape(pts), dN=dN, dl=dl, ax=ax, sign=val))
+            N = q8.shape(pts)
+            out[name].append(dict(elems=elems, conn=conn, N=N, dN=dN, dl=dl, ax=ax, sign=val,
+                                  dNa=np.ascontiguousarray(dN[..., ax]),
+                                  NN=(N[:, :, None] * N[:, None, :]).reshape(len(xg), -1)))
     return out
 

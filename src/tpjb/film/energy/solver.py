@@ -135,9 +135,13 @@ class FilmEnergy:
             if self.c_dc > 0.0:
                 dc_setup(g, oil, self.c_dc, opt.pressure_work)
             self.groups.append(g)
-        self.K = self.asm.matrix(Ke).tocsr()
         self.f = self.asm.vector(fe)
-        self._boundary_setup(geo, start.leading_hint)
+        for elems, Be in self._boundary_setup(geo, start.leading_hint):
+            Ke[elems] += Be
+        # the mesh's pattern is symmetric: the CSR arrays of Kᵀ are the CSC arrays of K
+        KT = self.asm.matrix(np.swapaxes(Ke, 1, 2))
+        self._K_csc = sp.csc_matrix((KT.data, KT.indices, KT.indptr), shape=KT.shape)
+        self._K_csr: sp.csr_matrix | None = None
         free = np.ones(n, dtype=bool)
         free[self.dirichlet] = False
         self.free = np.nonzero(free)[0]
@@ -146,11 +150,18 @@ class FilmEnergy:
             self._lu = factorise(self.K[self.free][:, self.free])
         else:                          # weak inflow: every node is free, no copies
             self._Kfd = sp.csr_matrix((n, 0))
-            self._lu = factorise(self.K)
+            self._lu = factorise(self._K_csc)
         if self.inflow == "weak":      # T = x_f + T_in x_lead + T_amb x_other: mixing needs no solve
             X = self._lu.solve(np.column_stack([self.f, self._b_inflow["leading"],
                                                 self._b_inflow["other"]]))
             self._x = {"f": X[:, 0], "leading": X[:, 1], "other": X[:, 2]}
+
+    @property
+    def K(self) -> sp.csr_matrix:
+        """The assembled operator (n, n) [W/K] (CSR; weak inflow: with the boundary term)."""
+        if self._K_csr is None:
+            self._K_csr = self._K_csc.tocsr()
+        return self._K_csr
 
     @classmethod
     def from_keywords(cls, mesh: FilmMesh, h: np.ndarray, p: np.ndarray, mu: np.ndarray | float,
@@ -162,26 +173,27 @@ class FilmEnergy:
         return cls(mesh, h, p, mu, U, oil, injection, **split_keywords(keywords))
 
     # ------------------------------------------------------------------ boundaries
-    def _boundary_setup(self, geo: dict, leading_hint: np.ndarray | None) -> None:
-        """Edge streams, nodal q, the inflow (Dirichlet) node sets and, for weak inflow, the
-        boundary matrix (added to K) and its inflow loads."""
+    def _boundary_setup(self, geo: dict, leading_hint: np.ndarray | None) -> list:
+        """Edge streams, nodal q, the inflow (Dirichlet) node sets and, for weak inflow, its inflow
+        loads; returns the weak inflow's element blocks (elements, (e, 8, 8)) to add to K."""
         film, mesh, opt = self.film, self.mesh, self.options
         weak = self.inflow == "weak"
         self._edges = edge_streams(geo["edges"], film.h, film.p, film.log_mu, film.U,
                                    self.two_stream if weak else False)
-        self.q_nodal = nodal_flux(mesh, geo["node_dN"], geo["node_count"], film.h, film.p, film.log_mu,
-                                  film.U)
+        self.q_nodal = nodal_flux(mesh, geo["node_dNt"], geo["node_count"], film.h, film.p,
+                                  film.log_mu, film.U)
+        n = mesh.n_nodes
+        if weak:
+            blocks, self._b_inflow = weak_inflow(self._edges, geo["edges"], self.oil.rho_cp, n)
+            none = np.zeros(0, dtype=np.int64)
+            self.dirichlet_leading = self.dirichlet_other = self.dirichlet = none
+            return blocks
         hint = None if leading_hint is None else np.asarray(leading_hint)
         self.dirichlet_leading, self.dirichlet_other = inflow_nodes(
             mesh, self.q_nodal, film.h, film.U, float(opt.backflow_tolerance), hint)
         self.dirichlet = np.concatenate([self.dirichlet_leading, self.dirichlet_other]).astype(np.int64)
-        n = mesh.n_nodes
         self._b_inflow = {"leading": np.zeros(n), "other": np.zeros(n)}
-        if weak:
-            B, self._b_inflow = weak_inflow(self._edges, self.oil.rho_cp, n)
-            self.K = (self.K + B).tocsr()
-            none = np.zeros(0, dtype=np.int64)
-            self.dirichlet_leading = self.dirichlet_other = self.dirichlet = none
+        return []
 
     def _edge_flow(self, name: str, T: np.ndarray, T_in: float | None = None) -> BoundaryFlow:
         return edge_flow(self._edges[name], T, self.mesh.area_factor, T_in)
