@@ -89,7 +89,8 @@ def _reference(mesh, h, p, mu, supg):
     for e in range(mesh.n_elements):
         for i, xi in enumerate(gx):
             for j, eta in enumerate(gx):
-                conn, det, N, dN, conv, kh, sigma, src, tau, wa, Lb = _coefficients(mesh, e, xi, eta, h, p, mu)
+                conn, det, N, dN, conv, kh, sigma, src, tau, wa, Lb = _coefficients(
+                    mesh, e, xi, eta, h, p, mu)
                 Ke = np.outer(N, conv) + kh * dN @ dN.T + sigma * np.outer(N, N)
                 fe = N * src
                 if supg:
@@ -111,7 +112,7 @@ def _reference(mesh, h, p, mu, supg):
         if abs(xe[:, 1].max() - z1) < tol:
             edges.append(("side", 1, 1.0))
         for name, ax, sign in edges:
-            for xq, wq in zip(xg, wg):
+            for xq, wq in zip(xg, wg, strict=True):
                 ref = (sign, xq) if ax == 0 else (xq, sign)
                 conn, N, dN, _lap, J, _Jinv = _point(mesh, e, *ref)
                 hq, muq = N @ h[conn], np.exp(N @ np.log(mu[conn]))

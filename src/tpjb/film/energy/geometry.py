@@ -23,6 +23,7 @@ from tpjb.mesh.transfer import film_interpolation
 _CACHE_SIZE = 16
 _GEOMETRY: dict[tuple, dict] = {}
 _SAMPLERS: dict[tuple, tuple] = {}
+_FINGERPRINTS: dict[int, tuple[FilmMesh, str]] = {}
 
 
 def q8_second_derivatives(points: np.ndarray) -> np.ndarray:
@@ -43,8 +44,20 @@ def q8_second_derivatives(points: np.ndarray) -> np.ndarray:
 
 
 def mesh_fingerprint(mesh: FilmMesh) -> str:
-    """Digest of everything of the film mesh that the quadrature data depend on."""
-    return content_digest(mesh.nodes, mesh.conn, mesh.y_lines, mesh.z_lines, bool(mesh.half))
+    """Digest of everything of the film mesh that the quadrature data depend on; memoised per mesh
+    object when its arrays are read-only (as :func:`tpjb.mesh.film.build_film_mesh` leaves them),
+    which saves hashing the mesh at every outer iteration."""
+    arrays = (mesh.nodes, mesh.conn, mesh.y_lines, mesh.z_lines)
+    frozen = not any(np.asarray(a).flags.writeable for a in arrays)
+    hit = _FINGERPRINTS.get(id(mesh)) if frozen else None
+    if hit is not None and hit[0] is mesh:
+        return hit[1]
+    digest = content_digest(*arrays, bool(mesh.half))
+    if frozen:
+        if len(_FINGERPRINTS) >= 4 * _CACHE_SIZE:
+            _FINGERPRINTS.pop(next(iter(_FINGERPRINTS)))
+        _FINGERPRINTS[id(mesh)] = (mesh, digest)      # the entry keeps the mesh (and its id) alive
+    return digest
 
 
 def mesh_geometry(mesh: FilmMesh, injection: Any | None, hole_subcells: int) -> dict:
