@@ -6,7 +6,8 @@ point from the nodal fields (h, p, ln μ, wall data, previous step), the Galerki
 integrals (τ from the Brooks–Hughes formula, the Laplacian of the shape functions by exact central
 differences: the Q8 functions are quadratic in each reference coordinate) and the weak-inflow edge
 term ∫ ρc_p max(−q·n, 0) N_a N_b ds with a 5-point Gauss rule. The operator and loads of
-:class:`FilmEnergy` must equal it to round-off (relative 1e-12 of the largest entry).
+:class:`FilmEnergy` must equal it to round-off (relative 1e-12 of the largest entry), and the
+general element path must give the rectangular elements' fast path's element matrices.
 """
 
 import numpy as np
@@ -14,6 +15,7 @@ import pytest
 
 from tpjb.fem import q8
 from tpjb.film.energy import FilmEnergy, OilThermal
+from tpjb.film.energy.assembly import element_system
 from tpjb.mesh.film import build_film_mesh
 
 R, ARC, L = 0.0508, np.deg2rad(60.0), 0.04445
@@ -140,3 +142,11 @@ def test_vectorised_assembly_equals_the_definition(stabilisation):
         ref = loads_ref[name]
         assert np.abs(fe._b_inflow[name] - ref).max() < 1e-12 * max(np.abs(ref).max(), 1e-300)
     assert np.abs(loads_ref["other"]).max() > 0.0        # the side inflow is exercised
+    # the rectangular elements take the reference-product path; the general path (any element
+    # shape, batched products of the global gradients) gives the same element matrices
+    assert all(g["affine"] is not None for g in fe.groups)
+    for g in fe.groups:
+        Ke, f_e = element_system(g, OIL, 1.0, stabilisation)
+        Kg, f_g = element_system({**g, "affine": None}, OIL, 1.0, stabilisation)
+        assert np.abs(Ke - Kg).max() < 1e-12 * np.abs(Kg).max()
+        assert np.abs(f_e - f_g).max() < 1e-12 * np.abs(f_g).max()

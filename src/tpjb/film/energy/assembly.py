@@ -91,7 +91,8 @@ def gauss_fields(base: Fields, film: FrozenFilm, oil: OilThermal, injection: Pad
     phi_jet = (4.0 / 3.0) * muq / hq * w**2
     s = source(xq[..., 0], xq[..., 1]) if source is not None else np.zeros_like(hq)
     return dict(elems=base["elems"], N=N, dN=base["dN"], dNx=base["dNx"], dNz=base["dNz"],
-                wdet=base["wdet"], lap=base["lap"], Jinv=base["Jinv"], xq=xq, h=hq, gh=gh,
+                wdet=base["wdet"], lap=base["lap"], Jinv=base["Jinv"], affine=base.get("affine"),
+                xq=xq, h=hq, gh=gh,
                 p=pq, gp=gp, mu=muq, q=q, w=w, chi=chi, T_inj=np.asarray(T_inj),
                 sigma_inj=sigma_inj, alpha=alpha, Tw=Tw, alpha_j=alpha_j, alpha_p=alpha_p,
                 alpha_t=alpha_t, T_prev=T_prev,
@@ -108,7 +109,10 @@ def source_density(g: Fields, pressure_work: float) -> np.ndarray:
 def element_system(g: Fields, oil: OilThermal, pressure_work: float,
                    stabilisation: str) -> tuple[np.ndarray, np.ndarray]:
     """Element matrices (e, 8, 8) and load vectors (e, 8) of one group: Galerkin convection,
-    conduction and reaction, plus the SUPG terms when ``stabilisation == "supg"``."""
+    conduction and reaction, plus the SUPG terms when ``stabilisation == "supg"``; for rectangular
+    elements (``g["affine"]``) by :func:`affine_element_system`."""
+    if g.get("affine") is not None:
+        return affine_element_system(g, oil, pressure_work, stabilisation)
     rc, k = oil.rho_cp, oil.conductivity
     N, wdet, hq, q = g["N"], g["wdet"], g["h"], g["q"]
     dNx, dNz = g["dNx"], g["dNz"]
@@ -132,6 +136,37 @@ def element_system(g: Fields, oil: OilThermal, pressure_work: float,
         Ke += np.swapaxes(wa * tw, 1, 2) @ Lb
         fe += ((tau * src * wdet)[:, None, :] @ wa)[:, 0]
     return Ke, fe
+
+
+def affine_element_system(g: Fields, oil: OilThermal, pressure_work: float,
+                          stabilisation: str) -> tuple[np.ndarray, np.ndarray]:
+    """:func:`element_system` for rectangular elements: ∇N = (i_y ∂_ξN, i_z ∂_ηN) with i_y, i_z
+    constant per element, so every term is a point coefficient times a fixed reference product
+    (:func:`tpjb.film.energy.geometry.affine_products`) and the element matrices of the group are
+    one matrix product (e, 15 nq) @ (15 nq, 64)."""
+    rc, k = oil.rho_cp, oil.conductivity
+    aff = g["affine"]
+    iy, iz = aff["iy"][:, None], aff["iz"][:, None]
+    wdet, hq, q, gh = g["wdet"], g["h"], g["q"], g["gh"]
+    sigma = g["sigma_inj"] + g["alpha"]
+    src = source_density(g, pressure_work) * wdet
+    khw = k * hq * wdet
+    coef = [rc * q[..., 0] * iy * wdet, rc * q[..., 1] * iz * wdet, sigma * wdet, khw * iy**2, khw * iz**2]
+    load = [src]
+    nq = wdet.shape[1]
+    if stabilisation == "supg":
+        tau = supg_tau(g, sigma, oil)
+        tw = tau * wdet
+        a_y, a_z = q[..., 0] / hq * iy, q[..., 1] / hq * iz      # a·∇N_a = a_y ∂_ξN_a + a_z ∂_ηN_a
+        # strong operator L N_b = b_y ∂_ξN_b + b_z ∂_ηN_b − k h (i_y² N_ξξ + i_z² N_ηη) + σ N_b
+        trial = [(rc * q[..., 0] - k * gh[..., 0]) * iy, (rc * q[..., 1] - k * gh[..., 1]) * iz,
+                 -k * hq * iy**2, -k * hq * iz**2, sigma]
+        coef += [tw * a * t for a in (a_y, a_z) for t in trial]
+        load += [tau * a_y * src, tau * a_z * src]
+    else:
+        load += [np.zeros_like(src)] * 2
+    Ke = (np.concatenate(coef, axis=1) @ aff["products"][:len(coef) * nq]).reshape(-1, 8, 8)
+    return Ke, np.concatenate(load, axis=1) @ aff["loads"]
 
 
 def supg_tau(g: Fields, sigma: np.ndarray, oil: OilThermal) -> np.ndarray:

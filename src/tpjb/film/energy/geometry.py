@@ -108,7 +108,8 @@ def mesh_geometry(mesh: FilmMesh, injection: Any | None, hole_subcells: int) -> 
             F = np.zeros(detJ.shape)
         groups.append(dict(elems=elems, conn=conn, N=N, dN=dN, dNr=dNr, dNt=stacked_gradients(dN),
                            dNx=np.ascontiguousarray(dN[..., 0]), dNz=np.ascontiguousarray(dN[..., 1]),
-                           wdet=detJ * wts, lap=lap, Jinv=Jinv, xq=xq, F=F, chi=(F > 0.0).astype(float)))
+                           wdet=detJ * wts, lap=lap, Jinv=Jinv, xq=xq, F=F, chi=(F > 0.0).astype(float),
+                           affine=affine_products(Jinv, N, dNr, H)))
     dNn, _ = element_gradients(mesh.nodes, mesh.conn, q8.shape_derivatives(q8.NODES))
     geo = {"groups": groups, "asm": Assembler(mesh.conn, mesh.n_nodes),
            "node_dN": dNn, "node_dNt": stacked_gradients(dNn),
@@ -118,6 +119,29 @@ def mesh_geometry(mesh: FilmMesh, injection: Any | None, hole_subcells: int) -> 
         _GEOMETRY.pop(next(iter(_GEOMETRY)))
     _GEOMETRY[key] = geo
     return geo
+
+
+def affine_products(Jinv: np.ndarray, N: np.ndarray, dNr: np.ndarray, H: np.ndarray) -> dict | None:
+    """For axis-aligned rectangular elements (∂ξ/∂ȳ = i_y, ∂η/∂z̄ = i_z constant per element,
+    no cross terms): ``iy, iz`` (e,) and the reference products the element integrals are built
+    from, ``products`` (15 nq, 64) — N_a ∂_ξN_b, N_a ∂_ηN_b, N_a N_b, ∂_ξN_a ∂_ξN_b, ∂_ηN_a ∂_ηN_b,
+    then ∂_ξN_a and ∂_ηN_a times each of ∂_ξN_b, ∂_ηN_b, N_ξξ,b, N_ηη,b, N_b (SUPG) — and
+    ``loads`` (3 nq, 8): N, ∂_ξN, ∂_ηN. None for any other element shape."""
+    iy, iz = Jinv[..., 0, 0], Jinv[..., 1, 1]
+    scale = np.abs(Jinv).max()
+    if (np.abs(Jinv[..., 0, 1]).max() > 1e-12 * scale or np.abs(Jinv[..., 1, 0]).max() > 1e-12 * scale
+            or np.abs(iy - iy[:, :1]).max() > 1e-12 * scale or np.abs(iz - iz[:, :1]).max() > 1e-12 * scale):
+        return None
+    dxi, deta = dNr[..., 0], dNr[..., 1]
+
+    def outer(A, B):                                   # (nq, 8) × (nq, 8) → (nq, 64)
+        return (A[:, :, None] * B[:, None, :]).reshape(A.shape[0], -1)
+
+    trial = [dxi, deta, H[..., 0], H[..., 1], N]
+    products = [outer(N, dxi), outer(N, deta), outer(N, N), outer(dxi, dxi), outer(deta, deta)]
+    products += [outer(test, t) for test in (dxi, deta) for t in trial]
+    return dict(iy=np.ascontiguousarray(iy[:, 0]), iz=np.ascontiguousarray(iz[:, 0]),
+                products=np.concatenate(products), loads=np.concatenate([N, dxi, deta]))
 
 
 def stacked_gradients(dN: np.ndarray) -> np.ndarray:
