@@ -23,6 +23,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from tpjb.film.energy.geometry import point_products
+
 
 def reference_tensors(N: np.ndarray, dNr: np.ndarray) -> dict[str, np.ndarray]:
     """Products (nq, 8, 8) of the Q8 functions N (nq, 8) and their reference derivatives
@@ -30,10 +32,7 @@ def reference_tensors(N: np.ndarray, dNr: np.ndarray) -> dict[str, np.ndarray]:
     ∂_D N_a N_b, ``DD00``/``DD11`` ∂_D N_a ∂_D N_b and ``DD01`` the symmetric ∂_0 N_a ∂_1 N_b +
     ∂_1 N_a ∂_0 N_b."""
     d0, d1 = dNr[..., 0], dNr[..., 1]
-
-    def outer(x: np.ndarray, y: np.ndarray) -> np.ndarray:
-        return x[:, :, None] * y[:, None, :]
-
+    outer = point_products
     return {"NN": outer(N, N), "ND0": outer(N, d0), "ND1": outer(N, d1), "DN0": outer(d0, N),
             "DN1": outer(d1, N), "DD00": outer(d0, d0), "DD11": outer(d1, d1),
             "DD01": outer(d0, d1) + outer(d1, d0)}

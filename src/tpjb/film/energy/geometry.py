@@ -135,13 +135,18 @@ def affine_products(Jinv: np.ndarray, N: np.ndarray, dNr: np.ndarray, H: np.ndar
     dxi, deta = dNr[..., 0], dNr[..., 1]
 
     def outer(A, B):                                   # (nq, 8) × (nq, 8) → (nq, 64)
-        return (A[:, :, None] * B[:, None, :]).reshape(A.shape[0], -1)
+        return point_products(A, B).reshape(A.shape[0], -1)
 
     trial = [dxi, deta, H[..., 0], H[..., 1], N]
     products = [outer(N, dxi), outer(N, deta), outer(N, N), outer(dxi, dxi), outer(deta, deta)]
     products += [outer(test, t) for test in (dxi, deta) for t in trial]
     return dict(iy=np.ascontiguousarray(iy[:, 0]), iz=np.ascontiguousarray(iz[:, 0]),
                 products=np.concatenate(products), loads=np.concatenate([N, dxi, deta]))
+
+
+def point_products(A: np.ndarray, B: np.ndarray) -> np.ndarray:
+    """Products A_a B_b (nq, n, n) of two sets of element functions A, B (nq, n) at each point."""
+    return A[:, :, None] * B[:, None, :]
 
 
 def stacked_gradients(dN: np.ndarray) -> np.ndarray:
@@ -203,6 +208,6 @@ def edge_geometry(mesh: FilmMesh) -> dict[str, list[dict[str, np.ndarray]]]:
             N = q8.shape(pts)
             out[name].append(dict(elems=elems, conn=conn, N=N, dN=dN, dl=dl, ax=ax, sign=val,
                                   dNa=np.ascontiguousarray(dN[..., ax]),
-                                  NN=(N[:, :, None] * N[:, None, :]).reshape(len(xg), -1)))
+                                  NN=point_products(N, N).reshape(len(xg), -1)))
     return out
 
