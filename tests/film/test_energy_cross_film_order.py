@@ -17,7 +17,9 @@ References and tolerances:
    1e-8 of the solution's size here: measured 4e-7 K, asserted 1.5e-6 K, ~2.5e-8 of the 60 K
    field); with the forcing term (a start 1.5 K off, an early outer iteration's update) it stops at
    1e-4 of its start's residual, whose error is of that order of the update (measured 0.8e-4 of it,
-   asserted 5e-4).
+   asserted 5e-4); with the default forcing term, 3 % of its start's residual, the error is 6.5 % of
+   the update (asserted 15 %: the residual bounds the error only up to the operator's
+   non-normality, so the bar is five times the forcing term, as for 1e-4).
 """
 
 import numpy as np
@@ -82,6 +84,12 @@ def test_couette_between_isothermal_walls():
 
 class _Exact(CrossFilmEnergy):
     KRYLOV_FORCING = 0.0        # every solve to KRYLOV_RTOL
+    KRYLOV_RTOL = 1e-10
+
+
+class _Forced(CrossFilmEnergy):
+    KRYLOV_FORCING = 1e-4       # the forcing term alone sets the stop (above 1e-10 of the load)
+    KRYLOV_RTOL = 1e-10
 
 
 def test_reused_factorisation_gives_the_fresh_solution(monkeypatch):
@@ -98,13 +106,20 @@ def test_reused_factorisation_gives_the_fresh_solution(monkeypatch):
                             T_journal_c=60.0)
     reused = _Exact(m, h, p, new_mu, U, OIL, inj, p_injection=p_raw, layers=2, order=2,
                     T_journal_c=60.0, reuse=old)
-    forced = CrossFilmEnergy(m, h, p, new_mu, U, OIL, inj, p_injection=p_raw, layers=2, order=2,
-                             T_journal_c=60.0, reuse=old)
+    forced = _Forced(m, h, p, new_mu, U, OIL, inj, p_injection=p_raw, layers=2, order=2,
+                     T_journal_c=60.0, reuse=old)
+    default = CrossFilmEnergy(m, h, p, new_mu, U, OIL, inj, p_injection=p_raw, layers=2, order=2,
+                              T_journal_c=60.0, reuse=old)
     assert fresh.krylov_iterations == 0 and reused.krylov_iterations > forced.krylov_iterations > 0
     a, b, c = fresh.solve(55.0), reused.solve(55.0), forced.solve(55.0)
     np.testing.assert_allclose(b.T_levels, a.T_levels, atol=1.5e-6)
     assert b.heat_to_journal == pytest.approx(a.heat_to_journal, rel=1e-8)
     update = np.max(np.abs(a.T_levels - old.solve(55.0).T_levels))
     assert update > 1.0
-    assert np.max(np.abs(c.T_levels - a.T_levels)) < 5.0 * CrossFilmEnergy.KRYLOV_FORCING * update
+    assert np.max(np.abs(c.T_levels - a.T_levels)) < 5.0 * _Forced.KRYLOV_FORCING * update
     assert c.heat_to_journal == pytest.approx(a.heat_to_journal, rel=1e-6)
+    # the default forcing term: an error of a few per cent of the update (measured 6.5 %), which
+    # the outer iteration removes
+    d = default.solve(55.0)
+    assert default.krylov_iterations <= forced.krylov_iterations
+    assert np.max(np.abs(d.T_levels - a.T_levels)) < 5.0 * CrossFilmEnergy.KRYLOV_FORCING * update

@@ -98,9 +98,11 @@ class Relaxation:
 class ConvergenceMonitor:
     """The outer loop's convergence criteria and record.
 
-    Converged when, in one iteration, the RMS and the largest nodal temperature update, the
-    largest scaled coordinate change and the wall state's largest change are below their
-    tolerances. ``entries`` holds one dict per quantity and iteration (``quantity``, ``iteration``,
+    Converged when the RMS and the largest nodal temperature update, the largest scaled coordinate
+    change and the wall state's largest change are below their tolerances: those of one iteration,
+    or — checked right after an iteration's equilibrium — its coordinate change with the previous
+    iteration's temperature and wall changes (that equilibrium then agrees with the temperatures it
+    was solved for, which had settled, and the loop stops without another energy solve). ``entries`` holds one dict per quantity and iteration (``quantity``, ``iteration``,
     ``value``, ``tolerance``, ``met``); ``reason`` why the loop stopped.
     """
 
@@ -112,14 +114,20 @@ class ConvergenceMonitor:
     entries: list[dict[str, Any]] = field(default_factory=list)
     reason: str = ""
 
-    def check(self, iteration: int, *, dT: float, dT_rms: float, dX: float, dW: float) -> bool:
-        """Record one iteration's changes; True when every criterion is met."""
-        rows = (("temperature_rms_k", dT_rms, self.tol_temperature),
+    def _rows(self, dT: float, dT_rms: float, dX: float, dW: float) -> tuple:
+        return (("temperature_rms_k", dT_rms, self.tol_temperature),
                 ("temperature_max_k", dT, self.tol_temperature_max),
                 ("position", dX, self.tol_position),
                 ("walls_k", dW, self.tol_temperature_max))
+
+    def met(self, *, dT: float, dT_rms: float, dX: float, dW: float) -> bool:
+        """Whether every criterion is met by these changes (nothing recorded)."""
+        return all(value < tol for _, value, tol in self._rows(dT, dT_rms, dX, dW))
+
+    def check(self, iteration: int, *, dT: float, dT_rms: float, dX: float, dW: float) -> bool:
+        """Record one iteration's changes; True when every criterion is met."""
         ok = True
-        for name, value, tol in rows:
+        for name, value, tol in self._rows(dT, dT_rms, dX, dW):
             met = bool(value < tol)
             ok &= met
             self.entries.append({"quantity": name, "iteration": int(iteration), "value": float(value),

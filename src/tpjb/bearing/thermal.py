@@ -260,6 +260,17 @@ def thermal_equilibrium(model: BearingModel, *, surface_speed: float, load: floa
             break
         dX = math.inf if X is None else float(np.max(np.abs((eq.X - X) / scale_x)))
         X = eq.X.copy()
+        last = history[-1] if history else None
+        if last is not None and monitor.met(dT=last["dT_k"], dT_rms=last["dT_rms_k"], dX=dX,
+                                            dW=last["dT_walls_k"]):
+            # this equilibrium barely moved from the one the last temperatures were solved on, and
+            # those temperatures had settled: the pair is consistent, no energy solve is needed
+            monitor.check(it, dT=last["dT_k"], dT_rms=last["dT_rms_k"], dX=dX, dW=last["dT_walls_k"])
+            converged, message = True, _converged_message(last["dT_k"], last["dT_rms_k"],
+                                                          tol_temperature, place)
+            T = T_new
+            eq = _polished(model, eq, cond, load, load_angle)
+            break
         steps = dt_pseudo is not None and it > pseudo_time_after
         if steps and it == pseudo_time_after + 1:
             update.restart()         # the map changes (steady → pseudo-time): old secants are stale
@@ -280,10 +291,7 @@ def thermal_equilibrium(model: BearingModel, *, surface_speed: float, load: floa
         log.info("THD iteration %d: max|dT| = %.3g K (rms %.3g K), dX = %.3g, T_max = %.2f C, ω = %.2g",
                  it, dT, dT_rms, dX, T_new.max(), update.omega)
         if monitor.check(it, dT=dT, dT_rms=dT_rms, dX=dX, dW=dW):
-            converged, message = True, "converged"
-            if dT >= tol_temperature:
-                message = (f"converged (RMS temperature change {dT_rms:.2g} K; the largest, "
-                           f"{dT:.2g} K, at {place})")
+            converged, message = True, _converged_message(dT, dT_rms, tol_temperature, place)
             T = T_new
             eq = _polished(model, eq, cond, load, load_angle)
             break
@@ -382,6 +390,13 @@ def _mixed(pads: list, bearing: Any, T_mix: np.ndarray) -> MixingResult:
         return iterate_mixing(lambda k, Tle: pads[k].solve(Tle), P, float(oil.supply_temperature_c),
                               oil.supply_flow / P, model=bearing.thermal.mixing,
                               carry_over=bearing.thermal.hot_oil_carry_over, T_start_c=T_mix)
+
+
+def _converged_message(dT: float, dT_rms: float, tol_temperature: float, place: str) -> str:
+    """``converged``, with the largest temperature change where it is above the RMS tolerance."""
+    if dT < tol_temperature:
+        return "converged"
+    return f"converged (RMS temperature change {dT_rms:.2g} K; the largest, {dT:.2g} K, at {place})"
 
 
 def _largest_change(mesh: Any, T_new: np.ndarray, T: np.ndarray) -> tuple[float, float, str]:

@@ -174,12 +174,14 @@ class CrossFilmEnergy:
         ``KRYLOV_SHARE`` × (factorisation cost / block back-substitution cost, estimated from the
         factor's fill: :func:`tpjb.film.cross_film_system.factor_to_solve_cost`) iterations, and at
         most ``KRYLOV_MAXITER`` (:func:`tpjb.film.cross_film_system.unit_responses`); a fresh
-        factorisation is made when GMRES does not reach ``KRYLOV_RTOL`` within that budget.
+        factorisation is made when GMRES does not reach its tolerance (``KRYLOV_FORCING`` times
+        its start's residual, at least ``KRYLOV_RTOL``) within that budget.
         ``krylov_iterations`` records the iterations (0: factorised).
     """
 
-    #: relative residual of the preconditioned GMRES solves with a reused factorisation
-    KRYLOV_RTOL = 1e-10
+    #: relative residual of the preconditioned GMRES solves with a reused factorisation (a floor:
+    #: ``KRYLOV_FORCING`` usually stops them earlier)
+    KRYLOV_RTOL = 1e-8
     #: GMRES iterations before a fresh factorisation is made instead
     KRYLOV_MAXITER = 12
     #: the share of a factorisation's measured time that GMRES may spend instead (a fresh
@@ -188,9 +190,14 @@ class CrossFilmEnergy:
     #: earlier outer iterations' solutions of a pad kept for the GMRES start
     KRYLOV_HISTORY = 3
     #: GMRES stops where it has reduced the residual of its start by this factor, if that is above
-    #: ``KRYLOV_RTOL`` (an early outer iteration, whose update is large: its error is then ~1e-4 of
-    #: the update, which the outer iteration removes; the late iterations are solved to ``KRYLOV_RTOL``)
-    KRYLOV_FORCING = 1e-4
+    #: ``KRYLOV_RTOL``: an inexact-Newton forcing term. The start (the least-residual combination of
+    #: the pad's earlier solutions) is off by about this outer iteration's update; stopped at 3 % of
+    #: its residual, the solution's error is 5–18 % of the update (measured on the paper bearing at
+    #: 4500 rpm / 40 bar, 0.4 with 0.1), which the outer iteration, contracting its own error by
+    #: 0.1–0.2 per iteration, removes at about that rate: the same outer iterations at the six
+    #: benchmark points as with 1e-4 and 43–78 block back-substitutions and 5–6 factorisations per
+    #: point instead of 96–155 and 6–10 (docs/theory/energy.md §11)
+    KRYLOV_FORCING = 0.03
     #: with a coupled pad, factorise in single precision (:class:`tpjb.pad.linalg.SparseFactor`
     #: ``single``; 0.56× the factorisation time on the paper's energy mesh, 41 against 73 ms) and let
     #: GMRES correct the rounding (2–3 iterations from a fresh factorisation; with a reused one the
