@@ -264,11 +264,11 @@ def thermal_equilibrium(model: BearingModel, *, surface_speed: float, load: floa
         if last is not None and monitor.met(dT=last["dT_k"], dT_rms=last["dT_rms_k"], dX=dX,
                                             dW=last["dT_walls_k"]):
             # this equilibrium barely moved from the one the last temperatures were solved on, and
-            # those temperatures had settled: the pair is consistent, no energy solve is needed
+            # those temperatures had settled: it agrees with the state it was solved for (T, and the
+            # distortion made from it), so no energy solve is needed
             monitor.check(it, dT=last["dT_k"], dT_rms=last["dT_rms_k"], dX=dX, dW=last["dT_walls_k"])
             converged, message = True, _converged_message(last["dT_k"], last["dT_rms_k"],
                                                           tol_temperature, place)
-            T = T_new
             eq = _polished(model, eq, cond, load, load_angle)
             break
         steps = dt_pseudo is not None and it > pseudo_time_after
