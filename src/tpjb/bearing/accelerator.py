@@ -100,9 +100,10 @@ class ConvergenceMonitor:
 
     Converged when the RMS and the largest nodal temperature update, the largest scaled coordinate
     change and the wall state's largest change are below their tolerances: those of one iteration,
-    or — checked right after an iteration's equilibrium — its coordinate change with the previous
-    iteration's temperature and wall changes (that equilibrium then agrees with the temperatures it
-    was solved for, which had settled, and the loop stops without another energy solve). ``entries`` holds one dict per quantity and iteration (``quantity``, ``iteration``,
+    or — checked right after an iteration's equilibrium, where the previous update took the new
+    temperatures as solved (ω = 1, no mixing) — its coordinate change with the previous iteration's
+    temperature and wall changes (that equilibrium then agrees with the temperatures it was solved
+    for, which had settled, and the loop stops without another energy solve). ``entries`` holds one dict per quantity and iteration (``quantity``, ``iteration``,
     ``value``, ``tolerance``, ``met``); ``reason`` why the loop stopped.
     """
 

@@ -260,11 +260,12 @@ def thermal_equilibrium(model: BearingModel, *, surface_speed: float, load: floa
             break
         dX = math.inf if X is None else float(np.max(np.abs((eq.X - X) / scale_x)))
         X = eq.X.copy()
-        last = history[-1] if history else None
+        last = history[-1] if (history and update.plain) else None
         if last is not None and monitor.met(dT=last["dT_k"], dT_rms=last["dT_rms_k"], dX=dX,
                                             dW=last["dT_walls_k"]):
             # this equilibrium barely moved from the one the last temperatures were solved on, and
-            # those temperatures had settled: it agrees with the state it was solved for (T, and the
+            # those temperatures — taken as solved (a plain update, ω = 1 and no mixing: the cross-
+            # film model's) — had settled: it agrees with the state it was solved for (T, and the
             # distortion made from it), so no energy solve is needed
             monitor.check(it, dT=last["dT_k"], dT_rms=last["dT_rms_k"], dX=dX, dW=last["dT_walls_k"])
             converged, message = True, _converged_message(last["dT_k"], last["dT_rms_k"],
@@ -325,6 +326,7 @@ class _OuterUpdate:
         self.acc, self.relax, self.walls, self.after = acc, relax, walls, int(after)
         self.x_mix, self.x_shaft = T_mix.copy(), float(T_shaft)
         self.omega = relax.omega
+        self.plain = False       # whether the last update took the new solution as it was (ω = 1)
 
     def restart(self) -> None:
         if self.acc is not None:
@@ -342,6 +344,7 @@ class _OuterUpdate:
             g_walls = walls.state()
         omega = self.omega = self.relax.update(dT_rms)      # adaptive, on the RMS update
         T_shaft = walls.T_journal if walls is not None else float(np.mean([e.T_mean_c for e in energies]))
+        self.plain = not (self.acc is not None and it > self.after) and omega == 1.0
         if self.acc is not None and it > self.after:
             n_ws = x_walls.size if walls is not None else 0
             x = np.concatenate([T.ravel(), self.x_mix, [self.x_shaft], x_walls if n_ws else []])
