@@ -19,6 +19,9 @@ Checks and tolerances:
   an angle ~(d/R) sin φ apart, which matters for the tangential part of bending modes (measured
   0.23–0.37 %). With the pad normal and the factor R_s/R the two agree to 3e-4 (isoparametric
   arcs on this coarse mesh).
+- Reproducible: the eigensolver starts from a fixed vector, so the same matrices give the same modes
+  to the last bit (ARPACK's own random start moves them by ~1e-14 from run to run, enough to change
+  which iteration a cycling thermal point of the averaged film stops at).
 """
 
 import numpy as np
@@ -37,6 +40,17 @@ def half_modes():
     fm, pm = pad(n_c=10, n_a=2, n_r=2, half=True)
     K, M = elasticity_matrices(pm, GEOM["youngs_modulus"], GEOM["poisson_ratio"], GEOM["density"])
     return fm, pm, K, M, pseudo_modal_basis(pm, K, M, 4)
+
+
+def test_eigenmodes_are_the_same_to_the_last_bit_on_every_call(half_modes):
+    from tpjb.pad.modes import eigenmodes
+
+    _, pm, K, M, _ = half_modes
+    w1, v1 = eigenmodes(pm, K, M, 3)
+    np.random.seed(1)                  # ARPACK's random start, if used, would differ between these
+    w2, v2 = eigenmodes(pm, K, M, 3)
+    np.testing.assert_array_equal(w1, w2)
+    np.testing.assert_array_equal(v1, v2)
 
 
 def test_tilt_is_the_only_zero_mode(half_modes):

@@ -94,7 +94,11 @@ def eigenmodes(mesh: PadMesh, K: sp.spmatrix, M: sp.spmatrix, n_modes: int,
         raise ValueError(f"n_modes must be >= 1, got {n_modes}")
     red, Kr, Mr, fac = _si if _si is not None else _shift_invert(mesh, K, M, shift)
     ncv = min(Kr.shape[0] - 1, max(2 * n_modes + 4, 3 * n_modes))   # fewer solves than the default
-    w, v = sla.eigsh(Kr, k=n_modes, M=Mr, sigma=shift, which="LM", OPinv=fac.operator(), ncv=ncv)
+    # a fixed start vector (ARPACK's own is random): the same modes to the last bit on every run, so
+    # that a pipeline run is reproducible; a generic one (not, e.g., all ones, which is orthogonal to
+    # the modes antisymmetric about the pad's mid-plane)
+    v0 = np.random.default_rng(20121).standard_normal(Kr.shape[0])
+    w, v = sla.eigsh(Kr, k=n_modes, M=Mr, sigma=shift, which="LM", OPinv=fac.operator(), ncv=ncv, v0=v0)
     order = np.argsort(w)
     return w[order], red.expand(v[:, order])
 
