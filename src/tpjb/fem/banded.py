@@ -2,9 +2,10 @@
 
 Structured film meshes numbered along their short direction have a half-bandwidth of about
 1.5 × (node lines across), so the symmetric positive definite Reynolds operator is factorised
-fastest as a band (LAPACK ``pbtrf`` through ``scipy.linalg.cholesky_banded``): O(n kd²) work.
-Storage is LAPACK's upper form, ``ab[kd + i − j, j] = A[i, j]`` for i ≤ j. Several independent
-blocks (the pads of a bearing) are one banded matrix with empty coupling, factorised in one call.
+fastest as a band (LAPACK ``pbtrf``): O(n kd²) work. Storage is LAPACK's upper form,
+``ab[kd + i − j, j] = A[i, j]`` for i ≤ j, held in column-major (Fortran) order, so that the
+columns of a block are one contiguous piece of memory that LAPACK factorises in place. Several
+independent blocks (the pads of a bearing) are one banded matrix with empty coupling.
 """
 
 from __future__ import annotations
@@ -35,7 +36,7 @@ class BandedAssembler:
         self.n = int(n_dofs)
         self.kd = int(np.max(cols[keep] - rows[keep])) if keep.any() else 0
         self._keep = keep
-        self._slot = (self.kd + rows[keep] - cols[keep]) * self.n + cols[keep]
+        self._slot = band_slot(rows[keep], cols[keep], self.kd)
         self._size = (self.kd + 1) * self.n
         vec_keep = conn.ravel() >= 0
         self._vec_keep = vec_keep
@@ -47,7 +48,7 @@ class BandedAssembler:
     def matrix(self, Ke: np.ndarray) -> np.ndarray:
         """Band (kd+1, n) of the symmetric matrix assembled from ``Ke`` (n_el, n_en, n_en)."""
         w = np.asarray(Ke).ravel()[self._keep]
-        return np.bincount(self._slot, weights=w, minlength=self._size).reshape(self.kd + 1, self.n)
+        return band_from_flat(np.bincount(self._slot, weights=w, minlength=self._size), self.kd, self.n)
 
     def vector(self, fe: np.ndarray) -> np.ndarray:
         """Assembled vector(s) from element vectors (n_el, n_en[, k]) → (n[, k])."""
@@ -59,18 +60,28 @@ class BandedAssembler:
         off = A.col - A.row
         if off.size and off.max() > self.kd:
             raise ValueError("matrix does not fit the band of the mesh")
-        ab = np.zeros((self.kd + 1, self.n))
+        ab = np.zeros((self.kd + 1, self.n), order="F")
         np.add.at(ab, (self.kd - off, A.col), A.data)
         return ab
 
     def constrain(self, ab: np.ndarray, fixed: np.ndarray) -> np.ndarray:
         """Copy of ``ab`` with the unknowns where ``fixed`` is True decoupled (unit diagonal)."""
-        out = ab.copy()
+        out = ab.copy(order="F")
         ri = np.clip(self.row_index, 0, self.n - 1)
         mask = fixed[ri] | fixed[None, :]
         out[mask] = 0.0
         out[self.kd, fixed] = 1.0
         return out
+
+
+def band_slot(rows: np.ndarray, cols: np.ndarray, kd: int) -> np.ndarray:
+    """Flat index of entry (row, col), row ≤ col, in column-major band storage (kd+1, n)."""
+    return cols * (kd + 1) + kd + rows - cols
+
+
+def band_from_flat(flat: np.ndarray, kd: int, n: int) -> np.ndarray:
+    """The (kd+1, n) column-major band whose entries are ``flat[band_slot(...)]``."""
+    return flat[:(kd + 1) * n].reshape(n, kd + 1).T
 
 
 def band_matvec(ab: np.ndarray, x: np.ndarray) -> np.ndarray:
@@ -106,18 +117,20 @@ class BandedCholesky:
     """Cholesky factor of a symmetric positive definite band matrix, reusable for many solves.
 
     With ``blocks`` > 1 the matrix is block diagonal with that many equal blocks (the pads) and
-    each block is factorised on its own — several times faster than one long band (cache).
+    each block is factorised on its own. ``overwrite=True`` lets the factor take the place of a
+    column-major ``ab`` that the caller does not need any more (no copy of the band).
     """
 
-    def __init__(self, ab: np.ndarray, blocks: int = 1) -> None:
+    def __init__(self, ab: np.ndarray, blocks: int = 1, overwrite: bool = False) -> None:
         n = ab.shape[1]
         if n % blocks:
             raise ValueError(f"{n} unknowns do not split into {blocks} equal blocks")
         self._m = n // blocks
         self._c = []
+        ab = np.asfortranarray(ab, dtype=float)
         with single_thread_blas():
             for k in range(blocks):
-                c, info = lapack.dpbtrf(ab[:, k * self._m:(k + 1) * self._m])
+                c, info = lapack.dpbtrf(ab[:, k * self._m:(k + 1) * self._m], overwrite_ab=int(overwrite))
                 if info != 0:
                     raise FloatingPointError(f"operator is not positive definite (block {k}, pivot {info})")
                 self._c.append(c)

@@ -32,7 +32,7 @@ import numpy as np
 
 from tpjb.fem import q8
 from tpjb.fem.assembly import Assembler, element_gradients
-from tpjb.fem.banded import BandedAssembler, BandedCholesky, band_matvec
+from tpjb.fem.banded import BandedAssembler, BandedCholesky, band_from_flat, band_matvec, band_slot
 from tpjb.fem.quadrature import gauss_square
 from tpjb.film.injection import HoleIntegrals, InjectionState
 from tpjb.mesh.film import FilmMesh
@@ -123,7 +123,7 @@ class ReynoldsSystem:
         r, c = sys_conn[:, a_up], sys_conn[:, b_up]
         lo, hi = np.minimum(r, c), np.maximum(r, c)
         kd, n_sys = self.band.kd, P * nf
-        self._upper_slot = np.where((lo >= 0), (kd + lo - hi) * n_sys + hi, (kd + 1) * n_sys).ravel()
+        self._upper_slot = np.where((lo >= 0), band_slot(lo, hi, kd), (kd + 1) * n_sys).ravel()
         self._loads: tuple | None = None                                 # see _sensitivity_loads
         self.holes = holes if holes is not None and holes.hole_elements.size else None
         if self.holes is not None:
@@ -194,7 +194,7 @@ class ReynoldsSystem:
             f = f + injection.reaction * injection.pressure * self._F_load_free
         if cavitation in ("gumbel", "none"):
             free = np.ones(f.size, dtype=bool)
-            factor = BandedCholesky(ab, self.n_pads)
+            factor = BandedCholesky(ab, self.n_pads, overwrite=True)     # (ab is not needed again)
             x = factor.solve(f)
             iters = 0
             p_raw = self._expand(x)
@@ -215,9 +215,8 @@ class ReynoldsSystem:
     def _operator_band(self, coef: np.ndarray) -> np.ndarray:
         """Upper band (kd+1, n) of ∫ h³/μ ∇w·∇p from ``coef`` = h³/μ |J| w at the Gauss points (P, ne, nq)."""
         up = np.matmul(coef[:, :, None, :], self._pairs_upper[None])        # (P, ne, 1, 36)
-        size = (self.band.kd + 1) * self.band.n
-        return np.bincount(self._upper_slot, weights=up.ravel(), minlength=size + 1)[:size].reshape(
-            self.band.kd + 1, self.band.n)
+        kd, n = self.band.kd, self.band.n
+        return band_from_flat(np.bincount(self._upper_slot, weights=up.ravel(), minlength=(kd + 1) * n + 1), kd, n)
 
     def element_matrices(self, state: FilmState) -> np.ndarray:
         """(P*ne, 8, 8) diffusion element matrices ∫ h³/μ ∇N_a·∇N_b of a state (computed once)."""
@@ -353,7 +352,7 @@ def _active_set(band: BandedAssembler, ab: np.ndarray, f: np.ndarray, x0: np.nda
         free[:] = True
     scale = float(np.mean(ab[-1]))
     for it in range(1, max_iter + 1):
-        factor = BandedCholesky(band.constrain(ab, ~free), blocks)
+        factor = BandedCholesky(band.constrain(ab, ~free), blocks, overwrite=True)
         rhs = np.where(free, f, 0.0)
         x = factor.solve(rhs)
         lam = band_matvec(ab, x) - f
@@ -366,7 +365,7 @@ def _active_set(band: BandedAssembler, ab: np.ndarray, f: np.ndarray, x0: np.nda
             if np.all(f <= 0.0):
                 # no pressure anywhere solves the complementarity problem (every pad diverging,
                 # e.g. a tilt scan position): p = 0, λ = −f ≥ 0
-                factor = BandedCholesky(band.constrain(ab, np.ones(n, dtype=bool)), blocks)
+                factor = BandedCholesky(band.constrain(ab, np.ones(n, dtype=bool)), blocks, overwrite=True)
                 return np.zeros(n), free, factor, it
             free = f > 0.0                 # a transient of the iteration: restart from the load
     raise FloatingPointError(f"Reynolds cavitation: active set did not settle in {max_iter} iterations")
