@@ -41,6 +41,9 @@ ROUND_OFF = 1e-13
 LEFT_TRUST = "stopped: the iterate left the start's trust region"
 #: a scaled residual below which the Newton step is trusted to tell a pad that unloads
 NEWTON_BASIN = 1e-2
+#: ``coefficients=False``: the largest distance (in coordinate scales) from X at which the last
+#: Newton stiffness is returned as ``K_film`` instead of a fresh evaluation (:func:`_finish`)
+JACOBIAN_REACH = 1e-3
 
 
 @dataclass
@@ -53,7 +56,7 @@ class Equilibrium:
     iterations: int
     residual: float                       # max |R_i| / scale_i at the end
     message: str
-    K_film: np.ndarray | None = None
+    K_film: np.ndarray | None = None      # film stiffness at X (coefficients=False: see solve_equilibrium)
     C_film: np.ndarray | None = None
     unloaded: np.ndarray | None = None    # (P,) bool: pads that carry no pressure (tilt δ₀)
 
@@ -197,7 +200,10 @@ def solve_equilibrium(model: BearingModel, cond: FilmConditions, *, load: float,
     in ``Equilibrium.unloaded``, and return to the moment balance as soon as they can carry
     pressure. When the line search stalls the loaded tilts are re-bracketed at the current journal
     position. ``coefficients=False`` skips the damping matrix at the end (inner solves of the THD
-    loop); the stiffness is always computed (it checks the tilt stability). ``jacobian``: a film
+    loop), and ``K_film`` is then the Newton stiffness: the last one evaluated if that was at most
+    :data:`JACOBIAN_REACH` coordinate scales from X on the same cavitation mask (accurate to the
+    tolerance, for the tilt-stability checks and the next solve's first step, not a coefficient —
+    ``model.film_stiffness(eq.state)`` evaluates that), else a fresh one. ``jacobian``: a film
     stiffness (n_coords, n_coords) [N/m] for the first Newton step instead of evaluating it at ``X0``
     — the outer THD loop passes the previous equilibrium's, which differs only by the viscosity
     update (a modified Newton step; the later steps evaluate it afresh). ``polish``: one more
@@ -335,9 +341,11 @@ def _finish(nw: _Newton, X: np.ndarray, state: FilmState, K_at: tuple | None, it
     uniqueness checks (:func:`_check_solution`) and the names of the unloaded pads."""
     model = nw.model
     # the last Newton stiffness stands for the converged one (to round-off) when it was evaluated
-    # less than 1e-11 clearances away and the cavitation boundary did not move
+    # less than 1e-11 clearances away and the cavitation boundary did not move; without the
+    # coefficients, as the Newton stiffness, within the converged step (JACOBIAN_REACH)
+    reach = 1e-11 if coefficients else JACOBIAN_REACH
     fresh = (K_at is None or not np.array_equal(K_at[2], state.mask)
-             or float(np.max(np.abs((X - K_at[1]) / nw.scale_x))) > 1e-11)
+             or float(np.max(np.abs((X - K_at[1]) / nw.scale_x))) > reach)
     K = model.film_stiffness(state) if fresh else K_at[0]
     C = model.film_damping(state) if coefficients else None
     unloaded = nw.pads.unloaded

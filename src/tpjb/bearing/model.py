@@ -158,12 +158,24 @@ class BearingModel:
         return self.film_stiffness(state), self.film_damping(state)
 
     def film_damping(self, state: FilmState) -> np.ndarray:
-        """Film damping only, −∂Q/∂Ẋ [N s/m ...]."""
-        return self._assemble(self.reynolds.perturb(state, self.sensitivities, velocity=True))
+        """Film damping only, −∂Q/∂Ẋ [N s/m ...] (evaluated once per state, a copy returned)."""
+        return self._coefficient(state, velocity=True)
 
     def film_stiffness(self, state: FilmState) -> np.ndarray:
-        """Film stiffness only (the Newton Jacobian), −∂Q/∂X."""
-        return self._assemble(self.reynolds.perturb(state, self.sensitivities, velocity=False))
+        """Film stiffness only (the Newton Jacobian), −∂Q/∂X (evaluated once per state, a copy
+        returned)."""
+        return self._coefficient(state, velocity=False)
+
+    def _coefficient(self, state: FilmState, velocity: bool) -> np.ndarray:
+        # kept on the state with the sensitivity fields it was taken with (a state of this model's
+        # Reynolds system; another model on the same mesh has other fields)
+        key = "C_film" if velocity else "K_film"
+        hit = state.cache.get(key)
+        if hit is None or hit[0] is not self.sensitivities:
+            hit = (self.sensitivities,
+                   self._assemble(self.reynolds.perturb(state, self.sensitivities, velocity=velocity)))
+            state.cache[key] = hit
+        return hit[1].copy()
 
     def _assemble(self, dp: np.ndarray) -> np.ndarray:
         # I[i, j, k] = ∫_pad k (∂p/∂q_j) g_i dA for field i, column j
