@@ -10,6 +10,8 @@ independent blocks (the pads of a bearing) are one banded matrix with empty coup
 
 from __future__ import annotations
 
+from functools import cached_property
+
 import numpy as np
 import scipy.sparse as sp
 from scipy.linalg import lapack
@@ -29,26 +31,40 @@ class BandedAssembler:
 
     def __init__(self, conn: np.ndarray, n_dofs: int) -> None:
         conn = np.asarray(conn, dtype=np.int64)
-        n_en = conn.shape[1]
-        rows = np.repeat(conn, n_en, axis=1).ravel()
-        cols = np.tile(conn, (1, n_en)).ravel()
-        keep = (rows >= 0) & (cols >= 0) & (rows <= cols)
+        self._conn = conn
         self.n = int(n_dofs)
-        self.kd = int(np.max(cols[keep] - rows[keep])) if keep.any() else 0
-        self._keep = keep
-        self._slot = band_slot(rows[keep], cols[keep], self.kd)
+        kept = conn >= 0
+        hi = np.where(kept, conn, -1).max(axis=1)
+        lo = np.where(kept, conn, self.n).min(axis=1)
+        spans = (hi - lo)[kept.any(axis=1)]                # widest coupling of each element
+        self.kd = int(spans.max()) if spans.size else 0
         self._size = (self.kd + 1) * self.n
         vec_keep = conn.ravel() >= 0
         self._vec_keep = vec_keep
         self._vec_index = conn.ravel()[vec_keep]
+
+    @cached_property
+    def _slots(self) -> tuple[np.ndarray, np.ndarray]:
+        """The kept entries of stacked element matrices (mask) and their band slots (first
+        :meth:`matrix` only: a caller that assembles its band otherwise never builds them)."""
+        n_en = self._conn.shape[1]
+        rows = np.repeat(self._conn, n_en, axis=1).ravel()
+        cols = np.tile(self._conn, (1, n_en)).ravel()
+        keep = (rows >= 0) & (cols >= 0) & (rows <= cols)
+        return keep, band_slot(rows[keep], cols[keep], self.kd)
+
+    @cached_property
+    def row_index(self) -> np.ndarray:
+        """(kd+1, n) row i of each band slot."""
         j = np.arange(self.n)[None, :]
         r = np.arange(self.kd + 1)[:, None]
-        self.row_index = j - (self.kd - r)                 # (kd+1, n) row i of each band slot
+        return j - (self.kd - r)
 
     def matrix(self, Ke: np.ndarray) -> np.ndarray:
         """Band (kd+1, n) of the symmetric matrix assembled from ``Ke`` (n_el, n_en, n_en)."""
-        w = np.asarray(Ke).ravel()[self._keep]
-        return band_from_flat(np.bincount(self._slot, weights=w, minlength=self._size), self.kd, self.n)
+        keep, slot = self._slots
+        w = np.asarray(Ke).ravel()[keep]
+        return band_from_flat(np.bincount(slot, weights=w, minlength=self._size), self.kd, self.n)
 
     def vector(self, fe: np.ndarray) -> np.ndarray:
         """Assembled vector(s) from element vectors (n_el, n_en[, k]) → (n[, k])."""

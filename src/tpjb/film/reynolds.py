@@ -104,11 +104,11 @@ class ReynoldsSystem:
         conn_all = (mesh.conn[None, :, :] + n * np.arange(P)[:, None, None]).reshape(-1, 8)
         self.conn_all = conn_all
         self.band = BandedAssembler(self.global_map[conn_all], P * nf)
-        self.asm_full = Assembler(conn_all, P * n)
-        Me = np.einsum("eq,qa,qb->eab", self.wdet, self.N, self.N)
+        NN = (self.N[:, :, None] * self.N[:, None, :]).reshape(len(wts), 64)
+        Me = (self.wdet @ NN).reshape(-1, 8, 8)
         self.mass = Assembler(mesh.conn, n).matrix(Me)                 # ∫ N_a N_b dA, one pad
         # ∇N_a·∇N_b at the Gauss points, so the operator is one batched product per solve
-        self._grad_pairs = np.einsum("eqad,eqbd->eqab", self.dN, self.dN).reshape(
+        self._grad_pairs = np.matmul(self.dN, self.dN.transpose(0, 1, 3, 2)).reshape(
             mesh.n_elements, len(wts), 64)
         self._couette = self.wdet[..., None] * self.dN[..., 0]         # (ne, nq, 8)
         ne, nq = mesh.n_elements, len(wts)
@@ -123,7 +123,8 @@ class ReynoldsSystem:
         r, c = sys_conn[:, a_up], sys_conn[:, b_up]
         lo, hi = np.minimum(r, c), np.maximum(r, c)
         kd, n_sys = self.band.kd, P * nf
-        self._upper_slot = np.where((lo >= 0), band_slot(lo, hi, kd), (kd + 1) * n_sys).ravel()
+        slot = np.where((lo >= 0), band_slot(lo, hi, kd), (kd + 1) * n_sys)        # (P·ne, 36)
+        self._upper_slot = slot.reshape(P, ne, 36).transpose(1, 0, 2).ravel()     # (ne, P, 36) order
         self._loads: tuple | None = None                                 # see _sensitivity_loads
         self.holes = holes if holes is not None and holes.hole_elements.size else None
         if self.holes is not None:
@@ -214,7 +215,7 @@ class ReynoldsSystem:
 
     def _operator_band(self, coef: np.ndarray) -> np.ndarray:
         """Upper band (kd+1, n) of ∫ h³/μ ∇w·∇p from ``coef`` = h³/μ |J| w at the Gauss points (P, ne, nq)."""
-        up = np.matmul(coef[:, :, None, :], self._pairs_upper[None])        # (P, ne, 1, 36)
+        up = np.matmul(coef.transpose(1, 0, 2), self._pairs_upper)           # (ne, P, 36)
         kd, n = self.band.kd, self.band.n
         return band_from_flat(np.bincount(self._upper_slot, weights=up.ravel(), minlength=(kd + 1) * n + 1), kd, n)
 
@@ -303,7 +304,7 @@ class ReynoldsSystem:
         P, n = self.n_pads, self.mesh.n_nodes
         pe = state.p_raw.reshape(-1)[self.conn_all]                         # (P*ne, 8)
         re = np.einsum("eab,eb->ea", self.element_matrices(state), pe) - state.fe
-        r = self.asm_full.vector(re).reshape(P, n)
+        r = np.bincount(self.conn_all.ravel(), weights=re.ravel(), minlength=P * n).reshape(P, n)
         if state.injection is not None and self.holes is not None:
             r += state.injection.reaction * (
                 (self.holes.F_mass @ state.p_raw.T).T - state.injection.pressure * self.holes.F_load)
