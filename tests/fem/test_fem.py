@@ -119,3 +119,31 @@ def test_banded_assembly_equals_sparse_assembly():
     v = RNG.normal(size=m.n_nodes)
     assert np.allclose(band_matvec(ab, v), K @ v, rtol=1e-12, atol=1e-12)
     assert np.allclose(BandedCholesky(ab).solve(v), np.linalg.solve(K, v), rtol=1e-10)
+
+
+def test_banded_factor_in_place_and_in_blocks_solves_the_dense_systems():
+    """Column-major band storage: the factor may take the place of the band (``overwrite``) or leave
+    it intact (default); a block-diagonal band of several meshes is factorised per block. Reference:
+    dense solves of the sparse-assembled matrix."""
+    m, x = _distorted_mesh()
+    pts, wts = gauss_square(3)
+    dN, detJ = element_gradients(x, m.conn, q8.shape_derivatives(pts))
+    Ke = np.einsum("eq,eqad,eqbd->eab", detJ * wts, dN, dN)
+    Ke += np.einsum("eq,qa,qb->eab", detJ * wts, q8.shape(pts), q8.shape(pts))
+    K = Assembler(m.conn, m.n_nodes).matrix(Ke).toarray()
+    n = m.n_nodes
+    # three copies of the mesh, the second with its matrix doubled: one block-diagonal band
+    conn3 = np.concatenate([m.conn + k * n for k in range(3)])
+    Ke3 = np.concatenate([Ke, 2.0 * Ke, Ke])
+    ab = BandedAssembler(conn3, 3 * n).matrix(Ke3)
+    assert ab.flags.f_contiguous
+    v = RNG.normal(size=(3 * n, 2))
+    ref = np.concatenate([np.linalg.solve(s * K, v[k * n:(k + 1) * n]) for k, s in enumerate((1, 2, 1))])
+    kept = ab.copy(order="F")
+    np.testing.assert_allclose(BandedCholesky(ab, blocks=3).solve(v), ref, rtol=1e-10, atol=1e-12)
+    np.testing.assert_array_equal(ab, kept)                        # the default leaves the band
+    np.testing.assert_allclose(BandedCholesky(ab, blocks=3, overwrite=True).solve(v[:, 0]), ref[:, 0],
+                               rtol=1e-10, atol=1e-12)
+    assert not np.array_equal(ab, kept)                            # the factor took its place
+    with pytest.raises(ValueError, match="equal blocks"):
+        BandedCholesky(kept, blocks=4)

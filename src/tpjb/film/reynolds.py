@@ -217,7 +217,8 @@ class ReynoldsSystem:
         """Upper band (kd+1, n) of ∫ h³/μ ∇w·∇p from ``coef`` = h³/μ |J| w at the Gauss points (P, ne, nq)."""
         up = np.matmul(coef.transpose(1, 0, 2), self._pairs_upper)           # (ne, P, 36)
         kd, n = self.band.kd, self.band.n
-        return band_from_flat(np.bincount(self._upper_slot, weights=up.ravel(), minlength=(kd + 1) * n + 1), kd, n)
+        flat = np.bincount(self._upper_slot, weights=up.ravel(), minlength=(kd + 1) * n + 1)   # + dump
+        return band_from_flat(flat, kd, n)
 
     def element_matrices(self, state: FilmState) -> np.ndarray:
         """(P*ne, 8, 8) diffusion element matrices ∫ h³/μ ∇N_a·∇N_b of a state (computed once)."""
