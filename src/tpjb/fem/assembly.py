@@ -1,9 +1,9 @@
 """Vectorised geometry and sparse assembly for all elements at once (every element at once).
 
 ``element_gradients`` maps reference derivatives to global ones for every element and Gauss point in
-one ``einsum``; ``Assembler`` precomputes, once per connectivity, where each entry of the stacked
-element matrices lands in the CSR data array, so re-assembly with new coefficients is one
-``np.bincount``.
+two batched matrix products; ``Assembler`` precomputes, once per connectivity, where each entry of
+the stacked element matrices lands in the CSR data array, so re-assembly with new coefficients is
+one ``np.bincount``.
 """
 
 from __future__ import annotations
@@ -28,13 +28,13 @@ def element_gradients(coords: np.ndarray, conn: np.ndarray,
     detJ : (n_el, nq) Jacobian determinants [m^d]; raises if any is not positive.
     """
     xe = coords[conn]                                   # (ne, nen, d)
-    J = np.einsum("ead,qaD->eqdD", xe, dN_ref)          # J[d, D] = ∂x_d/∂ξ_D
+    J = np.matmul(xe.transpose(0, 2, 1)[:, None], dN_ref[None])   # J[e, q, d, D] = ∂x_d/∂ξ_D
     detJ = np.linalg.det(J)
     if np.any(detJ <= 0.0):
         bad = int(np.argmin(detJ.min(axis=1)))
         raise ValueError(f"element {bad} has a non-positive Jacobian (inverted or degenerate mesh)")
     Jinv = np.linalg.inv(J)                              # Jinv[D, d] = ∂ξ_D/∂x_d
-    dN = np.einsum("qaD,eqDd->eqad", dN_ref, Jinv)
+    dN = np.matmul(dN_ref[None], Jinv)                  # (ne, nq, nen, d)
     return dN, detJ
 
 
