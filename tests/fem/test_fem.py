@@ -140,6 +140,9 @@ def test_banded_factor_in_place_and_in_blocks_solves_the_dense_systems():
     v = RNG.normal(size=(3 * n, 2))
     ref = np.concatenate([np.linalg.solve(s * K, v[k * n:(k + 1) * n]) for k, s in enumerate((1, 2, 1))])
     kept = ab.copy(order="F")
+    dense = np.kron(np.diag([1.0, 2.0, 1.0]), K)
+    Av = dense @ v
+    np.testing.assert_allclose(band_matvec(ab, v), Av, rtol=1e-12, atol=1e-12 * np.abs(Av).max())
     np.testing.assert_allclose(BandedCholesky(ab, blocks=3).solve(v), ref, rtol=1e-10, atol=1e-12)
     np.testing.assert_array_equal(ab, kept)                        # the default leaves the band
     np.testing.assert_allclose(BandedCholesky(ab, blocks=3, overwrite=True).solve(v[:, 0]), ref[:, 0],

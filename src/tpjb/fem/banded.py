@@ -14,7 +14,7 @@ from functools import cached_property
 
 import numpy as np
 import scipy.sparse as sp
-from scipy.linalg import lapack
+from scipy.linalg import blas, lapack
 
 from tpjb.fem.assembly import scatter_vector
 
@@ -101,18 +101,13 @@ def band_from_flat(flat: np.ndarray, kd: int, n: int) -> np.ndarray:
 
 
 def band_matvec(ab: np.ndarray, x: np.ndarray) -> np.ndarray:
-    """y = A x for symmetric A in upper band storage; x (n,) or (n, k)."""
+    """y = A x for symmetric A in upper band storage (BLAS ``sbmv``); x (n,) or (n, k)."""
     kd = ab.shape[0] - 1
-    y = ab[kd][:, None] * x if x.ndim == 2 else ab[kd] * x
-    for s in range(1, kd + 1):
-        band = ab[kd - s, s:]                             # A[j − s, j]
-        if x.ndim == 2:
-            y[:-s] += band[:, None] * x[s:]
-            y[s:] += band[:, None] * x[:-s]
-        else:
-            y[:-s] += band * x[s:]
-            y[s:] += band * x[:-s]
-    return y
+    ab = np.asfortranarray(ab, dtype=float)
+    with single_thread_blas():
+        if x.ndim == 1:
+            return blas.dsbmv(kd, 1.0, ab, x)
+        return np.column_stack([blas.dsbmv(kd, 1.0, ab, x[:, j]) for j in range(x.shape[1])])
 
 
 _CONTROLLER = None
