@@ -11,7 +11,13 @@ from types import SimpleNamespace
 import numpy as np
 import pytest
 
-from tpjb.bearing.equilibrium import JACOBIAN_REACH, FilmConditions, film_state, solve_equilibrium
+from tpjb.bearing.equilibrium import (
+    JACOBIAN_REACH,
+    FilmConditions,
+    _verdict_margin,
+    film_state,
+    solve_equilibrium,
+)
 from tpjb.bearing.model import BearingModel, PadCoordinates, rigid_pad_modes
 from tpjb.config import load_bearing
 from tpjb.film.reynolds import InjectionState
@@ -88,3 +94,19 @@ def test_equilibrium_stiffness_matches_finite_differences(coarse, model, film_st
     _, _, _, K_fd = film_stiffness_fd(model, coarse, at, P_INJ, MU, RPM)
     err = _row_error(eq.K_film, K_fd)
     assert err < (1e-6 if coefficients else 2.0 * JACOBIAN_REACH)
+
+
+@pytest.mark.parametrize("a, b, c, d", [(4.0, 1.0, 1.0, 2.0), (1.0, 3.0, -2.0, 0.5), (2.0, 2.0, 0.0, -1.0)])
+def test_verdict_margin_of_a_journal_and_one_tilting_pad(a, b, c, d):
+    """K = [[a, 0, c], [0, b, 0], [c, 0, d]] (unit scales): the tilt row's margin is |d|/max(|c|, |d|);
+    the pad condensed out leaves diag(a − c²/d, b), whose singular values and eigenvalues are its
+    diagonal entries' magnitudes and values (closed form)."""
+    K = np.array([[a, 0.0, c], [0.0, b, 0.0], [c, 0.0, d]])
+    nw = SimpleNamespace(scale_x=np.ones(3), scale_r=np.ones(3))
+    condensed = np.abs([a - c * c / d, b])
+    expected = min(abs(d) / max(abs(c), abs(d)), condensed.min() / condensed.max())
+    got = _verdict_margin(nw, K, np.array([False]), np.array([2]))
+    assert got == pytest.approx(expected, rel=1e-12)
+    # the unloaded pad's tilt row is its rule's, not a stiffness: only the journal counts
+    got_unloaded = _verdict_margin(nw, K, np.array([True]), np.array([2]))
+    assert got_unloaded == pytest.approx(condensed.min() / condensed.max(), rel=1e-12)

@@ -44,6 +44,9 @@ NEWTON_BASIN = 1e-2
 #: ``coefficients=False``: the largest distance (in coordinate scales) from X at which the last
 #: Newton stiffness is returned as ``K_film`` instead of a fresh evaluation (:func:`_finish`)
 JACOBIAN_REACH = 1e-3
+#: ... provided the stability and uniqueness checks are at least this far (relative to the
+#: stiffness' size) from changing their verdict (:func:`_verdict_margin`)
+VERDICT_MARGIN = 0.1
 
 
 @dataclass
@@ -201,9 +204,10 @@ def solve_equilibrium(model: BearingModel, cond: FilmConditions, *, load: float,
     pressure. When the line search stalls the loaded tilts are re-bracketed at the current journal
     position. ``coefficients=False`` skips the damping matrix at the end (inner solves of the THD
     loop), and ``K_film`` is then the Newton stiffness: the last one evaluated if that was at most
-    :data:`JACOBIAN_REACH` coordinate scales from X on the same cavitation mask (accurate to the
-    tolerance, for the tilt-stability checks and the next solve's first step, not a coefficient —
-    ``model.film_stiffness(eq.state)`` evaluates that), else a fresh one. ``jacobian``: a film
+    :data:`JACOBIAN_REACH` coordinate scales from X on the same cavitation mask and the stability
+    checks are :data:`VERDICT_MARGIN` from another verdict with it (accurate to the tolerance, for
+    those checks and the next solve's first step, not a coefficient — ``model.film_stiffness(
+    eq.state)`` evaluates that), else a fresh one. ``jacobian``: a film
     stiffness (n_coords, n_coords) [N/m] for the first Newton step instead of evaluating it at ``X0``
     — the outer THD loop passes the previous equilibrium's, which differs only by the viscosity
     update (a modified Newton step; the later steps evaluate it afresh). ``polish``: one more
@@ -344,14 +348,15 @@ def _finish(nw: _Newton, X: np.ndarray, state: FilmState, K_at: tuple | None, it
     # less than 1e-11 clearances away and the cavitation boundary did not move; without the
     # coefficients, as the Newton stiffness, within the converged step (JACOBIAN_REACH)
     reach = 1e-11 if coefficients else JACOBIAN_REACH
+    unloaded, tilt_idx = nw.pads.unloaded, nw.pads.tilt_idx if nw.has_tilt else None
     fresh = (K_at is None or not np.array_equal(K_at[2], state.mask)
-             or float(np.max(np.abs((X - K_at[1]) / nw.scale_x))) > reach)
+             or float(np.max(np.abs((X - K_at[1]) / nw.scale_x))) > reach
+             or (not coefficients and converged
+                 and _verdict_margin(nw, K_at[0] + nw.Ks, unloaded, tilt_idx) < VERDICT_MARGIN))
     K = model.film_stiffness(state) if fresh else K_at[0]
     C = model.film_damping(state) if coefficients else None
-    unloaded = nw.pads.unloaded
     if converged:
-        converged, message = _check_solution(model, X, K + nw.Ks, unloaded,
-                                             nw.pads.tilt_idx if nw.has_tilt else None)
+        converged, message = _check_solution(model, X, K + nw.Ks, unloaded, tilt_idx)
     if unloaded.any():
         names = ", ".join(str(int(k) + 1) for k in np.nonzero(unloaded)[0])
         message += f"; unloaded pad(s) {names}: no film pressure, tilt at which the film stops converging"
@@ -416,6 +421,29 @@ def _check_solution(model: BearingModel, X: np.ndarray, Kt: np.ndarray, unloaded
                        f"film is parallel to the journal), where the film force is not differentiable")
     return False, (f"no unique equilibrium: the film has no static stiffness along "
                    f"({weak[0]:+.3f}, {weak[1]:+.3f}): the journal is free to move that way")
+
+
+def _verdict_margin(nw: _Newton, Kt: np.ndarray, unloaded: np.ndarray, tilt_idx: np.ndarray | None) -> float:
+    """How far the checks of :func:`_check_solution` on the stiffness ``Kt`` are from another
+    verdict, relative to its size: the smallest loaded tilt stiffness over the largest entry of its
+    row (coordinates scaled, see :class:`_Newton`), and the condensed journal stiffness' smallest
+    singular value and smallest |real part| of an eigenvalue over its largest singular value.
+    A stiffness that is off by a small fraction ε of its size gives the same verdicts if this
+    exceeds ε (0 where the checks cannot be done)."""
+    margins = [np.inf]
+    if tilt_idx is not None and (~unloaded).any():
+        A = Kt * (nw.scale_x[None, :] / nw.scale_r[:, None])
+        rows = tilt_idx[~unloaded]
+        size = np.abs(A[rows]).max(axis=1)
+        margins.append(float(np.min(np.abs(A[rows, rows]) / np.where(size > 0.0, size, np.inf))))
+    Kjj = _condensed_journal(Kt, np.nonzero(np.all(Kt[2:] == 0.0, axis=1))[0] + 2)
+    if Kjj is None:
+        return 0.0
+    sv = np.linalg.svd(Kjj, compute_uv=False)
+    if not sv[0] > 0.0:
+        return 0.0
+    margins += [sv[-1] / sv[0], float(np.min(np.abs(np.linalg.eigvals(Kjj).real))) / sv[0]]
+    return float(min(margins))
 
 
 def _soft_direction(K: np.ndarray, drop: np.ndarray, ratio: float = 1e-6) -> np.ndarray | None:
