@@ -26,6 +26,7 @@ from pathlib import Path  # noqa: E402
 
 import tpjb.bearing.point as point_module  # noqa: E402
 import tpjb.bearing.thermal as thermal_module  # noqa: E402
+from tpjb import cache  # noqa: E402
 from tpjb.bearing import equilibrium  # noqa: E402
 from tpjb.bearing.solve import bearing_model, solve_point  # noqa: E402
 from tpjb.config import load_bearing  # noqa: E402
@@ -73,6 +74,7 @@ def main() -> None:
     ap.add_argument("--pressures", default="0,40", help="injection pressure [bar], comma separated")
     ap.add_argument("--repeats", type=int, default=1)
     args = ap.parse_args()
+    cache.enable(True)                  # the user cache of pad data, as ``tpjb solve`` uses it
     bearing = load_bearing(args.bearing)
     _instrument()
     c0 = time.process_time()
