@@ -487,6 +487,8 @@ def solve_point_thd(bearing, *, speed_rpm: float, load_n: float, load_angle_deg:
     else:
         eq0 = two_level_equilibrium(solved, cond0, op.load, load_angle, modes)
         restart["X0"] = eq0.X if eq0.converged else None
+        if eq0.converged:      # the loop's first equilibrium (at μ(T_s), no distortion yet) is this one
+            restart["first_equilibrium"] = eq0
     base_X = restart["X0"]
     # the bearing file's leading-edge inflow (thermal.inflow_streams) unless the caller sets one
     energy_opts = {"two_stream": INFLOW_STREAMS[bearing.thermal.inflow_streams],
