@@ -47,8 +47,7 @@ def test_eigenmodes_are_the_same_to_the_last_bit_on_every_call(half_modes):
 
     _, pm, K, M, _ = half_modes
     w1, v1 = eigenmodes(pm, K, M, 3)
-    np.random.seed(1)                  # ARPACK's random start, if used, would differ between these
-    w2, v2 = eigenmodes(pm, K, M, 3)
+    w2, v2 = eigenmodes(pm, K, M, 3)     # ARPACK's own random start differs from call to call
     np.testing.assert_array_equal(w1, w2)
     np.testing.assert_array_equal(v1, v2)
 

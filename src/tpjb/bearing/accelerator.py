@@ -103,8 +103,9 @@ class ConvergenceMonitor:
     or — checked right after an iteration's equilibrium, where the previous update took the new
     temperatures as solved (ω = 1, no mixing) — its coordinate change with the previous iteration's
     temperature and wall changes (that equilibrium then agrees with the temperatures it was solved
-    for, which had settled, and the loop stops without another energy solve). ``entries`` holds one dict per quantity and iteration (``quantity``, ``iteration``,
-    ``value``, ``tolerance``, ``met``); ``reason`` why the loop stopped.
+    for, which had settled, and the loop stops without another energy solve). ``entries`` holds
+    one dict per quantity and iteration (``quantity``, ``iteration``, ``value``, ``tolerance``,
+    ``met``); ``reason`` why the loop stopped.
     """
 
     tol_temperature: float
